@@ -40,6 +40,12 @@ std::string ProcessContext::artifact_dir() const {
 Node::~Node() = default;
 void Node::configure(const Params&) {}
 void Node::fit(const std::vector<TrainingSample>&) {}
+bool Node::fit_streams() const { return false; }
+void Node::fit_start() {}
+bool Node::fit_sample(const TrainingSample&) {
+  throw internal_error("fit_sample() called on a node that does not stream its fit (fit_streams() is false)");
+}
+void Node::fit_finish() {}
 void Node::save_state(std::ostream&) const {}
 void Node::load_state(std::istream&) {}
 void Node::reset() {}

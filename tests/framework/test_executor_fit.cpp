@@ -144,3 +144,123 @@ nodes:
   CHECK(errors[0]["phase"] == "fit model");
   CHECK(s.exit_code() == 3);
 }
+
+TEST_CASE("a streaming node gets every training sample in sample order, one at a time, and no fit()") {
+  const std::string yaml = R"(
+pipeline: fit_streaming
+sources:
+  train: {type: test.counter, params: {count: 40}}
+  test: {type: test.counter, params: {count: 3, offset: 100}}
+nodes:
+  scaled: {type: test.scale, inputs: {x: source.value}, params: {factor: 2}}
+  model: {type: test.streaming_mean, inputs: {x: scaled.y}}
+  collect: {type: test.collect, inputs: {x: model.y}}
+)";
+  for (int threads : {1, 2}) {
+    CAPTURE(threads);
+    TempDir tmp("homesight-exec-fit-stream");
+    RunOptions o = quiet_options(tmp / "run", tmp / "cache", threads);
+    const RunSummary s = run(pipeline(yaml), test_registry(), o);
+    const Json& m = s.results["nodes"]["model"];
+    CHECK(m["samples"] == 40);
+    CHECK(m["in_order"] == true);
+    CHECK(m["starts"] == 1);
+    CHECK(m["finishes"] == 1);
+    CHECK(m["whole_fits"] == 0);
+    CHECK(m["mean"].get<double>() == doctest::Approx(39.0));  // mean of 0, 2, ..., 78
+    CHECK(s.results["nodes"]["collect"]["values"][0].get<double>() == doctest::Approx(200.0 - 39.0));
+    CHECK(profile_row(tmp / "run", "model")["state"] == "fit");
+  }
+}
+
+TEST_CASE("an error in a streaming fit stops the run and names the node and the sample") {
+  const std::string yaml = R"(
+pipeline: fit_streaming_error
+sources:
+  train: {type: test.counter, params: {count: 10}}
+  test: {type: test.counter, params: {count: 3}}
+nodes:
+  model: {type: test.streaming_mean, params: {fail_at: 4}, inputs: {x: source.value}}
+  collect: {type: test.collect, inputs: {x: model.y}}
+)";
+  TempDir tmp("homesight-exec-fit-stream-error");
+  RunOptions o = quiet_options(tmp / "run", tmp / "cache");
+  try {
+    run(pipeline(yaml), test_registry(), o);
+    FAIL("the run should have thrown");
+  } catch (const Error& e) {
+    CHECK(e.node() == "model");
+    CHECK(std::string(e.what()).find("fit_sample failed on purpose") != std::string::npos);
+    CHECK(e.sample() == "s0004");
+  }
+  CHECK(fs::exists(tmp / "run/results.json"));  // what finished is kept
+}
+
+TEST_CASE("independent trainable nodes are fitted together in one pass over the fit source") {
+  // Three models on the same input (like three classifiers on one segmentation), and a fourth
+  // fed by one of them, which must wait for a second pass.
+  const std::string yaml = R"(
+pipeline: fit_wave
+sources:
+  train: {type: test.counter, params: {count: 6}}
+  test: {type: test.counter, params: {count: 2}}
+nodes:
+  scaled: {type: test.scale, inputs: {x: source.value}, params: {factor: 2}}
+  a: {type: test.mean_model, inputs: {x: scaled.y}}
+  b: {type: test.streaming_mean, inputs: {x: scaled.y}}
+  c: {type: test.streaming_mean, inputs: {x: source.value}}
+  after_a: {type: test.streaming_mean, inputs: {x: a.y}}
+  sum: {type: test.add, inputs: {a: b.y, b: c.y}}
+  collect: {type: test.collect, inputs: {x: sum.sum}}
+  collect_after: {type: test.collect, inputs: {x: after_a.y}}
+)";
+  TempDir tmp("homesight-exec-fit-wave");
+  RunOptions o = quiet_options(tmp / "run", tmp / "cache", 2);
+  const RunSummary s = run(pipeline(yaml), test_registry(), o);
+  const Json& nodes = s.results["nodes"];
+  CHECK(nodes["a"]["mean"].get<double>() == doctest::Approx(5.0));  // 0, 2, ..., 10
+  CHECK(nodes["b"]["mean"].get<double>() == doctest::Approx(5.0));
+  CHECK(nodes["c"]["mean"].get<double>() == doctest::Approx(2.5));
+  CHECK(nodes["after_a"]["mean"].get<double>() == doctest::Approx(0.0));  // a's output has mean 0
+  CHECK(nodes["after_a"]["samples"] == 6);
+  // Wave 1 (a, b, c) reads the 6 training samples once, not three times. Wave 2 (after_a) runs
+  // the fitted `a` over them, reading `scaled` from the cache (so not the source); the run, 2.
+  CHECK(calls(tmp / "run", "train") == 6);
+  CHECK(calls(tmp / "run", "scaled") == 6 + 2);
+  CHECK(calls(tmp / "run", "a") == 6 + 2);
+  for (const char* n : {"a", "b", "c", "after_a"}) {
+    CAPTURE(n);
+    CHECK(profile_row(tmp / "run", n)["state"] == "fit");
+  }
+  // A second run loads every state from the cache and reads no training sample.
+  RunOptions again = quiet_options(tmp / "again", tmp / "cache", 2);
+  const RunSummary t = run(pipeline(yaml), test_registry(), again);
+  CHECK(calls(tmp / "again", "train") == 0);
+  CHECK(t.results["nodes"]["b"]["mean"].get<double>() == doctest::Approx(5.0));
+  CHECK(t.results["nodes"]["after_a"]["mean"].get<double>() == doctest::Approx(0.0));
+}
+
+TEST_CASE("a fit pass stops early once every streaming node has enough samples") {
+  const std::string yaml = R"(
+pipeline: fit_enough
+sources:
+  train: {type: test.counter, params: {count: 200}}
+  test: {type: test.counter, params: {count: 2}}
+nodes:
+  model: {type: test.streaming_mean, params: {enough: 3}, inputs: {x: source.value}}
+  collect: {type: test.collect, inputs: {x: model.y}}
+)";
+  for (int threads : {1, 2}) {
+    CAPTURE(threads);
+    TempDir tmp("homesight-exec-fit-enough");
+    RunOptions o = quiet_options(tmp / "run", tmp / "cache", threads);
+    const RunSummary s = run(pipeline(yaml), test_registry(), o);
+    CHECK(s.results["nodes"]["model"]["samples"] == 3);
+    CHECK(s.results["nodes"]["model"]["mean"].get<double>() == doctest::Approx(1.0));
+    CHECK_FALSE(s.results["interrupted"].get<bool>());
+    CHECK(s.exit_code() == 0);
+    // One thread reads exactly 3 training samples; two may have started a few more (the window).
+    if (threads == 1) CHECK(calls(tmp / "run", "train") == 3);
+    else CHECK(calls(tmp / "run", "train") < 3 + 10);
+  }
+}

@@ -122,3 +122,28 @@ nodes:
   CHECK(spun.p95_ms > 0.0);
   CHECK(spun.p95_ms <= spun.total_ms);
 }
+
+TEST_CASE("results.json times the phases and each run sample's nodes") {
+  TempDir tmp("homesight-exec-timing");
+  const std::string yaml = R"(
+pipeline: timing
+sources:
+  test: {type: test.counter, params: {count: 7}}
+nodes:
+  scaled: {type: test.scale, inputs: {x: source.value}, params: {factor: 2}}
+  collect: {type: test.collect, inputs: {x: scaled.y}}
+)";
+  RunOptions o = quiet_options(tmp / "run", tmp / "cache", 2);
+  o.use_cache = false;
+  const RunSummary s = run(pipeline(yaml), test_registry(), o);
+  const Json t = read_json(tmp / "run/results.json")["timing"];
+  CHECK(t["threads"] == 2);
+  CHECK(t["run_ms"].get<double>() >= 0);
+  CHECK(t["fit_ms"].get<double>() >= 0);
+  CHECK(t["samples_per_s"].get<double>() > 0);
+  const Json& per = t["sample_ms"];
+  CHECK(per["median"].get<double>() >= 0);
+  CHECK(per["p95"].get<double>() >= per["median"].get<double>());
+  CHECK(per["mean"].get<double>() >= 0);
+  CHECK(s.results["timing"] == t);
+}

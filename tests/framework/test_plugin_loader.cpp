@@ -1,5 +1,7 @@
 #include "homesight/runtime/plugin_loader.h"
 
+#include "homesight/plugin.h"
+
 #include <cstdlib>
 
 #include "test_support.h"
@@ -13,7 +15,7 @@ TEST_CASE("a plugin built for another ABI is refused with both versions and the 
   CHECK(rec.abi_version == 999);
   CHECK(rec.reason.find(test::test_plugin("wrong_abi")) != std::string::npos);
   CHECK(rec.reason.find("ABI 999") != std::string::npos);
-  CHECK(rec.reason.find("ABI 1") != std::string::npos);
+  CHECK(rec.reason.find("ABI " + std::to_string(HOMESIGHT_ABI_VERSION)) != std::string::npos);
   CHECK(r.node_types().empty());  // its register function (which aborts) was never called
 }
 

@@ -32,7 +32,7 @@ class NodeHarness {
   const Params& params() const { return params_; }
 
  private:
-  const Registry& registry_;
+  [[maybe_unused]] const Registry& registry_;
   const Contract* contract_;
   std::shared_ptr<Node> node_;
   Params params_;

@@ -7,7 +7,7 @@
 #include "homesight/registry.h"
 
 // Bump when anything in the SDK headers changes layout or meaning.
-#define HOMESIGHT_ABI_VERSION 1u
+#define HOMESIGHT_ABI_VERSION 2u  // 2: streaming fit (Node::fit_streams)
 
 #ifndef HOMESIGHT_PLUGIN_ABI
 #define HOMESIGHT_PLUGIN_ABI HOMESIGHT_ABI_VERSION

@@ -8,17 +8,21 @@ namespace homesight::exec {
 
 namespace {
 // Counts one process() call and its duration, also when it throws.
+// Also adds it to the sample's node time (`sample_ms`; null for the source, which is not counted).
 class CallTimer {
  public:
-  explicit CallTimer(UnitStats& stats) : stats_(stats), start_(std::chrono::steady_clock::now()) {}
+  CallTimer(UnitStats& stats, double* sample_ms)
+      : stats_(stats), sample_ms_(sample_ms), start_(std::chrono::steady_clock::now()) {}
   ~CallTimer() {
+    const float ms = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - start_).count();
     ++stats_.calls;
-    stats_.durations_ms.push_back(
-        std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - start_).count());
+    stats_.durations_ms.push_back(ms);
+    if (sample_ms_) *sample_ms_ += ms;
   }
 
  private:
   UnitStats& stats_;
+  double* sample_ms_;
   std::chrono::steady_clock::time_point start_;
 };
 }  // namespace
@@ -58,7 +62,7 @@ void SampleEvaluator::evaluate(const SampleInfo& sample, SampleResult& result) {
   std::exception_ptr unexpected;  // node errors are caught per node; this is for the framework's own
   try {
     if (result.ran) {
-      if (plan_.fit_target >= 0) {
+      if (plan_.is_fit()) {
         collect_training();
       } else {
         for (std::size_t r : plan_.roots) {
@@ -129,7 +133,7 @@ bool SampleEvaluator::run_unit(std::size_t unit) {
   try {
     ProcessContext ctx(*sample_, inputs_[unit], out, inst.name, inst.artifact_dir);
     {
-      CallTimer timer(stats_[inst.id]);
+      CallTimer timer(stats_[inst.id], unit == 0 ? nullptr : &result_->node_ms);
       inst.node->process(ctx);
     }
     check_outputs(unit);
@@ -215,12 +219,17 @@ void SampleEvaluator::write_taps() {
 }
 
 void SampleEvaluator::collect_training() {
-  const std::size_t target = static_cast<std::size_t>(plan_.fit_target);
-  TrainingSample& ts = result_->training;
-  ts.info = *sample_;
-  ts.inputs = PortValues(&plan_.units[target].inst->contract->inputs());
-  result_->has_training = gather_inputs(target, ts.inputs) && !stop_sample_;
-  if (!result_->has_training) ts.inputs = PortValues();
+  const std::size_t targets = plan_.fit_targets.size();
+  result_->training.resize(targets);
+  result_->has_training.assign(targets, 0);
+  for (std::size_t t = 0; t < targets && !stop_sample_; ++t) {
+    const std::size_t unit = plan_.fit_targets[t];
+    TrainingSample& ts = result_->training[t];
+    ts.info = *sample_;
+    ts.inputs = PortValues(&plan_.units[unit].inst->contract->inputs());
+    result_->has_training[t] = gather_inputs(unit, ts.inputs) && !stop_sample_;
+    if (!result_->has_training[t]) ts.inputs = PortValues();
+  }
 }
 
 }  // namespace homesight::exec

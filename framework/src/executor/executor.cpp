@@ -3,9 +3,12 @@
 // directory.
 #include "homesight/runtime/executor.h"
 
+#include <atomic>
 #include <chrono>
 #include <ctime>
+#include <exception>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -69,10 +72,11 @@ class Executor {
   void enumerate(Instance& source);
   void reset_all();
   void fit_phase();
-  void fit_node(std::size_t k);
+  void fit_wave(const std::vector<std::size_t>& wave);
   void run_phase();
   StreamOutcome execute_pass(const PhasePlan& plan, Instance& source, const std::vector<TapPlan>* taps,
-                             const std::function<void(SampleResult&)>& on_result);
+                             const std::function<void(SampleResult&)>& on_result,
+                             const std::atomic<bool>* enough = nullptr);
   RunSummary finish();
 
   const Graph& graph_;
@@ -97,6 +101,9 @@ class Executor {
   std::vector<SampleError> errors_;
   std::size_t failed_ = 0;
   std::size_t samples_ = 0;
+  // Wall time of the phases, and each run sample's node time: results.json `timing`.
+  double fit_wall_ms_ = 0, run_wall_ms_ = 0;
+  std::vector<double> run_sample_ms_;
   bool interrupted_ = false;
   std::optional<Error> abort_error_;
 };
@@ -126,8 +133,12 @@ RunSummary Executor::run() {
   try {
     enumerate(*run_source_);
     if (fit_source_) enumerate(*fit_source_);
+    const auto t0 = std::chrono::steady_clock::now();
     fit_phase();
+    const auto t1 = std::chrono::steady_clock::now();
+    fit_wall_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
     if (!interrupted_ && !abort_error_) run_phase();
+    run_wall_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
   } catch (...) {
     // Keep what finished, then report the error that stopped the run.
     try {
@@ -214,7 +225,8 @@ void Executor::reset_all() {
 }
 
 StreamOutcome Executor::execute_pass(const PhasePlan& plan, Instance& source, const std::vector<TapPlan>* taps,
-                                     const std::function<void(SampleResult&)>& on_result) {
+                                     const std::function<void(SampleResult&)>& on_result,
+                                     const std::atomic<bool>* enough) {
   PassShared shared(plan, use_cache_ ? &cache_ : nullptr, policy_, taps);
   std::vector<std::unique_ptr<SampleEvaluator>> evaluators;
   for (std::size_t w = 0; w < threads_; ++w) evaluators.push_back(std::make_unique<SampleEvaluator>(shared, stats_[w]));
@@ -232,7 +244,8 @@ StreamOutcome Executor::execute_pass(const PhasePlan& plan, Instance& source, co
     }
     bar.update(++done);
   };
-  StreamOutcome outcome = stream_samples(source.samples, threads_, options_.stop, shared.abort, evaluate, complete);
+  StreamOutcome outcome =
+      stream_samples(source.samples, threads_, options_.stop, shared.abort, evaluate, complete, enough);
   outcome.completed = ran;  // not those an abort skipped
   bar.finish();
   if (outcome.interrupted) interrupted_ = true;
@@ -240,64 +253,140 @@ StreamOutcome Executor::execute_pass(const PhasePlan& plan, Instance& source, co
   return outcome;
 }
 
+// Trainable nodes are fitted in waves: every node whose upstream trainable nodes are all fitted
+// joins the wave, and one pass over the fit source feeds all of them (three classifiers on the
+// same features read the training set once, not three times).
 void Executor::fit_phase() {
-  for (std::size_t k = 0; k < nodes_.size(); ++k) {
-    if (!nodes_[k].contract->is_trainable()) continue;
-    fit_node(k);
+  const std::size_t n = nodes_.size();
+  std::map<std::string, std::size_t> index_of;
+  for (std::size_t k = 0; k < n; ++k) index_of[graph_.nodes[k].name] = k;
+  // upstream[k][j]: node j feeds node k, directly or not (nodes only read earlier nodes).
+  std::vector<std::vector<char>> upstream(n, std::vector<char>(n, 0));
+  for (std::size_t k = 0; k < n; ++k)
+    for (const auto& binding : graph_.nodes[k].inputs)
+      for (const auto& ref : binding.from) {
+        if (ref.node == kSourceRef) continue;
+        const auto it = index_of.find(ref.node);
+        if (it == index_of.end() || it->second >= k) continue;  // build_plan reports it
+        const std::size_t j = it->second;
+        upstream[k][j] = 1;
+        for (std::size_t i = 0; i < j; ++i) upstream[k][i] |= upstream[j][i];
+      }
+  for (;;) {
+    std::vector<std::size_t> wave;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!nodes_[k].contract->is_trainable() || nodes_[k].trained) continue;
+      bool ready = true;
+      for (std::size_t j = 0; j < k && ready; ++j)
+        if (upstream[k][j] && nodes_[j].contract->is_trainable() && !nodes_[j].trained) ready = false;
+      if (ready) wave.push_back(k);
+    }
+    if (wave.empty()) return;
+    fit_wave(wave);
     if (interrupted_ || abort_error_) return;
   }
 }
 
-void Executor::fit_node(std::size_t k) {
-  Instance& node = nodes_[k];
-  const PhasePlan plan = build_plan(graph_, nodes_, *fit_source_, static_cast<int>(k), {}, use_cache_);
-  // The state depends on the node, everything upstream of it (including the states of earlier
+void Executor::fit_wave(const std::vector<std::size_t>& wave) {
+  const PhasePlan keys = build_plan(graph_, nodes_, *fit_source_, wave, {}, use_cache_);
+  // A state depends on the node, everything upstream of it (including the states of earlier
   // trainable nodes) and every sample of the fit source.
-  node.state_key = Hasher()
-                       .add("state")
-                       .add(plan.units[k + 1].static_key)
-                       .add(use_cache_ ? source_identity(*fit_source_, plan.units[0].static_key) : Hash128{})
-                       .done();
-  std::string state;
-  if (use_cache_ && cache_.load_state(node.state_key, node.type, state)) {
-    try {
-      std::istringstream is(state);
-      node.node->load_state(is);
-      node.trained = true;
-      node.state_origin = "cache";
-    } catch (...) {
-      // An unreadable state is a miss: fit again (and overwrite it).
+  const Hash128 identity = use_cache_ ? source_identity(*fit_source_, keys.units[0].static_key) : Hash128{};
+  std::vector<std::size_t> to_fit;
+  for (std::size_t k : wave) {
+    Instance& node = nodes_[k];
+    node.state_key = Hasher().add("state").add(keys.units[k + 1].static_key).add(identity).done();
+    std::string state;
+    if (use_cache_ && cache_.load_state(node.state_key, node.type, state)) {
+      try {
+        std::istringstream is(state);
+        node.node->load_state(is);
+        node.trained = true;
+        node.state_origin = "cache";
+        write_file_atomic(out_dir_ + "/state/" + node.name + ".bin", state);
+      } catch (...) {
+        // An unreadable state is a miss: fit again (and overwrite it).
+      }
     }
+    if (!node.trained) to_fit.push_back(k);
   }
-  if (!node.trained) {
-    reset_all();
+  if (to_fit.empty()) return;
+  const PhasePlan plan = to_fit.size() == wave.size() ? keys : build_plan(graph_, nodes_, *fit_source_, to_fit, {}, use_cache_);
+
+  // A streaming node sees each training sample as it completes (in sample order) and the sample
+  // is dropped at once; the others get the whole set at the end.
+  struct Target {
+    Instance* node;
+    bool streams;
     std::vector<TrainingSample> training;
-    training.reserve(fit_source_->samples.size());
-    execute_pass(plan, *fit_source_, nullptr, [&](SampleResult& r) {
-      if (r.has_training) training.push_back(std::move(r.training));
-    });
-    if (interrupted_ || abort_error_) return;
+    std::chrono::duration<double, std::milli> time{0};
+    std::exception_ptr failure;  // thrown by fit_sample: no later sample is offered
+    bool enough = false;         // fit_sample said so: no later sample is offered
+  };
+  std::vector<Target> targets;
+  for (std::size_t k : to_fit) targets.push_back({&nodes_[k], nodes_[k].node->fit_streams(), {}, {}, nullptr, false});
+  std::atomic<bool> all_enough{false};
+  auto timed = [](Target& t, auto&& f) {
     const auto t0 = std::chrono::steady_clock::now();
-    as_node_error(node.name, [&] { node.node->fit(training); });
-    node.fit_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    as_node_error(t.node->name, f);
+    t.time += std::chrono::steady_clock::now() - t0;
+  };
+  reset_all();
+  for (auto& t : targets) {
+    if (t.streams) timed(t, [&] { t.node->node->fit_start(); });
+    else t.training.reserve(fit_source_->samples.size());
+  }
+  execute_pass(plan, *fit_source_, nullptr, [&](SampleResult& r) {
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      if (i >= r.has_training.size() || !r.has_training[i]) continue;
+      Target& t = targets[i];
+      if (!t.streams) {
+        t.training.push_back(std::move(r.training[i]));
+        continue;
+      }
+      if (!t.failure && !t.enough) {
+        try {
+          timed(t, [&] { t.enough = !t.node->node->fit_sample(r.training[i]); });
+        } catch (...) {
+          t.failure = std::current_exception();
+        }
+      }
+      r.training[i] = TrainingSample();
+    }
+    bool done = true;
+    for (const auto& t : targets) done = done && t.streams && (t.enough || t.failure);
+    if (done) all_enough = true;
+  }, &all_enough);
+  if (interrupted_ || abort_error_) return;
+  for (auto& t : targets)
+    if (t.failure) std::rethrow_exception(t.failure);
+  for (auto& t : targets) {
+    Instance& node = *t.node;
+    timed(t, [&] { t.streams ? node.node->fit_finish() : node.node->fit(t.training); });
+    t.training = std::vector<TrainingSample>();
+    node.fit_ms = t.time.count();
     std::ostringstream os;
     as_node_error(node.name, [&] { node.node->save_state(os); });
-    state = os.str();
+    const std::string state = os.str();
     if (use_cache_) cache_.store_state(node.state_key, node.type, state);
     node.trained = true;
     node.state_origin = "fit";
+    write_file_atomic(out_dir_ + "/state/" + node.name + ".bin", state);
   }
-  write_file_atomic(out_dir_ + "/state/" + node.name + ".bin", state);
 }
 
 void Executor::run_phase() {
   std::vector<std::size_t> tapped;
   for (const auto& t : taps_) tapped.push_back(t.unit);
-  const PhasePlan plan = build_plan(graph_, nodes_, *run_source_, -1, tapped, use_cache_);
+  const PhasePlan plan = build_plan(graph_, nodes_, *run_source_, {}, tapped, use_cache_);
   reset_all();
   tap_files_ = std::make_unique<TapFiles>(out_dir_, taps_);
-  const StreamOutcome outcome =
-      execute_pass(plan, *run_source_, &taps_, [&](SampleResult& r) { tap_files_->append(r); });
+  run_sample_ms_.clear();
+  run_sample_ms_.reserve(run_source_->samples.size());
+  const StreamOutcome outcome = execute_pass(plan, *run_source_, &taps_, [&](SampleResult& r) {
+    tap_files_->append(r);
+    run_sample_ms_.push_back(r.node_ms);
+  });
   samples_ = outcome.completed;
 }
 
@@ -343,6 +432,7 @@ RunSummary Executor::finish() {
                      {"samples", samples_},
                      {"failed", failed_},
                      {"interrupted", interrupted_},
+                     {"timing", timing_json(fit_wall_ms_, run_wall_ms_, run_sample_ms_, threads_)},
                      {"nodes", std::move(reports)}};
   write_json_file(out_dir_ + "/results.json", summary.results);
   write_json_file(out_dir_ + "/profile.json", profile_json(summary.profile, all));

@@ -35,8 +35,10 @@ struct SampleResult {
   bool ran = false;  // false: skipped because the run is aborting
   std::vector<SampleError> errors;
   std::vector<std::string> tap_lines;  // per tap: this sample's JSON lines
-  bool has_training = false;
-  TrainingSample training;  // fit passes: the target's inputs
+  double node_ms = 0;  // time in the nodes' process() for this sample (the source not counted)
+  // Fit passes, per plan.fit_targets entry: whether the sample reached that target, and its inputs.
+  std::vector<char> has_training;
+  std::vector<TrainingSample> training;
 };
 
 struct PassShared {

@@ -1,5 +1,6 @@
 #include "executor/plan.h"
 
+#include <algorithm>
 #include <map>
 
 namespace homesight::exec {
@@ -48,11 +49,15 @@ std::size_t output_slot(const Instance& producer, const std::string& port, const
 
 }  // namespace
 
-PhasePlan build_plan(const Graph& graph, std::vector<Instance>& nodes, Instance& source, int fit_target,
-                     const std::vector<std::size_t>& extra_roots, bool use_cache) {
+PhasePlan build_plan(const Graph& graph, std::vector<Instance>& nodes, Instance& source,
+                     const std::vector<std::size_t>& fit_targets, const std::vector<std::size_t>& extra_roots,
+                     bool use_cache) {
   PhasePlan plan;
-  plan.fit_target = fit_target < 0 ? -1 : fit_target + 1;
-  plan.label = fit_target < 0 ? "run" : "fit " + graph.nodes[fit_target].name;
+  plan.label = fit_targets.empty() ? "run" : "fit";
+  for (std::size_t t : fit_targets) {
+    plan.fit_targets.push_back(t + 1);
+    plan.label += (plan.fit_targets.size() == 1 ? " " : ", ") + graph.nodes[t].name;
+  }
   const std::size_t n = graph.nodes.size();
   plan.units.resize(n + 1);
   plan.units[0].inst = &source;
@@ -60,7 +65,7 @@ PhasePlan build_plan(const Graph& graph, std::vector<Instance>& nodes, Instance&
   std::map<std::string, std::size_t> unit_of;
   for (std::size_t k = 0; k < n; ++k) unit_of[graph.nodes[k].name] = k + 1;
 
-  const std::string source_label = fit_target < 0 ? graph.settings.run_source : graph.settings.fit_source;
+  const std::string source_label = plan.is_fit() ? graph.settings.fit_source : graph.settings.run_source;
   std::vector<bool> consumed(n + 1, false);
   for (std::size_t k = 0; k < n; ++k) {
     const NodeConfig& cfg = graph.nodes[k];
@@ -95,8 +100,8 @@ PhasePlan build_plan(const Graph& graph, std::vector<Instance>& nodes, Instance&
     }
   }
 
-  // Roots: for the run, sinks, ordered nodes and tapped nodes; for a fit, the target's inputs.
-  if (plan.fit_target < 0) {
+  // Roots: for the run, sinks, ordered nodes and tapped nodes; for a fit, the targets' inputs.
+  if (!plan.is_fit()) {
     std::vector<bool> root(n + 1, false);
     for (std::size_t k = 1; k <= n; ++k)
       if (!consumed[k] || plan.units[k].inst->ordered) root[k] = true;
@@ -108,10 +113,12 @@ PhasePlan build_plan(const Graph& graph, std::vector<Instance>& nodes, Instance&
   // Needed: everything a root (or the fit target) depends on; walk consumers before producers.
   std::vector<bool> needed(n + 1, false);
   for (std::size_t r : plan.roots) needed[r] = true;
-  const std::size_t top = plan.fit_target < 0 ? n : static_cast<std::size_t>(plan.fit_target);
-  if (plan.fit_target >= 0)
-    for (const auto& edges : plan.units[top].inputs)
+  std::size_t top = plan.is_fit() ? 0 : n;
+  for (std::size_t t : plan.fit_targets) {
+    top = std::max(top, t);
+    for (const auto& edges : plan.units[t].inputs)
       for (const Edge& e : edges) needed[e.unit] = true;
+  }
   for (std::size_t k = top + 1; k-- > 1;) {
     if (!needed[k]) continue;
     for (const auto& edges : plan.units[k].inputs)
@@ -150,7 +157,8 @@ PhasePlan build_plan(const Graph& graph, std::vector<Instance>& nodes, Instance&
   }
   for (std::size_t k = 1; k <= n; ++k) {
     const UnitPlan& u = plan.units[k];
-    if (!u.needed && static_cast<int>(k) != plan.fit_target) continue;
+    const bool target = std::find(plan.fit_targets.begin(), plan.fit_targets.end(), k) != plan.fit_targets.end();
+    if (!u.needed && !target) continue;
     const auto& ins = u.inst->contract->inputs();
     for (std::size_t i = 0; i < u.inputs.size(); ++i) {
       if (ins[i].optional) continue;

@@ -1,6 +1,6 @@
 #pragma once
 // The executor's view of a pipeline: one live instance per node and per source, and for each
-// pass (a fit pass for one trainable node, or the run) a plan saying which units run, where
+// pass (a fit pass for some trainable nodes, or the run) a plan saying which units run, where
 // each input comes from, which outputs may be cached and under which key.
 #include <memory>
 #include <string>
@@ -64,11 +64,14 @@ struct UnitPlan {
 };
 
 struct PhasePlan {
-  std::string label;               // "run" or "fit <node>"
+  std::string label;               // "run" or "fit <node>[, <node>...]"
   std::vector<UnitPlan> units;     // [0] = source, [1 + k] = graph.nodes[k]
   std::vector<std::size_t> roots;  // evaluated per sample, in this order
   std::size_t gates = 0;
-  int fit_target = -1;             // the unit being fitted, for fit passes
+  // Fit passes: the units being fitted, in graph order (none of them upstream of another); each
+  // sample's inputs to each of them are collected in one pass over the fit source.
+  std::vector<std::size_t> fit_targets;
+  bool is_fit() const { return !fit_targets.empty(); }
 };
 
 // Parameters as canonical JSON (keys sorted at every level), so the key ignores YAML order.
@@ -81,11 +84,13 @@ Hash128 base_key(const std::string& type, const NodeType& nt, const Json& params
 // Fills output_ops / serializable / ordered / wants_cache from the registry.
 void describe_outputs(Instance& inst, const Registry& registry, int cache_setting);
 
-// Builds the plan for the run (`fit_target` < 0) or for fitting graph.nodes[fit_target].
-// `nodes[k]` is the instance of graph.nodes[k]; `source` the pass's source.
+// Builds the plan for the run (`fit_targets` empty) or for fitting the graph nodes `fit_targets`
+// (indices into graph.nodes) together. `nodes[k]` is the instance of graph.nodes[k]; `source`
+// the pass's source.
 // `extra_roots` (unit indices: 0 = the source, 1 + k = graph.nodes[k]) are evaluated on every
 // sample of the run too (tapped ports).
-PhasePlan build_plan(const Graph& graph, std::vector<Instance>& nodes, Instance& source, int fit_target,
+PhasePlan build_plan(const Graph& graph, std::vector<Instance>& nodes, Instance& source,
+                     const std::vector<std::size_t>& fit_targets,
                      const std::vector<std::size_t>& extra_roots, bool use_cache);
 
 // Hash of every sample of a source (what a fit over it saw).

@@ -60,6 +60,24 @@ Json errors_json(const std::vector<SampleError>& errors) {
   return out;
 }
 
+Json timing_json(double fit_wall_ms, double run_wall_ms, std::vector<double> sample_ms, std::size_t threads) {
+  Json t = {{"threads", threads}, {"fit_ms", fit_wall_ms}, {"run_ms", run_wall_ms}};
+  t["samples_per_s"] = run_wall_ms > 0 ? Json(1000.0 * double(sample_ms.size()) / run_wall_ms) : Json(nullptr);
+  Json per = {{"mean", nullptr}, {"median", nullptr}, {"p95", nullptr}};
+  if (!sample_ms.empty()) {
+    std::sort(sample_ms.begin(), sample_ms.end());
+    double sum = 0;
+    for (double v : sample_ms) sum += v;
+    const std::size_t n = sample_ms.size();
+    per["mean"] = sum / double(n);
+    per["median"] = n % 2 ? sample_ms[n / 2] : 0.5 * (sample_ms[n / 2 - 1] + sample_ms[n / 2]);
+    const std::size_t rank = static_cast<std::size_t>(std::ceil(0.95 * double(n)));  // nearest rank, as above
+    per["p95"] = sample_ms[rank ? rank - 1 : 0];
+  }
+  t["sample_ms"] = std::move(per);
+  return t;
+}
+
 Json plugins_json(const std::vector<PluginRecord>& plugins) {
   Json out = Json::array();
   for (const auto& p : plugins) {

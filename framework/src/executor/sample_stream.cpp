@@ -71,7 +71,8 @@ class Reorderer {
 
 StreamOutcome stream_samples(const std::vector<SampleInfo>& samples, std::size_t threads,
                              const std::atomic<bool>* stop, const std::atomic<bool>& abort,
-                             const EvaluateFn& evaluate, const CompleteFn& complete) {
+                             const EvaluateFn& evaluate, const CompleteFn& complete,
+                             const std::atomic<bool>* enough) {
   StreamOutcome outcome;
   const std::size_t n = samples.size();
   if (threads <= 1) {
@@ -81,7 +82,7 @@ StreamOutcome stream_samples(const std::vector<SampleInfo>& samples, std::size_t
         outcome.interrupted = true;
         break;
       }
-      if (abort.load()) break;
+      if (abort.load() || stopped(enough)) break;
       r = SampleResult();
       evaluate(0, samples[i], r);
       complete(r);
@@ -104,7 +105,7 @@ StreamOutcome stream_samples(const std::vector<SampleInfo>& samples, std::size_t
         interrupted = true;
         return;
       }
-      if (abort.load()) return;
+      if (abort.load() || stopped(enough)) return;
       const std::size_t i = next.fetch_add(1);
       if (i >= n) return;
       order.wait_for_room(i);
@@ -126,7 +127,7 @@ StreamOutcome stream_samples(const std::vector<SampleInfo>& samples, std::size_t
   if (worker_error) std::rethrow_exception(worker_error);
   if (auto e = order.error()) std::rethrow_exception(e);
   outcome.completed = order.done();
-  outcome.interrupted = interrupted && outcome.completed < n;
+  outcome.interrupted = interrupted && outcome.completed < n && !stopped(enough);
   return outcome;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Streams a source's samples through a pass: `threads` workers take samples in index order from
 // a shared counter, with at most `window` samples between the oldest unfinished one and the
-// newest started, and hand each result to `complete` strictly in index order.
+// newest started, and hand each result to `complete` strictly in index order. `enough` (may be
+// null) ends the pass early without counting as an interruption: no new sample is started.
 #include <atomic>
 #include <functional>
 #include <vector>
@@ -20,6 +21,7 @@ using CompleteFn = std::function<void(SampleResult&)>;
 
 StreamOutcome stream_samples(const std::vector<SampleInfo>& samples, std::size_t threads,
                              const std::atomic<bool>* stop, const std::atomic<bool>& abort,
-                             const EvaluateFn& evaluate, const CompleteFn& complete);
+                             const EvaluateFn& evaluate, const CompleteFn& complete,
+                             const std::atomic<bool>* enough = nullptr);
 
 }  // namespace homesight::exec

@@ -102,42 +102,65 @@ class KnnNode : public Node {
     threads_ = static_cast<int>(p.integer("threads"));
   }
 
+  // The fit streams (Node::fit_streams): each training sample leaves only its object's histogram
+  // and physical facts behind, so thousands of training frames fit in memory.
+  bool fit_streams() const override { return true; }
+
   void fit(const std::vector<TrainingSample>& samples) override {
-    const auto t0 = std::chrono::steady_clock::now();
-    ModelStore store;
+    fit_start();
+    for (const auto& s : samples) fit_sample(s);  // always wants more
+    fit_finish();
+  }
+
+  void fit_start() override {
+    fit_store_ = ModelStore();
     if (!start_from_.empty()) {
-      store = ModelStore::read_directory(start_from_);
-      check_store(store, start_from_);
+      fit_store_ = ModelStore::read_directory(start_from_);
+      check_store(fit_store_, start_from_);
     } else {
-      store.metric = metric_name_;
-      store.feature_source = feature_source_;
-      store.physical_threshold = physical_threshold_;
-      store.viewing_angles = viewing_angles_;
+      fit_store_.metric = metric_name_;
+      fit_store_.feature_source = feature_source_;
+      fit_store_.physical_threshold = physical_threshold_;
+      fit_store_.viewing_angles = viewing_angles_;
     }
-    // Group the training views by object.
-    std::map<std::string, ObjectExamples> by_object;
+    fit_views_.clear();
+    fit_seen_ = 0;
     skipped_ = 0;
-    for (const auto& s : samples) {
-      const auto& hists = s.inputs.get<Histograms>("histograms");
-      const auto view = training_view(s.info, optional_input<Frame>(s.inputs, "frame"),
-                                      optional_input<Segments>(s.inputs, "segments"), hists.size(), label_, name_);
-      if (!view) {
-        ++skipped_;
-        continue;
-      }
-      const Histogram& h = hists[view->segment];
-      if (store.layout.empty() && store.objects.empty()) {
-        store.feature = h.feature;
-        store.layout = h.layout.empty() ? std::vector<int>{static_cast<int>(h.bins.size())} : h.layout;
-      }
-      check_histogram(h, store, s.info.id);
-      auto& o = by_object[view->label];
-      o.rows.push_back(h.bins);
-      o.facts.push_back({angle_index(view->viewing_angle, store.viewing_angles), view->distance});
-      o.samples.push_back(s.info.id);
+  }
+
+  // Groups the training views by object.
+  bool fit_sample(const TrainingSample& s) override {
+    ++fit_seen_;
+    ModelStore& store = fit_store_;
+    const auto& hists = s.inputs.get<Histograms>("histograms");
+    const auto view = training_view(s.info, optional_input<Frame>(s.inputs, "frame"),
+                                    optional_input<Segments>(s.inputs, "segments"), hists.size(), label_, name_);
+    if (!view) {
+      ++skipped_;
+      return true;
     }
+    const Histogram& h = hists[view->segment];
+    if (store.layout.empty() && store.objects.empty()) {
+      store.feature = h.feature;
+      store.layout = h.layout.empty() ? std::vector<int>{static_cast<int>(h.bins.size())} : h.layout;
+    }
+    check_histogram(h, store, s.info.id);
+    auto& o = fit_views_[view->label];
+    o.rows.push_back(h.bins);
+    o.facts.push_back({angle_index(view->viewing_angle, store.viewing_angles), view->distance});
+    o.samples.push_back(s.info.id);
+    return true;
+  }
+
+  void fit_finish() override {
+    const auto t0 = std::chrono::steady_clock::now();
+    ModelStore store = std::move(fit_store_);
+    fit_store_ = ModelStore();
+    std::map<std::string, ObjectExamples> by_object = std::move(fit_views_);
+    fit_views_.clear();
+    const std::size_t seen = fit_seen_;
     if (by_object.empty() && store.objects.empty())
-      throw data_error("no usable training view among " + std::to_string(samples.size()) +
+      throw data_error("no usable training view among " + std::to_string(seen) +
                        " samples (each needs a label and a segment showing its object)")
           .node(name_);
     metric_->set_layout(store.layout);
@@ -326,6 +349,10 @@ class KnnNode : public Node {
   bool trained_ = false;
   std::size_t skipped_ = 0, learnt_objects_ = 0;
   double selection_ms_ = -1;
+  // Between fit_start() and fit_finish(): the store being extended and the views gathered so far.
+  ModelStore fit_store_;
+  std::map<std::string, ObjectExamples> fit_views_;
+  std::size_t fit_seen_ = 0;
   std::atomic<std::size_t> queries_{0}, unknown_{0}, ties_{0};
 };
 

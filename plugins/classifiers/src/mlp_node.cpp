@@ -110,38 +110,62 @@ class MlpNode : public Node {
     label_ = p.string("label");
   }
 
+  // The fit streams (Node::fit_streams): a training sample leaves only its view's concatenated
+  // histograms behind, so thousands of training frames fit in memory.
+  bool fit_streams() const override { return true; }
+
   void fit(const std::vector<TrainingSample>& samples) override {
-    // Gather one view per sample.
-    std::vector<std::string> view_labels;
-    std::vector<Eigen::VectorXf> rows;
-    std::vector<InputBlock> blocks;
+    fit_start();
+    for (const auto& s : samples) fit_sample(s);  // always wants more
+    fit_finish();
+  }
+
+  void fit_start() override {
+    fit_labels_.clear();
+    fit_rows_.clear();
+    fit_blocks_.clear();
+    fit_seen_ = 0;
     skipped_ = 0;
-    for (const auto& s : samples) {
-      const auto lists = feature_lists(s.inputs.all("histograms"), s.info.id);
-      if (lists.empty()) throw config_error("no histograms connected").node(name_).port("histograms");
-      const auto view = training_view(s.info, optional_input<Frame>(s.inputs, "frame"),
-                                      optional_input<Segments>(s.inputs, "segments"), lists.front()->size(), label_, name_);
-      if (!view) {
-        ++skipped_;
-        continue;
-      }
-      const auto b = blocks_of(lists, view->segment);
-      if (blocks.empty()) blocks = b;
-      else if (!same_layout(b, blocks))
-        throw data_error("this sample's histograms are " + blocks_text(b) + ", earlier samples' " + blocks_text(blocks))
-            .node(name_)
-            .sample(s.info.id);
-      int total = 0;
-      for (const auto& x : b) total += x.bins;
-      Eigen::VectorXf x(total);
-      concatenate(lists, view->segment, x);
-      rows.push_back(std::move(x));
-      view_labels.push_back(view->label);
+  }
+
+  // One view per sample.
+  bool fit_sample(const TrainingSample& s) override {
+    ++fit_seen_;
+    const auto lists = feature_lists(s.inputs.all("histograms"), s.info.id);
+    if (lists.empty()) throw config_error("no histograms connected").node(name_).port("histograms");
+    const auto view = training_view(s.info, optional_input<Frame>(s.inputs, "frame"),
+                                    optional_input<Segments>(s.inputs, "segments"), lists.front()->size(), label_, name_);
+    if (!view) {
+      ++skipped_;
+      return true;
     }
+    const auto b = blocks_of(lists, view->segment);
+    if (fit_blocks_.empty()) fit_blocks_ = b;
+    else if (!same_layout(b, fit_blocks_))
+      throw data_error("this sample's histograms are " + blocks_text(b) + ", earlier samples' " + blocks_text(fit_blocks_))
+          .node(name_)
+          .sample(s.info.id);
+    int total = 0;
+    for (const auto& x : b) total += x.bins;
+    Eigen::VectorXf x(total);
+    concatenate(lists, view->segment, x);
+    fit_rows_.push_back(std::move(x));
+    fit_labels_.push_back(view->label);
+    return true;
+  }
+
+  void fit_finish() override {
+    std::vector<std::string> view_labels = std::move(fit_labels_);
+    std::vector<Eigen::VectorXf> rows = std::move(fit_rows_);
+    const std::vector<InputBlock> blocks = std::move(fit_blocks_);
+    fit_labels_.clear();
+    fit_rows_.clear();
+    fit_blocks_.clear();
+    const std::size_t seen = fit_seen_;
     std::set<std::string> distinct(view_labels.begin(), view_labels.end());
     if (distinct.size() < 2)
       throw data_error("the training set gives " + std::to_string(distinct.size()) + " label(s) (" +
-                       std::to_string(rows.size()) + " usable views of " + std::to_string(samples.size()) +
+                       std::to_string(rows.size()) + " usable views of " + std::to_string(seen) +
                        " samples): a classifier needs at least 2")
           .node(name_);
 
@@ -318,6 +342,11 @@ class MlpNode : public Node {
   MlpModel model_;
   bool trained_ = false;
   std::size_t skipped_ = 0;
+  // Between fit_start() and fit_finish(): the views gathered so far.
+  std::vector<std::string> fit_labels_;
+  std::vector<Eigen::VectorXf> fit_rows_;
+  std::vector<InputBlock> fit_blocks_;
+  std::size_t fit_seen_ = 0;
 
   std::mutex mutex_;
   std::size_t run_seen_ = 0, run_ensemble_right_ = 0;

@@ -120,16 +120,25 @@ class SiftBow : public FeatureNode {
     seed_ = static_cast<std::uint64_t>(p.integer("seed"));
   }
 
+  // The fit streams (Node::fit_streams): a training sample leaves only its SIFT descriptors.
+  bool fit_streams() const override { return true; }
+  void fit_start() override { fit_parts_.clear(); }
+  bool fit_sample(const TrainingSample& sample) override {
+    const FeatureInputs in = read_inputs(sample.inputs, "features.sift_bow", sample.info.id);
+    for (std::size_t s = 0; s < in.segments->size(); ++s) fit_parts_.push_back(sift_descriptors(view(in, s, sample.info.index)));
+    return true;
+  }
   void fit(const std::vector<TrainingSample>& samples) override {
-    std::vector<Descriptors> parts;
+    fit_start();
+    for (const auto& s : samples) fit_sample(s);  // always wants more
+    fit_finish();
+  }
+
+  void fit_finish() override {
+    const std::vector<Descriptors> parts = std::move(fit_parts_);
+    fit_parts_.clear();
     Eigen::Index total = 0;
-    for (const auto& sample : samples) {
-      const FeatureInputs in = read_inputs(sample.inputs, "features.sift_bow", sample.info.id);
-      for (std::size_t s = 0; s < in.segments->size(); ++s) {
-        parts.push_back(sift_descriptors(view(in, s, sample.info.index)));
-        total += parts.back().rows();
-      }
-    }
+    for (const auto& p : parts) total += p.rows();
     if (total < words_)
       throw data_error("the training set gives " + std::to_string(total) + " SIFT descriptors, fewer than the " +
                        std::to_string(words_) + " vocabulary words asked for (lower `words` or add training samples)")
@@ -231,6 +240,7 @@ class SiftBow : public FeatureNode {
   std::uint64_t seed_ = 0;
   Descriptors vocabulary_;
   Eigen::VectorXf word_norms_;
+  std::vector<Descriptors> fit_parts_;  // between fit_start() and fit_finish()
   long long training_descriptors_ = -1;
 };
 

@@ -38,6 +38,10 @@ class CalibrateFloor : public Node {
                   "how far the floor normal may lean from `up` (45°: the camera may look down steeply)")
         .unit("rad").range(0.0, 3.14159);
     c.param_int("seed", 42, "seed of the RANSAC generator").min(0);
+    c.param_int("calibration_frames", 30,
+                "mode 'fit': the first N frames of the training source calibrate the floor (the thesis calibrates "
+                "on a few frames; a whole offline set of thousands would only cost memory)")
+        .range(1, 100000);
     c.trainable();
   }
 
@@ -47,6 +51,7 @@ class CalibrateFloor : public Node {
     search_.iterations = int(p.integer("calibration_iterations"));
     search_.max_tilt = p.number("max_tilt");
     search_.seed = std::uint64_t(p.integer("seed"));
+    calibration_frames_ = std::size_t(p.integer("calibration_frames"));
     const auto up = p.numbers("up");
     if (up.size() != 3 || !(Eigen::Vector3d(up[0], up[1], up[2]).norm() > 1e-9))
       throw config_error("up must be a non-zero vector [x, y, z]").node(p.node()).param("up");
@@ -65,15 +70,31 @@ class CalibrateFloor : public Node {
     node_ = p.node();
   }
 
+  // The fit streams (Node::fit_streams): only the first calibration_frames frames are kept, and
+  // the pass stops there (at once in modes 'given' and 'auto', which learn nothing).
+  bool fit_streams() const override { return true; }
+  void fit_start() override { calibration_.clear(); }
+  bool fit_sample(const TrainingSample& s) override {
+    if (mode_ != "fit") return false;
+    if (s.inputs.get<Frame>("frame").cloud) calibration_.push_back(s);
+    return calibration_.size() < calibration_frames_;
+  }
   void fit(const std::vector<TrainingSample>& samples) override {
+    fit_start();
+    for (const auto& s : samples)
+      if (!fit_sample(s)) break;
+    fit_finish();
+  }
+
+  void fit_finish() override {
     if (mode_ != "fit") return;
+    const std::vector<TrainingSample> samples = std::move(calibration_);
+    calibration_.clear();
     std::vector<const CloudView*> views;
     std::vector<CloudView> storage;
     storage.reserve(samples.size());
     for (const auto& s : samples) {
-      const Frame& f = s.inputs.get<Frame>("frame");
-      if (!f.cloud) continue;
-      storage.emplace_back(f);
+      storage.emplace_back(s.inputs.get<Frame>("frame"));
       views.push_back(&storage.back());
     }
     if (views.empty())
@@ -155,6 +176,8 @@ class CalibrateFloor : public Node {
 
   std::string mode_, node_;
   FloorSearch search_;
+  std::size_t calibration_frames_ = 30;
+  std::vector<TrainingSample> calibration_;  // between fit_start() and fit_finish()
   PlaneCoefficients plane_ = PlaneCoefficients(0, -1, 0, 0);
   bool have_plane_ = false;
   WarningLog log_;
