@@ -1,5 +1,5 @@
 file(GLOB_RECURSE framework_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(FILTER framework_sources EXCLUDE REGEX "/src/cli/")
+list(FILTER framework_sources EXCLUDE REGEX "/src/(cli|report)/")
 
 add_library(homesight_framework SHARED ${framework_sources})
 add_library(homesight::sdk ALIAS homesight_framework)
@@ -16,10 +16,16 @@ set_target_properties(homesight_framework PROPERTIES
   EXPORT_NAME sdk
   INSTALL_RPATH "$ORIGIN")
 
+# `homesight report` (src/report/): HTML and SVG building, a static library so tests can link it.
+file(GLOB report_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp)
+add_library(homesight_report STATIC ${report_sources})
+target_include_directories(homesight_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(homesight_report PUBLIC homesight_framework PRIVATE yaml-cpp)
+
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(homesight ${cli_sources})
 target_include_directories(homesight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(homesight PRIVATE homesight_framework yaml-cpp)
+target_link_libraries(homesight PRIVATE homesight_framework homesight_report yaml-cpp)
 set_target_properties(homesight PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # --- SDK install: headers, library, CMake package (find_package(homesight) → homesight::sdk)

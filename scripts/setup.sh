@@ -6,7 +6,8 @@ cd "$(dirname "$0")/.."
 
 packages=(g++ cmake ninja-build pkg-config ccache
   libpcl-dev libopencv-dev libyaml-cpp-dev libboost-dev libboost-filesystem-dev libflann-dev
-  doctest-dev libeigen3-dev libbenchmark-dev nlohmann-json3-dev)
+  doctest-dev libeigen3-dev libbenchmark-dev nlohmann-json3-dev
+  chromium)  # headless, for tests/framework/test_report_browser.cpp (skipped without it)
 
 missing=()
 for p in "${packages[@]}"; do

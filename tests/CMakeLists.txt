@@ -64,3 +64,8 @@ foreach(dir ${test_dirs})
     set_tests_properties(${target} PROPERTIES TIMEOUT 600)
   endforeach()
 endforeach()
+
+# `homesight report`'s HTML/SVG building is a static library (framework/src/report/) its unit test links.
+if(TARGET framework_test_report)
+  target_link_libraries(framework_test_report PRIVATE homesight_report)
+endif()

@@ -48,5 +48,6 @@ int cmd_simulate(Args& args, const std::vector<std::string>& plugin_dirs);
 int cmd_learn(Args& args, const std::vector<std::string>& plugin_dirs);
 int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs);
 int cmd_merge(Args& args, const std::vector<std::string>& plugin_dirs);
+int cmd_report(Args& args, const std::vector<std::string>& plugin_dirs);
 
 }  // namespace homesight::cli

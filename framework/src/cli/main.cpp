@@ -1,5 +1,5 @@
 // homesight: run, validate, inspect and draw pipelines; list plugins; simulate data; learn objects;
-// sweep parameters and merge sweep shards.
+// sweep parameters and merge sweep shards; write reports.
 #include <iostream>
 #include <string>
 #include <vector>
@@ -23,6 +23,7 @@ commands:
   learn              add a dataset's objects to a model store (incremental learning)
   sweep PIPELINE     run a pipeline over a grid of parameter values (--grid, --zip, --shard)
   merge DIR...       join a sweep's shard directories into table.csv and table.md
+  report DIR         write DIR/report.html about a run or sweep directory (self-contained HTML)
 
 Run `homesight <command> --help` for a command's options.
 exit codes: 0 ok, 2 config error (nothing ran), 3 some samples failed, 1 anything else
@@ -71,6 +72,7 @@ int main(int argc, char** argv) {
     if (command == "learn") return cli::cmd_learn(parsed, plugin_dirs);
     if (command == "sweep") return cli::cmd_sweep(parsed, plugin_dirs);
     if (command == "merge") return cli::cmd_merge(parsed, plugin_dirs);
+    if (command == "report") return cli::cmd_report(parsed, plugin_dirs);
   } catch (const ConfigErrors& e) {
     for (const auto& d : e.diagnostics()) std::cerr << d.str() << "\n";
     return cli::kExitConfig;
@@ -82,7 +84,7 @@ int main(int argc, char** argv) {
     return cli::kExitFailure;
   }
   std::cerr << "error: unknown command '" << command << "'"
-            << did_you_mean(command, {"run", "validate", "inspect", "graph", "plugins", "simulate", "learn", "sweep", "merge"}) << "\n"
+            << did_you_mean(command, {"run", "validate", "inspect", "graph", "plugins", "simulate", "learn", "sweep", "merge", "report"}) << "\n"
             << kUsage;
   return cli::kExitConfig;
 }
