@@ -1,13 +1,13 @@
-# The homesight demo: the real Kinect scans in ../shared/data/real/pcl, segmented into object
+# The real Kinect scans in ../shared/data/real/pcl, segmented into object
 # candidates by the geometric indoor segmentation of thesis chapter 4, with a scene
 # interpretation picture per scan (figure 4-5: red floor, blue walls, green candidates).
 #
-#   scripts/demo.sh                     # builds, then runs this
-#   build/bin/homesight run pipelines/demo.yaml --tap segment.segments --out runs/demo
+#   build/bin/homesight run pipelines/real_scans.yaml --out runs/real_scans
+#   build/bin/homesight run pipelines/real_scans.yaml --tap segment.segments --out runs/real_scans
 #
 # Pictures go to the run directory's artifacts/pictures/; results.json says, per node, what
 # it found. The scans' mounting is unknown, so the floor is found in each frame (`auto`).
-pipeline: demo
+pipeline: real_scans
 doc: "Real Kinect scans -> geometric segmentation -> object candidates and scene pictures"
 
 vars:

@@ -21,7 +21,9 @@ class MultiviewBase : public Node {
     c.input<Frame>("frame", "the frame: its camera pose (camera-to-map) places the candidates; its instance image, "
                             "when present, gives the ground truth for the recall in results.json");
     c.input<Segments>("segments", "the frame's object candidates (centroids in the camera frame, point counts)");
-    c.input<ScoresList>("scores", "one Scores per segment (a classifier's or a multi-modal fusion's answer)");
+    c.input<ScoresList>("scores", "one Scores per segment (a classifier's or a multi-modal fusion's answer); "
+                                  "unconnected: the candidates are only associated, every map object unlabelled")
+        .optional();
     c.output<SemanticMap>("map", "the sequence's map after this frame: every object with id, position, views, "
                                  "fused scores and label (\"\" unknown, \"undecided\" on a tie)");
     c.output<Detections>("detections", "per candidate, the current decision: its object's label, confidence and "
@@ -47,7 +49,8 @@ class MultiviewBase : public Node {
   void process(ProcessContext& ctx) override {
     const Frame& frame = ctx.in<Frame>("frame");
     const Segments& segs = ctx.in<Segments>("segments");
-    const ScoresList& scores = ctx.in<ScoresList>("scores");
+    const ScoresList unlabelled(ctx.has("scores") ? 0 : segs.size());
+    const ScoresList& scores = ctx.has("scores") ? ctx.in<ScoresList>("scores") : unlabelled;
     if (!frame.has_pose)
       throw data_error("the frame has no camera pose: multi-view fusion needs each frame's camera-to-map pose")
           .node(ctx.node())
