@@ -15,12 +15,11 @@ option(HOMESIGHT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSaniti
 option(HOMESIGHT_FRAMEWORK_ONLY "Build only the framework and its tests (fast sanitizer builds)" OFF)
 option(HOMESIGHT_BUILD_TESTS "Build the tests" ON)
 option(HOMESIGHT_BUILD_BENCH "Build the benchmarks" ON)
+option(HOMESIGHT_TSAN "Build with ThreadSanitizer" OFF)
+option(HOMESIGHT_FUZZ "Build the libFuzzer targets in fuzz/ (clang; ASan + UBSan)" OFF)
 
 add_compile_options(-Wall -Wextra)
-if(HOMESIGHT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
-endif()
+include(cmake/Sanitizers.cmake)
 
 # Everything we build lands in predictable places: bin/ for programs, lib/ for the framework,
 # lib/homesight/plugins for plugins (the loader's first search directory).
@@ -47,6 +46,7 @@ include_directories(SYSTEM ${PCL_INCLUDE_DIRS})
 include(cmake/HomesightPlugin.cmake)
 
 add_subdirectory(framework)
+homesight_quiet_system_header_warnings()
 if(NOT HOMESIGHT_FRAMEWORK_ONLY)
   file(GLOB plugin_dirs LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/plugins/*)
   foreach(dir ${plugin_dirs})
@@ -58,6 +58,9 @@ endif()
 if(HOMESIGHT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(HOMESIGHT_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(HOMESIGHT_BUILD_BENCH AND NOT HOMESIGHT_FRAMEWORK_ONLY AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)

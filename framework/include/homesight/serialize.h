@@ -1,6 +1,7 @@
 #pragma once
 // Small binary helpers for node state and cached values: little-endian host layout, length-
 // prefixed containers. Readers throw Error(Data) on truncated input instead of reading garbage.
+#include <algorithm>
 #include <cstdint>
 #include <istream>
 #include <ostream>
@@ -32,12 +33,30 @@ inline void write_string(std::ostream& os, const std::string& s) {
   write<std::uint64_t>(os, s.size());
   os.write(s.data(), static_cast<std::streamsize>(s.size()));
 }
+// Reads `n` elements, growing the buffer as the data arrives (1 MiB at a time), so a corrupt
+// length costs at most about what the stream really holds, not the length it claims.
+constexpr std::uint64_t kReadChunkBytes = std::uint64_t(1) << 20;
+template <class T>
+std::vector<T> read_array(std::istream& is, std::uint64_t n) {
+  static_assert(std::is_trivially_copyable_v<T>, "read_array() takes plain data");
+  if (n > kMaxElements) throw data_error("corrupt binary data: length " + std::to_string(n));
+  const std::uint64_t per_chunk = sizeof(T) >= kReadChunkBytes ? 1 : kReadChunkBytes / sizeof(T);
+  std::vector<T> v;
+  while (v.size() < n) {
+    const std::size_t at = v.size();
+    const auto chunk = static_cast<std::size_t>(std::min<std::uint64_t>(n - at, per_chunk));
+    v.resize(at + chunk);
+    if (!is.read(reinterpret_cast<char*>(v.data() + at), static_cast<std::streamsize>(chunk * sizeof(T))))
+      throw data_error("truncated binary data");
+  }
+  return v;
+}
+
 inline std::string read_string(std::istream& is) {
   auto n = read<std::uint64_t>(is);
   if (n > kMaxElements) throw data_error("corrupt binary data: string length " + std::to_string(n));
-  std::string s(n, '\0');
-  if (n && !is.read(s.data(), static_cast<std::streamsize>(n))) throw data_error("truncated binary data");
-  return s;
+  const std::vector<char> bytes = read_array<char>(is, n);
+  return std::string(bytes.begin(), bytes.end());
 }
 template <class T>
 void write_vector(std::ostream& os, const std::vector<T>& v) {
@@ -50,10 +69,7 @@ std::vector<T> read_vector(std::istream& is) {
   static_assert(std::is_trivially_copyable_v<T>, "read_vector() takes plain data");
   auto n = read<std::uint64_t>(is);
   if (n > kMaxElements) throw data_error("corrupt binary data: vector length " + std::to_string(n));
-  std::vector<T> v(n);
-  if (n && !is.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T))))
-    throw data_error("truncated binary data");
-  return v;
+  return read_array<T>(is, n);
 }
 
 }  // namespace homesight::bin

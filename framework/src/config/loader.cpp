@@ -209,7 +209,11 @@ void Loader::define_vars() {
   }
   // --var wins over every file.
   for (const std::string& s : options_.vars) {
-    const SourceLocation at{"--var " + s, 0, 0};
+    const SourceLocation at{"--var " + utf8_safe(s), 0, 0};
+    if (invalid_utf8_at(s) != std::string::npos) {
+      error(at, "not valid UTF-8 text");
+      continue;
+    }
     const auto eq = s.find('=');
     const std::string name = s.substr(0, eq);
     if (eq == std::string::npos || !is_identifier(name)) {
@@ -278,7 +282,8 @@ void Loader::collect_stanzas(const FileDoc& f, const char* section, std::vector<
     return;
   }
   for (const auto& [k, v] : sec->entries) {
-    auto first = std::find_if(out.begin(), out.end(), [&](const Stanza& s) { return s.name == k.text; });
+    const std::string& name = k.text;  // C++17: a lambda cannot capture a structured binding
+    auto first = std::find_if(out.begin(), out.end(), [&](const Stanza& s) { return s.name == name; });
     if (first != out.end()) {
       error(k.loc, std::string("duplicate ") + (nodes ? "node" : "source") + " name '" + k.text +
                        "' (first defined at " + first->loc.str() + ")");
@@ -290,7 +295,11 @@ void Loader::collect_stanzas(const FileDoc& f, const char* section, std::vector<
 
 void Loader::apply_sets() {
   for (const std::string& s : options_.sets) {
-    const SourceLocation at{"--set " + s, 0, 0};
+    const SourceLocation at{"--set " + utf8_safe(s), 0, 0};
+    if (invalid_utf8_at(s) != std::string::npos) {
+      error(at, "not valid UTF-8 text");
+      continue;
+    }
     const auto eq = s.find('=');
     const auto dot = s.find('.');
     if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq) {

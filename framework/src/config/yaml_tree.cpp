@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -70,6 +71,12 @@ struct Converter {
         out.kind = YNode::Kind::Scalar;
         out.text = y.Scalar();
         out.quoted = is_str_tag(y.Tag());
+        // Defence in depth: the text was UTF-8 and yaml-cpp refuses escapes outside Unicode, but
+        // JSON (parameters, results) cannot hold anything else, so never let it through.
+        if (invalid_utf8_at(out.text) != std::string::npos) {
+          diags.push_back({out.loc, "not valid UTF-8 (an escape outside Unicode?): \"" + utf8_safe(out.text) + "\""});
+          out.text = utf8_safe(out.text);
+        }
         return;
       case YAML::NodeType::Sequence:
         out.kind = YNode::Kind::Seq;
@@ -100,8 +107,65 @@ bool full_match(const std::string& s, const std::regex& re) { return std::regex_
 
 }  // namespace
 
+namespace {
+// The length of the well-formed UTF-8 sequence at s[i], or 0 (Unicode 15 table 3-7).
+std::size_t utf8_length(const std::string& s, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(i);
+  if (c < 0x80) return 1;
+  std::size_t n;
+  unsigned char lo = 0x80, hi = 0xBF;
+  if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c >= 0xE0 && c <= 0xEF) n = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
+  else if (c >= 0xF0 && c <= 0xF4) n = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
+  else return 0;
+  if (i + n > s.size()) return 0;
+  if (b(i + 1) < lo || b(i + 1) > hi) return 0;
+  for (std::size_t k = 2; k < n; ++k)
+    if (b(i + k) < 0x80 || b(i + k) > 0xBF) return 0;
+  return n;
+}
+}  // namespace
+
+std::size_t invalid_utf8_at(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const std::size_t n = utf8_length(s, i);
+    if (n == 0) return i;
+    i += n;
+  }
+  return std::string::npos;
+}
+
+std::string utf8_safe(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size();) {
+    const std::size_t n = utf8_length(s, i);
+    out += n ? s.substr(i, n) : "?";
+    i += n ? n : 1;
+  }
+  return out;
+}
+
 bool parse_yaml(const std::string& text, const std::string& file, int file_index, YNode& out,
                 std::vector<Diagnostic>& diagnostics) {
+  // YAML text is Unicode without C0 control characters but tab, LF and CR. Checked here, because
+  // yaml-cpp would take NUL bytes for UTF-16/32 and invalid bytes through into JSON strings.
+  std::size_t bad = invalid_utf8_at(text);
+  for (std::size_t i = 0; i < text.size() && i < bad; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') bad = i;
+  }
+  if (bad != std::string::npos) {
+    const auto c = static_cast<unsigned char>(text[bad]);
+    const std::size_t line_start = bad == 0 ? 0 : text.rfind('\n', bad - 1) + 1;  // npos + 1 == 0
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n'));
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", c);
+    diagnostics.push_back({SourceLocation{file, line, static_cast<int>(bad - line_start) + 1},
+                           c < 0x20 ? std::string("control character ") + byte + " is not allowed in YAML"
+                                    : std::string("not valid UTF-8 (byte ") + byte + "): pipeline files are UTF-8 text"});
+    return false;
+  }
   YAML::Node root;
   try {
     root = YAML::Load(text);

@@ -31,7 +31,14 @@ struct YNode {
   const YNode* find_key(const std::string& key) const;  // the key node itself
 };
 
-// Parse YAML text (the first document). On a syntax error adds a diagnostic and returns false.
+// The offset of the first byte of `s` that is not part of well-formed UTF-8 (overlong forms,
+// surrogates and code points past U+10FFFF included), or npos when it is all valid.
+std::size_t invalid_utf8_at(const std::string& s);
+// `s` with every such byte replaced by '?' (for showing it in a message).
+std::string utf8_safe(const std::string& s);
+
+// Parse YAML text (the first document). Text that is not UTF-8 is a located error (JSON, which
+// parameters and results become, holds only UTF-8). On a syntax error adds a diagnostic and returns false.
 bool parse_yaml(const std::string& text, const std::string& file, int file_index, YNode& out,
                 std::vector<Diagnostic>& diagnostics);
 

@@ -2,6 +2,7 @@
 #include "mlp_model.h"
 
 #include <cmath>
+#include <limits>
 
 #include "homesight/serialize.h"
 #include "state_io.h"
@@ -92,7 +93,8 @@ MlpModel MlpModel::read_unchecked(std::istream& is, int hidden, const std::strin
     InputBlock b;
     b.feature = bin::read_string(is);
     b.bins = bin::read<std::int32_t>(is);
-    if (b.bins <= 0) throw data_error(what + ": corrupt input layout (block of " + std::to_string(b.bins) + " bins)");
+    if (b.bins <= 0 || b.bins > std::numeric_limits<int>::max() - total)
+      throw data_error(what + ": corrupt input layout (block of " + std::to_string(b.bins) + " bins)");
     total += b.bins;
     m.blocks.push_back(b);
   }

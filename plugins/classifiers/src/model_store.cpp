@@ -18,6 +18,8 @@ const Magic kStateMagic{'H', 'S', 'K', 'N', 'N', 'S', 'T', 0};
 const Magic kObjectMagic{'H', 'S', 'K', 'N', 'N', 'O', 'B', 0};
 constexpr std::uint32_t kStoreVersion = 1;
 constexpr const char* kFormat = "homesight-knn-models";
+// More bins than any histogram layout has (so bins() fits an int): a manifest asking for more is corrupt.
+constexpr std::uint64_t kMaxBins = std::uint64_t(1) << 24;
 
 void write_matrix(std::ostream& os, const RowMatrix& m) {
   bin::write<std::uint64_t>(os, static_cast<std::uint64_t>(m.rows()));
@@ -30,10 +32,14 @@ RowMatrix read_matrix(std::istream& is, Eigen::Index rows, Eigen::Index cols, co
   if (r != static_cast<std::uint64_t>(rows) || c != static_cast<std::uint64_t>(cols))
     throw data_error(what + ": holds " + std::to_string(r) + " × " + std::to_string(c) + " histograms, the manifest says " +
                      std::to_string(rows) + " × " + std::to_string(cols));
-  RowMatrix m(rows, cols);
-  if (m.size() && !is.read(reinterpret_cast<char*>(m.data()), static_cast<std::streamsize>(m.size() * sizeof(float))))
+  // Read before allocating the matrix: a short file must not cost rows × cols floats.
+  std::vector<float> v;
+  try {
+    v = bin::read_array<float>(is, r * c);
+  } catch (const Error&) {
     throw data_error(what + ": truncated");
-  return m;
+  }
+  return Eigen::Map<const RowMatrix>(v.data(), rows, cols);
 }
 
 std::string object_bytes(const StoredObject& o) {
@@ -95,8 +101,13 @@ ModelStore from_manifest(const Json& m, const std::string& what) {
       }
       s.objects.push_back(std::move(so));
     }
-    for (int b : s.layout)
+    std::uint64_t bins = 1;
+    for (int b : s.layout) {
       if (b <= 0) throw data_error(what + ": layout has a dimension of " + std::to_string(b) + " bins");
+      bins *= static_cast<std::uint64_t>(b);
+      if (bins > kMaxBins)
+        throw data_error(what + ": layout has more than " + std::to_string(kMaxBins) + " bins in all");
+    }
     return s;
   } catch (const Json::exception& e) {
     throw data_error(what + ": malformed manifest (" + std::string(e.what()) + ")");

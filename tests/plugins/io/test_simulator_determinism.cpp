@@ -4,7 +4,13 @@
 #include <map>
 #include <thread>
 
-#include "test_simulator_internals.h"
+#include "simulator/bvh.h"
+#include "simulator/geometry.h"
+#include "simulator/kinect.h"
+#include "simulator/object_library.h"
+#include "simulator/presets.h"
+#include "simulator/room.h"
+#include "simulator/scene.h"
 #include "test_support.h"
 
 using namespace homesight;

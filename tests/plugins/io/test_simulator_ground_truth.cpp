@@ -3,7 +3,13 @@
 // offline metadata (distance, viewing angle) agrees with the camera pose.
 #include <cmath>
 
-#include "test_simulator_internals.h"
+#include "simulator/bvh.h"
+#include "simulator/geometry.h"
+#include "simulator/kinect.h"
+#include "simulator/object_library.h"
+#include "simulator/presets.h"
+#include "simulator/room.h"
+#include "simulator/scene.h"
 #include "test_support.h"
 
 using namespace homesight;

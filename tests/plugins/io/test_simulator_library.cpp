@@ -6,7 +6,13 @@
 #include <sstream>
 
 #include "test_dataset_support.h"
-#include "test_simulator_internals.h"
+#include "simulator/bvh.h"
+#include "simulator/geometry.h"
+#include "simulator/kinect.h"
+#include "simulator/object_library.h"
+#include "simulator/presets.h"
+#include "simulator/room.h"
+#include "simulator/scene.h"
 
 using namespace homesight;
 using namespace homesight::io::sim;

@@ -2,7 +2,13 @@
 // limited to 0.8-4 m, and dark surfaces lose depth (thesis figure 4-7).
 #include <cmath>
 
-#include "test_simulator_internals.h"
+#include "simulator/bvh.h"
+#include "simulator/geometry.h"
+#include "simulator/kinect.h"
+#include "simulator/object_library.h"
+#include "simulator/presets.h"
+#include "simulator/room.h"
+#include "simulator/scene.h"
 #include "test_support.h"
 
 using namespace homesight;

@@ -18,6 +18,8 @@ namespace {
 
 // More points than any depth sensor produces in one frame: a header asking for more is corrupt.
 constexpr std::uint64_t kMaxPoints = std::uint64_t(1) << 28;
+// Bytes per point: far more than any real field list (and points x bytes stays in 64 bits).
+constexpr std::size_t kMaxPointBytes = std::size_t(1) << 16;
 
 struct Header {
   std::vector<std::string> fields;
@@ -117,6 +119,8 @@ Header read_header(const std::string& path) {
     bad(path, "WIDTH x HEIGHT (" + std::to_string(h.width) + " x " + std::to_string(h.height) + ") does not equal POINTS (" +
                   std::to_string(h.points) + ")");
   if (h.points == 0) bad(path, "it holds no points");
+  if (h.point_bytes() > kMaxPointBytes)
+    bad(path, "a point of " + std::to_string(h.point_bytes()) + " bytes is implausibly large");
   for (const char* axis : {"x", "y", "z"}) {
     int i = h.field(axis);
     if (i < 0) bad(path, std::string("no '") + axis + "' field");
@@ -136,6 +140,11 @@ Header read_header(const std::string& path) {
     if (body < 8 || !is.read(reinterpret_cast<char*>(sizes), 8)) bad(path, "the file is truncated (no compressed block)");
     if (sizes[1] != raw)
       bad(path, "the compressed block unpacks to " + std::to_string(sizes[1]) + " bytes but the header needs " + std::to_string(raw));
+    // PCL allocates the unpacked size before unpacking: refuse a size no LZF block this short can
+    // reach (an LZF back-reference of 3 bytes yields at most 264), so a tiny file cannot ask for GBs.
+    if (std::uint64_t(sizes[1]) > (std::uint64_t(sizes[0]) / 3 + 1) * 264)
+      bad(path, "the compressed block of " + std::to_string(sizes[0]) + " bytes cannot unpack to " + std::to_string(sizes[1]) +
+                    " bytes");
     if (8 + std::uint64_t(sizes[0]) > body)
       bad(path, "the file is truncated (" + std::to_string(body - 8) + " compressed bytes, " + std::to_string(sizes[0]) + " expected)");
   } else {  // ascii: PCL only warns on short or non-numeric lines, so count them here

@@ -1,0 +1,60 @@
+// Inputs found fuzzing the io readers (fuzz/fuzz_pcd_reader.cpp, fuzz/fuzz_rgbd_readers.cpp),
+// minimised: each once crashed, hung or exhausted memory and must now be a data Error naming the
+// file, cheaply. They call the readers of homesight_io_internals directly.
+#include <sys/resource.h>
+
+#include <cstdint>
+#include <string>
+
+#include "formats/pcd.h"
+#include "homesight/error.h"
+#include "test_support.h"
+
+using namespace homesight;
+
+namespace {
+
+long peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024;
+}
+
+std::string u32(std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); }
+
+// The data Error loading `bytes` as a PCD file gives (it must name the file).
+std::string pcd_error(const std::string& bytes) {
+  test::TempDir tmp;
+  const std::string file = tmp / "fuzz.pcd";
+  test::write_file(file, bytes);
+  try {
+    io::pcd::load(file);
+  } catch (const Error& e) {
+    CHECK(e.category() == ErrorCategory::Data);
+    CHECK(e.message().find(file) != std::string::npos);
+    return e.message();
+  }
+  FAIL("no error");
+  return {};
+}
+
+std::string header(std::uint64_t points, const std::string& data) {
+  return "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " + std::to_string(points) +
+         "\nHEIGHT 1\nPOINTS " + std::to_string(points) + "\nDATA " + data + "\n";
+}
+
+}  // namespace
+
+TEST_CASE("fuzz: a 130-byte binary_compressed PCD claiming 2^28 points is refused without allocating 3 GB") {
+  // PCL allocated the unpacked size (3,221,225,472 bytes) from the block header before unpacking.
+  const long before = peak_rss_mb();
+  const std::uint32_t raw = (1u << 28) * 12u;
+  const auto msg = pcd_error(header(1u << 28, "binary_compressed") + u32(4) + u32(raw) + std::string(4, '\0'));
+  CHECK(msg.find("cannot unpack to 3221225472 bytes") != std::string::npos);
+  CHECK(peak_rss_mb() - before < 256);
+}
+
+TEST_CASE("fuzz: a PCD point of more than 64 KiB is refused") {
+  std::string h = "VERSION 0.7\nFIELDS x y z big\nSIZE 4 4 4 8\nTYPE F F F F\nCOUNT 1 1 1 65536\nWIDTH 1\nPOINTS 1\nDATA binary\n";
+  CHECK(pcd_error(h + std::string(16, '\0')).find("implausibly large") != std::string::npos);
+}
