@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# The thesis' experiments on simulated data (issue 8 §3; docs/reproduce.md):
+#
+#   scripts/reproduce.sh [--scale tiny|small|full] [--out DIR] [--threads N] [--bin HOMESIGHT]
+#                        [--only segmentation|knn|network]
+#
+# Runs three sweeps with `homesight sweep` — pipelines/thesis/segmentation.yaml (Table 4.2),
+# pipelines/thesis/knn.yaml (Tables 6.1-6.3, A.1-A.12) and pipelines/thesis/network.yaml
+# (Table 5.1) — into DIR/sweeps/<name>/ (resumable: a re-run skips finished points), then
+# scripts/reproduce_tables.py turns their tables into the thesis' layouts: DIR/table_<id>.csv
+# and .md, and DIR/summary.md. Default DIR: out/reproduce (tiny: out/reproduce-tiny).
+#
+#   small  a few minutes on two cores: 6 objects, 36 training views per angle (knn), 10 (network)
+#   tiny   the ctest's: 3 objects, 40 online frames, one network per combination
+#   full   what the note reports: the simulator's full scale (52 objects x 6 angles x 70 views,
+#          the 23-object room, 70 segmentation scenes); hours — shard it (docs/reproduce.md)
+#
+# --only NAME runs one of the three sweeps (e.g. one Slurm array task each); the tables are
+# made once all three sweeps have their table.csv.
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(dirname "$here")"
+scale=small
+out=""
+threads=2
+bin="$root/build/bin/homesight"
+only=""
+
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --scale) scale="$2"; shift 2 ;;
+    --scale=*) scale="${1#*=}"; shift ;;
+    --out) out="$2"; shift 2 ;;
+    --out=*) out="${1#*=}"; shift ;;
+    --threads) threads="$2"; shift 2 ;;
+    --threads=*) threads="${1#*=}"; shift ;;
+    --bin) bin="$2"; shift 2 ;;
+    --only) only="$2"; shift 2 ;;
+    --only=*) only="${1#*=}"; shift ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
+    *) echo "reproduce.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+# Per scale: simulator scale, then the --var settings of each pipeline and the objects of the
+# offline and online test sets (zipped with test.preset=offline,online).
+case "$only" in
+  ""|segmentation|knn|network) ;;
+  *) echo "reproduce.sh: --only must be segmentation, knn or network, not '$only'" >&2; exit 2 ;;
+esac
+case "$scale" in
+  tiny)
+    sim=small
+    seg_vars=(--var scenes=3)
+    knn_vars=(--var objects=3 --var per_angle=36 --var test_per_angle=3 --var online_frames=40)
+    knn_objects="3,3"
+    net_vars=(--var objects=3 --var per_angle=4 --var test_per_angle=3 --var online_frames=40
+              --var folds=1 --var inits=1 --var sift_descriptors=5000)
+    net_objects="3,3"
+    ;;
+  small)
+    sim=small
+    seg_vars=()
+    knn_vars=(--var objects=6 --var per_angle=36 --var test_per_angle=4 --var online_frames=120)
+    knn_objects="6,6"
+    net_vars=(--var objects=6 --var per_angle=10 --var test_per_angle=4 --var online_frames=120)
+    net_objects="6,6"
+    ;;
+  full)
+    sim=full
+    seg_vars=()
+    # 52 objects learnt, 70 views per angle (0.043 m apart); the offline test: 10 unseen views
+    # per angle; the online room: the full scale's 23 objects and 150 frames.
+    knn_vars=(--var objects=52 --var per_angle=70 --var test_per_angle=10)
+    knn_objects="52,23"
+    net_vars=(--var objects=52 --var per_angle=20 --var test_per_angle=10 --var sift_descriptors=200000)
+    net_objects="52,23"
+    ;;
+  *) echo "reproduce.sh: --scale must be tiny, small or full, not '$scale'" >&2; exit 2 ;;
+esac
+[ -n "$out" ] || { if [ "$scale" = tiny ]; then out="$root/out/reproduce-tiny"; else out="$root/out/reproduce"; fi; }
+mkdir -p "$out/sweeps"
+[ -x "$bin" ] || { echo "reproduce.sh: no homesight binary at $bin (build first: scripts/test.sh)" >&2; exit 2; }
+
+py=python3
+tables="$here/reproduce_tables.py"
+measures() { "$py" "$tables" measures "$1" | sed 's/^/--measure\n/'; }
+start=$(date +%s)
+count_points() { find "$out/sweeps" -name point.json 2>/dev/null | wc -l; }
+points_before=$(count_points)
+
+sweep() {  # NAME PIPELINE ARGS...
+  local name="$1" pipeline="$2"; shift 2
+  if [ -n "$only" ] && [ "$only" != "$name" ]; then return 0; fi
+  local m=()
+  mapfile -t m < <(measures "$name")
+  echo "== $name: homesight sweep $pipeline $* (scale $scale)" >&2
+  local t0=$(date +%s)
+  set +e
+  "$bin" sweep "$root/pipelines/thesis/$pipeline" --var scale="$sim" "$@" "${m[@]}" \
+      --out "$out/sweeps/$name" --threads "$threads" --cache "$out/cache"
+  local rc=$?
+  set -e
+  # 3 = some samples failed (recorded per point in errors.json): the tables are still made.
+  if [ $rc -ne 0 ] && [ $rc -ne 3 ]; then echo "reproduce.sh: sweep $name failed (exit $rc)" >&2; exit $rc; fi
+  echo "== $name: $(( $(date +%s) - t0 )) s" >&2
+}
+
+# Table 4.2 (chapter 4).
+sweep segmentation segmentation.yaml "${seg_vars[@]}" --grid test.seed=1
+# Chapter 6: the offline test set, then the online tour (each with its own object count).
+sweep knn knn.yaml "${knn_vars[@]}" --zip test.preset=offline,online --zip test.objects="$knn_objects"
+# Table 5.1 (chapter 5).
+sweep network network.yaml "${net_vars[@]}" --zip test.preset=offline,online --zip test.objects="$net_objects"
+
+seconds=$(( $(date +%s) - start ))
+for name in segmentation knn network; do
+  if [ ! -f "$out/sweeps/$name/table.csv" ]; then
+    echo "reproduce.sh: sweep $name has not run yet ($out/sweeps/$name): tables not made" >&2
+    exit 0
+  fi
+done
+# reproduce.json keeps the wall time of the invocation that ran the points (a resumed run that
+# had nothing left to do does not overwrite it).
+if [ -z "$only" ] && { [ "$(count_points)" -gt "$points_before" ] || [ ! -f "$out/reproduce.json" ]; }; then
+  printf '{"scale": "%s", "threads": %s, "seconds": %s}\n' "$scale" "$threads" "$seconds" > "$out/reproduce.json"
+fi
+"$py" "$tables" tables "$out"
+echo "reproduce.sh: scale $scale, $seconds s; $out/summary.md" >&2
