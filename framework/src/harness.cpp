@@ -47,13 +47,7 @@ PortValues NodeHarness::process() {
   return out;
 }
 
-void NodeHarness::fit(const std::vector<TrainingSample>& samples) {
-  if (!node_->fit_streams()) return node_->fit(samples);
-  node_->fit_start();
-  for (const auto& s : samples)
-    if (!node_->fit_sample(s)) break;
-  node_->fit_finish();
-}
+void NodeHarness::fit(const std::vector<TrainingSample>& samples) { node_->fit(samples); }
 
 TrainingSample NodeHarness::training_sample(SampleInfo info) const {
   return TrainingSample{std::move(info), PortValues(&contract_->inputs())};

@@ -39,7 +39,15 @@ std::string ProcessContext::artifact_dir() const {
 
 Node::~Node() = default;
 void Node::configure(const Params&) {}
-void Node::fit(const std::vector<TrainingSample>&) {}
+// A streaming node called with the whole set (a test, the harness) streams it, so it need not
+// write fit() as well.
+void Node::fit(const std::vector<TrainingSample>& samples) {
+  if (!fit_streams()) return;
+  fit_start();
+  for (const auto& s : samples)
+    if (!fit_sample(s)) break;
+  fit_finish();
+}
 bool Node::fit_streams() const { return false; }
 void Node::fit_start() {}
 bool Node::fit_sample(const TrainingSample&) {

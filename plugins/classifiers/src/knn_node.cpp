@@ -106,12 +106,6 @@ class KnnNode : public Node {
   // and physical facts behind, so thousands of training frames fit in memory.
   bool fit_streams() const override { return true; }
 
-  void fit(const std::vector<TrainingSample>& samples) override {
-    fit_start();
-    for (const auto& s : samples) fit_sample(s);  // always wants more
-    fit_finish();
-  }
-
   void fit_start() override {
     fit_store_ = ModelStore();
     if (!start_from_.empty()) {

@@ -114,12 +114,6 @@ class MlpNode : public Node {
   // histograms behind, so thousands of training frames fit in memory.
   bool fit_streams() const override { return true; }
 
-  void fit(const std::vector<TrainingSample>& samples) override {
-    fit_start();
-    for (const auto& s : samples) fit_sample(s);  // always wants more
-    fit_finish();
-  }
-
   void fit_start() override {
     fit_labels_.clear();
     fit_rows_.clear();

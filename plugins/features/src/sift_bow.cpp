@@ -128,12 +128,6 @@ class SiftBow : public FeatureNode {
     for (std::size_t s = 0; s < in.segments->size(); ++s) fit_parts_.push_back(sift_descriptors(view(in, s, sample.info.index)));
     return true;
   }
-  void fit(const std::vector<TrainingSample>& samples) override {
-    fit_start();
-    for (const auto& s : samples) fit_sample(s);  // always wants more
-    fit_finish();
-  }
-
   void fit_finish() override {
     const std::vector<Descriptors> parts = std::move(fit_parts_);
     fit_parts_.clear();

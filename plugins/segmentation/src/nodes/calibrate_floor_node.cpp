@@ -79,13 +79,6 @@ class CalibrateFloor : public Node {
     if (s.inputs.get<Frame>("frame").cloud) calibration_.push_back(s);
     return calibration_.size() < calibration_frames_;
   }
-  void fit(const std::vector<TrainingSample>& samples) override {
-    fit_start();
-    for (const auto& s : samples)
-      if (!fit_sample(s)) break;
-    fit_finish();
-  }
-
   void fit_finish() override {
     if (mode_ != "fit") return;
     const std::vector<TrainingSample> samples = std::move(calibration_);
