@@ -5,6 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 export CCACHE_BASEDIR="$PWD"
+export CCACHE_NOHASHDIR=1  # -g builds: the checkout path stays out of the hash
 if [ ! -f build-bench/build.ninja ]; then
   cmake -S . -B build-bench -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
     >/dev/null

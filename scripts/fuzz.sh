@@ -6,6 +6,8 @@
 # and makes the script exit non-zero. Replay one: build-fuzz/bin/<target> <file>.
 #   scripts/fuzz.sh [SECONDS]        FUZZ_JOBS=N (parallel targets, default 2)
 #   FUZZ_TARGETS="fuzz_pcd_reader"   only these
+#   FUZZ_SEED=N                      fixed mutation seed (CI: a clean clone then explores the same
+#                                    inputs every run, so a red run means the change, not luck)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -13,6 +15,7 @@ jobs="${FUZZ_JOBS:-2}"
 dir=build-fuzz
 targets="${FUZZ_TARGETS:-fuzz_graph_loader fuzz_pcd_reader fuzz_rgbd_readers fuzz_model_store}"
 export CCACHE_BASEDIR="$PWD"
+export CCACHE_NOHASHDIR=1  # -g builds: the checkout path stays out of the hash
 
 start=$(date +%s)
 if [ ! -f "$dir/build.ninja" ]; then
@@ -37,8 +40,10 @@ run_one() {
   mkdir -p "$corpus" "$found"
   local dict=()
   [ "$t" = fuzz_graph_loader ] && dict=(-dict=fuzz/yaml.dict)
+  local seed=()
+  [ -n "${FUZZ_SEED:-}" ] && seed=(-seed="$FUZZ_SEED")
   local rc=0
-  "$dir/bin/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536 \
+  "$dir/bin/$t" "${seed[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$found/" "${dict[@]}" "$corpus" "$dir/seeds/$t" \
     >"$dir/$t.log" 2>&1 || rc=$?
   echo "$rc" >"$dir/$t.rc"

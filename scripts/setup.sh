@@ -23,6 +23,7 @@ fi
 
 # ccache with base_dir = this checkout: a fresh clone elsewhere reuses what earlier builds compiled.
 export CCACHE_BASEDIR="$PWD"
+export CCACHE_NOHASHDIR=1  # -g builds: the checkout path stays out of the hash
 build_dir=${HOMESIGHT_BUILD_DIR:-build}
 if [ ! -f "$build_dir/build.ninja" ]; then
   cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \

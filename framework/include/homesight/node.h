@@ -98,8 +98,9 @@ class Node {
   virtual void fit(const std::vector<TrainingSample>& samples);
   // Streaming fit, for training sets too big to keep (thousands of frames of 10 MB each): a node
   // whose fit_streams() is true gets fit_start(), then fit_sample() once per training sample in
-  // sample order, then fit_finish() — never fit(). It keeps only what its model needs of each
-  // sample, so the executor holds one sample at a time instead of the whole training set.
+  // sample order, then fit_finish(); the executor never calls its fit() (whose default, for
+  // direct callers such as tests, runs that same loop). It keeps only what its model needs of
+  // each sample, so the executor holds one sample at a time instead of the whole training set.
   // fit_sample() returns false once the node has seen enough (a floor calibration's first
   // frames): it is offered no more samples, and a fit pass whose nodes all have enough stops.
   virtual bool fit_streams() const;

@@ -1,6 +1,7 @@
 #pragma once
 // The `homesight` command line: one function per subcommand, sharing argument parsing and the
 // plugin registry set-up.
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,10 @@ void load_environment(Environment& env, const std::vector<std::string>& plugin_d
 
 // Exit codes (DESIGN.md): 0 ok, 2 config error (nothing ran), 3 some samples failed, 1 otherwise.
 constexpr int kExitOk = 0, kExitFailure = 1, kExitConfig = 2, kExitSamplesFailed = 3;
+
+// Prints what stopped a command (every diagnostic of ConfigErrors, an Error's description) to
+// stderr and returns its exit code.
+int report_exception(std::exception_ptr failure);
 
 // Each returns the process exit code. `plugin_dirs` are the --plugin-path values.
 int cmd_run(Args& args, const std::vector<std::string>& plugin_dirs);

@@ -1,4 +1,5 @@
 // run / validate / graph: the subcommands that load a pipeline.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -9,8 +10,11 @@
 #include <iostream>
 
 #include "cli.h"
+#include "executor/files.h"
+#include "homesight/json.h"
 #include "homesight/runtime/executor.h"
 #include "homesight/runtime/graph.h"
+#include "isolate.h"
 
 namespace homesight::cli {
 
@@ -47,6 +51,64 @@ std::string default_run_dir(const Graph& g) {
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&t));
   return "runs/" + g.name + "-" + buf;
+}
+
+// "2048" (MB), "512M", "2G", "1.5G" → bytes.
+std::uint64_t parse_memory(const std::string& text) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  std::string unit = text.substr(used);
+  double scale = 1024.0 * 1024.0;
+  if (unit == "G" || unit == "g" || unit == "GB") scale *= 1024.0;
+  else if (unit == "K" || unit == "k" || unit == "KB") scale /= 1024.0;
+  else if (!(unit.empty() || unit == "M" || unit == "m" || unit == "MB")) used = 0;
+  if (used == 0 || !(v > 0)) throw config_error("--max-memory expects a size such as 2048 (MB), 512M or 2G, got '" + text + "'");
+  return std::uint64_t(v * scale);
+}
+
+// --max-memory: an address-space limit on this process (and a worker it forks), so an
+// allocation past it throws std::bad_alloc in the node that asked, which fails that sample.
+void limit_memory(std::uint64_t bytes, const std::string& text) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  (void)bytes;
+  throw config_error("--max-memory " + text + ": not available in a sanitizer build (its shadow memory is address space too)");
+#else
+  rlimit lim{};
+  lim.rlim_cur = lim.rlim_max = bytes;
+  if (setrlimit(RLIMIT_AS, &lim) != 0)
+    throw config_error("--max-memory " + text + ": cannot set the limit (" + std::string(std::strerror(errno)) + ")");
+#endif
+}
+
+// --resume DIR: the directory must hold a run of this very pipeline (same resolved config).
+// Returns that run's results.json when it finished (not interrupted), else null.
+Json finished_run(const Graph& g, const RunOptions& opt) {
+  if (opt.out_dir.empty()) throw config_error("--resume needs --out DIR, the run directory to resume");
+  if (!opt.use_cache) throw config_error("--resume needs the cache (it is where finished samples are kept); drop --no-cache");
+  std::string previous;
+  if (!exec::read_file(opt.out_dir + "/config.resolved.yaml", previous)) return nullptr;  // killed before it began
+  if (previous != g.resolved_yaml)
+    throw config_error("--resume: '" + opt.out_dir + "' holds a run of a different pipeline (its config.resolved.yaml " +
+                       "differs from this one's, parameters and --set/--var included); use another --out");
+  std::string text;
+  if (!exec::read_file(opt.out_dir + "/results.json", text)) return nullptr;
+  Json results = Json::parse(text, nullptr, false);
+  if (!results.is_object() || results.value("interrupted", true)) return nullptr;
+  return results;
+}
+
+// Prints what the eval nodes found (stdout) and a one-line summary (stderr).
+int report_run(const RunSummary& s) {
+  // What the eval nodes found goes to stdout (the run directory has it all as JSON).
+  if (s.results.contains("nodes") && !s.results["nodes"].empty()) std::cout << s.results["nodes"].dump(2) << "\n";
+  std::cerr << "homesight: " << s.samples << " samples, " << s.failed << " failed" << (s.interrupted ? ", interrupted" : "")
+            << "; run directory " << s.out_dir << "\n";
+  return s.exit_code();
 }
 
 }  // namespace
@@ -95,7 +157,18 @@ int cmd_run(Args& args, const std::vector<std::string>& plugin_dirs) {
                  "  --cache DIR             cache directory (default .homesight-cache)\n"
                  "  --no-cache              compute everything, read and write no cache\n"
                  "  --on-error skip|abort   per-sample failure policy (default: the pipeline's, skip)\n"
-                 "Writes config.resolved.yaml, plugins.json, results.json, profile.json, errors.json.\n"
+                 "  --resume                finish the run in --out DIR that was killed or interrupted: samples\n"
+                 "                          computed before come from the cache; the results are those of an\n"
+                 "                          uninterrupted run (nothing to do when DIR's run finished)\n"
+                 "  --isolate               run the samples in a worker process: a sample that crashes it\n"
+                 "                          (a segfault in a plugin) is skipped and recorded in errors.json, and\n"
+                 "                          a new worker carries on from the cache\n"
+                 "  --sample-timeout S      a sample running longer than S seconds is stopped and skipped\n"
+                 "                          (implies --isolate)\n"
+                 "  --max-memory SIZE       address-space limit, e.g. 2G or 512M: an allocation past it fails\n"
+                 "                          the sample that asked (std::bad_alloc), readers refuse files that\n"
+                 "                          would not fit\n"
+                 "Writes config.resolved.yaml, plugins.json, profile.json, errors.json, then results.json.\n"
                  "Exit 0 ok, 2 config error, 3 some samples failed, 1 otherwise.\n";
     return kExitOk;
   }
@@ -110,6 +183,19 @@ int cmd_run(Args& args, const std::vector<std::string>& plugin_dirs) {
     else throw config_error("--on-error expects skip or abort, got '" + value + "'");
   }
   opt.taps = args.options("--tap");
+  const bool resume = args.flag("--resume");
+  SuperviseOptions supervision;
+  bool isolate = args.flag("--isolate");
+  if (args.option("--sample-timeout", value)) {
+    try {
+      supervision.sample_timeout_s = std::stod(value);
+    } catch (const std::exception&) {
+      supervision.sample_timeout_s = -1;
+    }
+    if (!(supervision.sample_timeout_s > 0)) throw config_error("--sample-timeout expects seconds > 0, got '" + value + "'");
+    isolate = true;
+  }
+  if (args.option("--max-memory", value)) limit_memory(parse_memory(value), value);
   p.path = take_pipeline(args, "run");
 
   Environment env;
@@ -118,18 +204,32 @@ int cmd_run(Args& args, const std::vector<std::string>& plugin_dirs) {
   for (const auto& rec : env.plugins)
     if (rec.conflict) return kExitConfig;
   Graph g = load_graph(p.path, env.registry, p.load);
+  if (resume) {
+    const Json before = finished_run(g, opt);
+    if (!before.is_null()) {
+      const auto failed = before.value("failed", std::size_t(0));
+      std::cerr << "homesight: the run in " << opt.out_dir << " finished before (" << failed << " failed samples); nothing to resume\n";
+      return failed ? kExitSamplesFailed : kExitOk;
+    }
+  }
   if (opt.out_dir.empty()) opt.out_dir = default_run_dir(g);
   opt.plugins = env.plugins;
   opt.progress = isatty(STDERR_FILENO);
   opt.stop = &g_stop;
-  std::signal(SIGINT, on_sigint);
-  RunSummary s = run(g, env.registry, opt);
-  std::signal(SIGINT, SIG_DFL);
-  // What the eval nodes found goes to stdout (the run directory has it all as JSON).
-  if (s.results.contains("nodes") && !s.results["nodes"].empty()) std::cout << s.results["nodes"].dump(2) << "\n";
-  std::cerr << "homesight: " << s.samples << " samples, " << s.failed << " failed" << (s.interrupted ? ", interrupted" : "")
-            << "; run directory " << s.out_dir << "\n";
-  return s.exit_code();
+  auto execute = [&](const Isolation* isolation) {
+    RunOptions o = opt;
+    o.isolation = isolation;
+    std::signal(SIGINT, on_sigint);
+    RunSummary s = run(g, env.registry, o);
+    std::signal(SIGINT, SIG_DFL);
+    return s;
+  };
+  if (isolate) {
+    if (opt.threads > kMaxWorkerSlots) throw config_error("--isolate runs at most " + std::to_string(kMaxWorkerSlots) + " threads");
+    return supervise(supervision, [&](const Isolation& isolation) { return report_run(execute(&isolation)); });
+  }
+  return report_run(execute(nullptr));
 }
+
 
 }  // namespace homesight::cli

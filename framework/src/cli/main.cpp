@@ -1,5 +1,6 @@
 // homesight: run, validate, inspect and draw pipelines; list plugins; simulate data; learn objects;
 // sweep parameters and merge sweep shards; write reports.
+#include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -30,6 +31,28 @@ exit codes: 0 ok, 2 config error (nothing ran), 3 some samples failed, 1 anythin
 )";
 
 }  // namespace
+
+namespace homesight::cli {
+
+int report_exception(std::exception_ptr failure) {
+  try {
+    std::rethrow_exception(failure);
+  } catch (const ConfigErrors& e) {
+    for (const auto& d : e.diagnostics()) std::cerr << d.str() << "\n";
+    return kExitConfig;
+  } catch (const Error& e) {
+    std::cerr << e.describe() << "\n";
+    return e.category() == ErrorCategory::Config ? kExitConfig : kExitFailure;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitFailure;
+  } catch (...) {
+    std::cerr << "error: unknown exception\n";
+    return kExitFailure;
+  }
+}
+
+}  // namespace homesight::cli
 
 int main(int argc, char** argv) {
   std::vector<std::string> plugin_dirs;
@@ -73,15 +96,8 @@ int main(int argc, char** argv) {
     if (command == "sweep") return cli::cmd_sweep(parsed, plugin_dirs);
     if (command == "merge") return cli::cmd_merge(parsed, plugin_dirs);
     if (command == "report") return cli::cmd_report(parsed, plugin_dirs);
-  } catch (const ConfigErrors& e) {
-    for (const auto& d : e.diagnostics()) std::cerr << d.str() << "\n";
-    return cli::kExitConfig;
-  } catch (const Error& e) {
-    std::cerr << e.describe() << "\n";
-    return e.category() == ErrorCategory::Config ? cli::kExitConfig : cli::kExitFailure;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return cli::kExitFailure;
+  } catch (...) {
+    return cli::report_exception(std::current_exception());
   }
   std::cerr << "error: unknown command '" << command << "'"
             << did_you_mean(command, {"run", "validate", "inspect", "graph", "plugins", "simulate", "learn", "sweep", "merge", "report"}) << "\n"

@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <exception>
+#include <new>
+
+#include "homesight/types/histogram.h"
+#include "homesight/types/scores.h"
 
 namespace homesight::exec {
 
@@ -27,8 +32,10 @@ class CallTimer {
 };
 }  // namespace
 
-SampleEvaluator::SampleEvaluator(PassShared& shared, std::vector<UnitStats>& stats)
-    : shared_(shared), plan_(shared.plan), stats_(stats) {
+SampleEvaluator::SampleEvaluator(PassShared& shared, std::vector<UnitStats>& stats, std::size_t worker)
+    : shared_(shared), plan_(shared.plan), stats_(stats), worker_(worker) {
+  if (shared.isolation && shared.isolation->board && worker < std::size_t(kMaxWorkerSlots))
+    slot_ = &shared.isolation->board->slots[worker];
   const std::size_t n = plan_.units.size();
   status_.assign(n, Pending);
   inputs_.reserve(n);
@@ -59,9 +66,25 @@ void SampleEvaluator::evaluate(const SampleInfo& sample, SampleResult& result) {
   if (shared_.taps) result.tap_lines.assign(shared_.taps->size(), std::string());
 
   result.ran = !shared_.abort.load(std::memory_order_relaxed);
+  // A sample the supervisor took out (it crashed or hung an earlier worker) is a failed sample.
+  const SkippedSample* skipped = shared_.isolation ? shared_.isolation->find(shared_.pass, sample.index) : nullptr;
+  if (skipped && result.ran) {
+    result.errors.push_back(SampleError{plan_.label, sample.id, sample.index, skipped->node, ErrorCategory::Internal,
+                                        skipped->reason});
+    stop_sample_ = true;
+  }
+  if (slot_) {
+    isolation::ensure_thread_altstack();
+    isolation::set_thread_slot(std::int32_t(worker_));
+    isolation::copy_text(slot_->sample_id, sizeof slot_->sample_id, sample.id);
+    slot_->node[0] = '\0';
+    slot_->pass.store(std::int32_t(shared_.pass));
+    slot_->since_ns.store(isolation::now_ns());
+    slot_->sample.store(std::int64_t(sample.index));
+  }
   std::exception_ptr unexpected;  // node errors are caught per node; this is for the framework's own
   try {
-    if (result.ran) {
+    if (result.ran && !stop_sample_) {
       if (plan_.is_fit()) {
         collect_training();
       } else {
@@ -76,6 +99,7 @@ void SampleEvaluator::evaluate(const SampleInfo& sample, SampleResult& result) {
     unexpected = std::current_exception();
   }
 
+  if (slot_) slot_->sample.store(-1);
   // Samples that did not reach an ordered node still let the next sample through.
   for (std::size_t u = 0; u < plan_.units.size(); ++u) {
     const int g = plan_.units[u].gate;
@@ -129,6 +153,7 @@ bool SampleEvaluator::run_unit(std::size_t unit) {
   Instance& inst = *u.inst;
   PortValues& out = outputs_[unit];
   if (u.gate >= 0) shared_.gates[u.gate]->wait_turn(sample_->index);
+  if (slot_) isolation::copy_text(slot_->node, sizeof slot_->node, inst.name);
   bool ok = false;
   try {
     ProcessContext ctx(*sample_, inputs_[unit], out, inst.name, inst.artifact_dir);
@@ -137,9 +162,13 @@ bool SampleEvaluator::run_unit(std::size_t unit) {
       inst.node->process(ctx);
     }
     check_outputs(unit);
+    check_finite(unit);
     ok = true;
   } catch (const Error& e) {
     fail(unit, e);
+  } catch (const std::bad_alloc&) {
+    // Under --max-memory (an address-space limit) this is the limit, not a bug in the node.
+    fail(unit, data_error("ran out of memory (std::bad_alloc) on this sample; under --max-memory the limit was reached"));
   } catch (const std::exception& e) {
     fail(unit, internal_error(e.what()));
   } catch (...) {
@@ -172,6 +201,47 @@ void SampleEvaluator::check_outputs(std::size_t unit) const {
       const std::string& name = u.inst->contract->outputs()[port].name;
       throw data_error("produced no value on output '" + name + "'").port(name);
     }
+}
+
+namespace {
+// The index of the first bin or score that is NaN or infinite, or -1.
+Eigen::Index first_non_finite(const Eigen::VectorXf& v) {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i])) return i;
+  return -1;
+}
+}  // namespace
+
+// A NaN feature or score would poison every distance and vote downstream without a trace: it
+// fails the sample at the node that made it (issue 9 §3).
+void SampleEvaluator::check_finite(std::size_t unit) const {
+  const UnitPlan& u = plan_.units[unit];
+  const auto& ports = u.inst->contract->outputs();
+  for (std::size_t port = 0; port < ports.size(); ++port) {
+    const auto& values = outputs_[unit].slot_values(port);
+    if (values.empty()) continue;
+    const Value& v = values.front();
+    auto complain = [&](const std::string& what, Eigen::Index at, float value) {
+      throw data_error("output '" + ports[port].name + "' " + what + " a non-finite value (" + std::to_string(value) +
+                       ") at index " + std::to_string(at))
+          .port(ports[port].name);
+    };
+    if (v.is<Histogram>()) {
+      const auto& h = v.get<Histogram>();
+      if (const auto i = first_non_finite(h.bins); i >= 0) complain("has", i, h.bins[i]);
+    } else if (v.is<Histograms>()) {
+      const auto& hs = v.get<Histograms>();
+      for (std::size_t k = 0; k < hs.size(); ++k)
+        if (const auto i = first_non_finite(hs[k].bins); i >= 0) complain("holds, in histogram " + std::to_string(k) + ",", i, hs[k].bins[i]);
+    } else if (v.is<Scores>()) {
+      const auto& s = v.get<Scores>();
+      if (const auto i = first_non_finite(s.values); i >= 0) complain("has", i, s.values[i]);
+    } else if (v.is<ScoresList>()) {
+      const auto& sl = v.get<ScoresList>();
+      for (std::size_t k = 0; k < sl.size(); ++k)
+        if (const auto i = first_non_finite(sl[k].values); i >= 0) complain("holds, in scores " + std::to_string(k) + ",", i, sl[k].values[i]);
+    }
+  }
 }
 
 void SampleEvaluator::fail(std::size_t unit, Error e) {

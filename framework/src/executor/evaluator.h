@@ -12,7 +12,7 @@ namespace homesight::exec {
 class SampleEvaluator {
  public:
   // `stats` is this worker's, indexed by Instance::id.
-  SampleEvaluator(PassShared& shared, std::vector<UnitStats>& stats);
+  SampleEvaluator(PassShared& shared, std::vector<UnitStats>& stats, std::size_t worker);
 
   void evaluate(const SampleInfo& sample, SampleResult& result);
 
@@ -27,6 +27,7 @@ class SampleEvaluator {
   const Hash128& sample_key();
   void write_taps();
   void collect_training();
+  void check_finite(std::size_t unit) const;
 
   PassShared& shared_;
   const PhasePlan& plan_;
@@ -39,6 +40,8 @@ class SampleEvaluator {
   bool key_ready_ = false;
   Hash128 sample_key_;
   bool stop_sample_ = false;
+  std::size_t worker_ = 0;
+  WorkerSlot* slot_ = nullptr;  // under a supervisor: this worker's slot on its board
 };
 
 }  // namespace homesight::exec

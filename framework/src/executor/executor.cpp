@@ -228,8 +228,11 @@ StreamOutcome Executor::execute_pass(const PhasePlan& plan, Instance& source, co
                                      const std::function<void(SampleResult&)>& on_result,
                                      const std::atomic<bool>* enough) {
   PassShared shared(plan, use_cache_ ? &cache_ : nullptr, policy_, taps);
+  shared.isolation = options_.isolation;
+  shared.pass = plan.is_fit() ? PassKind::Fit : PassKind::Run;
   std::vector<std::unique_ptr<SampleEvaluator>> evaluators;
-  for (std::size_t w = 0; w < threads_; ++w) evaluators.push_back(std::make_unique<SampleEvaluator>(shared, stats_[w]));
+  for (std::size_t w = 0; w < threads_; ++w)
+    evaluators.push_back(std::make_unique<SampleEvaluator>(shared, stats_[w], w));
   ProgressBar bar(options_.progress, plan.label, source.samples.size());
   std::size_t done = 0, ran = 0;
   auto evaluate = [&](std::size_t worker, const SampleInfo& s, SampleResult& r) { evaluators[worker]->evaluate(s, r); };
@@ -291,7 +294,16 @@ void Executor::fit_wave(const std::vector<std::size_t>& wave) {
   const PhasePlan keys = build_plan(graph_, nodes_, *fit_source_, wave, {}, use_cache_);
   // A state depends on the node, everything upstream of it (including the states of earlier
   // trainable nodes) and every sample of the fit source.
-  const Hash128 identity = use_cache_ ? source_identity(*fit_source_, keys.units[0].static_key) : Hash128{};
+  Hash128 identity = use_cache_ ? source_identity(*fit_source_, keys.units[0].static_key) : Hash128{};
+  // A model fitted without the training samples a supervisor took out is another model.
+  if (use_cache_ && options_.isolation) {
+    Hasher h;
+    h.add(identity.hex());
+    bool any = false;
+    for (const auto& s : options_.isolation->skipped)
+      if (s.pass == PassKind::Fit) h.add_u64(s.index), any = true;
+    if (any) identity = h.done();
+  }
   std::vector<std::size_t> to_fit;
   for (std::size_t k : wave) {
     Instance& node = nodes_[k];
@@ -434,9 +446,10 @@ RunSummary Executor::finish() {
                      {"interrupted", interrupted_},
                      {"timing", timing_json(fit_wall_ms_, run_wall_ms_, run_sample_ms_, threads_)},
                      {"nodes", std::move(reports)}};
-  write_json_file(out_dir_ + "/results.json", summary.results);
+  // results.json last: a run directory that has it is complete (what --resume looks for).
   write_json_file(out_dir_ + "/profile.json", profile_json(summary.profile, all));
   write_json_file(out_dir_ + "/errors.json", errors_json(errors_));
+  write_json_file(out_dir_ + "/results.json", summary.results);
   if (options_.timing_table) print_timing_table(summary.profile);
   if (late_error) throw *late_error;
   return summary;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "executor/cache_store.h"
+#include "executor/isolation.h"
 #include "executor/order_gate.h"
 #include "executor/plan.h"
 
@@ -61,6 +62,9 @@ struct PassShared {
   const CacheStore* cache;  // null: caching is off
   OnError on_error;
   const std::vector<TapPlan>* taps;  // null: no taps in this pass
+  // A supervised worker's board and the samples its supervisor took out (null: not supervised).
+  const Isolation* isolation = nullptr;
+  PassKind pass = PassKind::Run;
   std::vector<std::unique_ptr<OrderGate>> gates;
   std::atomic<bool> abort{false};
   std::mutex mutex;

@@ -58,3 +58,20 @@ TEST_CASE("fuzz: a PCD point of more than 64 KiB is refused") {
   std::string h = "VERSION 0.7\nFIELDS x y z big\nSIZE 4 4 4 8\nTYPE F F F F\nCOUNT 1 1 1 65536\nWIDTH 1\nPOINTS 1\nDATA binary\n";
   CHECK(pcd_error(h + std::string(16, '\0')).find("implausibly large") != std::string::npos);
 }
+
+TEST_CASE("fuzz: a PCD header with a second POINTS line is refused before PCL sizes its buffer by the first") {
+  // CI's fuzz_pcd_reader (crash-846bd615, allocation-size-too-big): PCL resizes its data buffer on
+  // every POINTS line as it reads it, and only the last one was checked here. Every key may now
+  // appear once.
+  const long before = peak_rss_mb();
+  const std::string h = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\n"
+                        "POINTS 8000000000000\nPOINTS 1\nDATA ascii\n1 2 3\n";
+  CHECK(pcd_error(h).find("two POINTS lines") != std::string::npos);
+  CHECK(peak_rss_mb() - before < 256);
+  for (const std::string key : {"FIELDS x y z", "SIZE 4 4 4", "WIDTH 1", "VERSION 0.7"}) {
+    CAPTURE(key);
+    const std::string twice = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\n" +
+                              key + "\nDATA ascii\n1 2 3\n";
+    CHECK(pcd_error(twice).find("two " + key.substr(0, key.find(' ')) + " lines") != std::string::npos);
+  }
+}

@@ -8,6 +8,8 @@
 
 namespace homesight {
 
+struct Isolation;  // framework/src/executor/isolation.h
+
 struct RunOptions {
   std::string out_dir;    // run directory; created
   int threads = 1;        // samples in parallel
@@ -19,6 +21,9 @@ struct RunOptions {
   bool timing_table = true;  // print the per-node timing table to stderr after the run
   std::vector<PluginRecord> plugins;  // written to plugins.json
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop taking new samples
+  // Set in a worker of `run --isolate`: samples its supervisor took out, and the board where the
+  // worker's threads say what they run.
+  const Isolation* isolation = nullptr;
 };
 
 struct NodeProfile {

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "formats/files.h"
@@ -62,6 +63,7 @@ Header read_header(const std::string& path) {
   Header h;
   bool have_width = false, have_height = false, have_points = false;
   std::string line;
+  std::set<std::string> seen;
   int lines = 0;
   while (h.data.empty()) {
     // A last line without its newline is cut off: a truncated header, or no PCD file at all.
@@ -75,6 +77,9 @@ Header read_header(const std::string& path) {
     for (std::string w; ls >> w;) t.push_back(w);
     if (t.empty()) continue;
     const std::string& key = t[0];
+    // PCL acts on every header line as it reads it (each POINTS line resizes its buffer), so a
+    // repeated line would let an early value we never check through: each key appears once.
+    if (!seen.insert(key).second) bad(path, "the header has two " + key.substr(0, 40) + " lines");
     if (key == "VERSION" || key == "VIEWPOINT") continue;
     if (key == "FIELDS") {
       h.fields.assign(t.begin() + 1, t.end());
