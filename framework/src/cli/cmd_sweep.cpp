@@ -53,6 +53,8 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
            "  --set, --var             as for `run`, applied to every point (before the point's own values)\n"
            "  --cache DIR | --no-cache the cache the points share (default .homesight-cache)\n"
            "  --on-error skip|abort    per-sample failure policy\n"
+           "  --resume                 finish a sweep that was killed or interrupted (what re-running into the same\n"
+           "                           DIR does anyway; each point's samples computed before come from the cache)\n"
            "Every point is validated first (exit 2, nothing runs, when one is not). Finished points are\n"
            "skipped when the same sweep is run again into the same DIR (resume). Join shards with\n"
            "`homesight merge DIR...`. Exit 0 ok, 2 config error, 3 some samples failed, 1 a point failed.\n";
@@ -63,6 +65,7 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
   load.vars = args.options("--var");
   const std::vector<std::string> grid = args.options("--grid"), zip = args.options("--zip");
   const std::vector<std::string> measures = args.options("--measure");
+  args.flag("--resume");  // resuming is what a sweep into an existing DIR does; the flag says so
   RunOptions base;
   read_execution_options(args, base);
   std::string value, out_dir;

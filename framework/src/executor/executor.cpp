@@ -3,6 +3,7 @@
 // directory.
 #include "homesight/runtime/executor.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <ctime>
@@ -263,25 +264,35 @@ void Executor::fit_phase() {
   const std::size_t n = nodes_.size();
   std::map<std::string, std::size_t> index_of;
   for (std::size_t k = 0; k < n; ++k) index_of[graph_.nodes[k].name] = k;
-  // upstream[k][j]: node j feeds node k, directly or not (nodes only read earlier nodes).
-  std::vector<std::vector<char>> upstream(n, std::vector<char>(n, 0));
-  for (std::size_t k = 0; k < n; ++k)
-    for (const auto& binding : graph_.nodes[k].inputs)
-      for (const auto& ref : binding.from) {
-        if (ref.node == kSourceRef) continue;
-        const auto it = index_of.find(ref.node);
-        if (it == index_of.end() || it->second >= k) continue;  // build_plan reports it
-        const std::size_t j = it->second;
-        upstream[k][j] = 1;
-        for (std::size_t i = 0; i < j; ++i) upstream[k][i] |= upstream[j][i];
-      }
+  // upstream[k]: the trainable nodes that feed trainable node k, directly or not (nodes only read
+  // earlier nodes). Only trainable nodes get a walk: memory stays linear in a 10,000-node graph.
+  std::map<std::size_t, std::vector<std::size_t>> upstream;
+  std::vector<char> seen(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!nodes_[k].contract->is_trainable()) continue;
+    std::fill(seen.begin(), seen.end(), 0);
+    std::vector<std::size_t> todo{k};
+    auto& feeds = upstream[k];
+    while (!todo.empty()) {
+      const std::size_t u = todo.back();
+      todo.pop_back();
+      for (const auto& binding : graph_.nodes[u].inputs)
+        for (const auto& ref : binding.from) {
+          if (ref.node == kSourceRef) continue;
+          const auto it = index_of.find(ref.node);
+          if (it == index_of.end() || it->second >= u || seen[it->second]) continue;  // build_plan reports it
+          seen[it->second] = 1;
+          todo.push_back(it->second);
+          if (nodes_[it->second].contract->is_trainable()) feeds.push_back(it->second);
+        }
+    }
+  }
   for (;;) {
     std::vector<std::size_t> wave;
-    for (std::size_t k = 0; k < n; ++k) {
-      if (!nodes_[k].contract->is_trainable() || nodes_[k].trained) continue;
+    for (const auto& [k, feeds] : upstream) {
+      if (nodes_[k].trained) continue;
       bool ready = true;
-      for (std::size_t j = 0; j < k && ready; ++j)
-        if (upstream[k][j] && nodes_[j].contract->is_trainable() && !nodes_[j].trained) ready = false;
+      for (std::size_t j : feeds) ready = ready && nodes_[j].trained;
       if (ready) wave.push_back(k);
     }
     if (wave.empty()) return;
