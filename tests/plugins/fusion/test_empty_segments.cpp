@@ -1,0 +1,81 @@
+// Fault isolation (issue 9 §3): a frame whose segmentation finds nothing costs nothing but its own
+// recognitions. The demo pipeline (pipelines/demo.yaml, at 2 views per angle) runs with a node
+// that empties every other test frame's candidate set: every feature, classifier, vote,
+// multi-view and evaluation node must take the empty set in its stride (the run aborts on any
+// error), and those frames still count as frames with no candidate.
+#include <regex>
+#include <string>
+
+#include "homesight/node.h"
+#include "homesight/params.h"
+#include "homesight/runtime/executor.h"
+#include "homesight/runtime/graph.h"
+#include "homesight/types/segment.h"
+#include "test_support.h"
+
+using namespace homesight;
+
+namespace {
+
+// Forwards the segments, except on test frames with an odd index, where there are none.
+class DropSegments : public Node {
+ public:
+  static void declare(Contract& c) {
+    c.doc("test: empties the candidate set of odd online frames");
+    c.input<Segments>("segments", "candidates");
+    c.output<Segments>("segments", "the same, or none");
+  }
+  void process(ProcessContext& ctx) override {
+    const bool online = !ctx.sample().sequence.empty();  // the simulator's online tour is a sequence
+    if (online && ctx.sample().index % 2) ctx.out("segments", Segments{});
+    else ctx.output("segments", ctx.input("segments"));
+  }
+};
+
+Registry& registry() {
+  static Registry& r = []() -> Registry& {
+    Registry& reg = test::plugin_registry();
+    reg.node<DropSegments>("test.drop_segments");
+    return reg;
+  }();
+  return r;
+}
+
+RunSummary run_demo(const test::TempDir& tmp, const std::string& name, bool drop) {
+  std::string yaml = test::read_file(test::source_dir() + "/pipelines/demo.yaml");
+  if (drop) {
+    // Everything downstream of the segmentation reads the emptied set.
+    yaml = std::regex_replace(yaml, std::regex(R"(segments: segment\.segments)"), "segments: drop.segments");
+    yaml = std::regex_replace(yaml, std::regex(R"(\n  # §3\.3\.4)"),
+                              "\n  drop:\n    type: test.drop_segments\n    inputs: {segments: segment.segments}\n  # §3.3.4");
+  }
+  test::write_file(tmp / (name + ".yaml"), yaml);
+  LoadOptions load;
+  load.vars = {"per_angle=2"};
+  const Graph g = load_graph(tmp / (name + ".yaml"), registry(), load);
+  RunOptions o;
+  o.out_dir = tmp / name;
+  o.cache_dir = tmp / "cache";
+  o.timing_table = false;
+  o.threads = 2;
+  o.on_error = int(OnError::Abort);
+  return run(g, registry(), o);
+}
+
+}  // namespace
+
+TEST_CASE("frames whose candidate set is empty pass features, classifiers, fusion and evaluation") {
+  test::TempDir tmp;
+  const RunSummary full = run_demo(tmp, "full", false);
+  const RunSummary dropped = run_demo(tmp, "dropped", true);
+  CHECK(dropped.failed == 0);
+  CHECK(dropped.samples == full.samples);
+  const Json& a = full.results["nodes"]["recognition"];
+  const Json& b = dropped.results["nodes"]["recognition"];
+  INFO(b.dump());
+  // About half the candidates are gone, and so are their views; nothing failed.
+  CHECK(b["candidates"].get<int>() < a["candidates"].get<int>());
+  CHECK(b["candidates"].get<int>() > 0);
+  CHECK(b["views"].get<int>() < a["views"].get<int>());
+  CHECK(b["recall"].is_number());
+}
