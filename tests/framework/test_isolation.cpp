@@ -18,6 +18,10 @@ std::vector<std::string> cli_args(std::vector<std::string> args) {
   return args;
 }
 
+// In a sanitizer build ASan would catch the plugin's segfault first and report it as an abort;
+// the worker's own handler is what is under test.
+const char* kLetSegfaultsThrough = "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:handle_segv=0\"";
+
 // sample id → {node, message} from a run directory's errors.json.
 std::map<std::string, std::pair<std::string, std::string>> errors_of(const std::string& run_dir) {
   std::map<std::string, std::pair<std::string, std::string>> out;
@@ -58,7 +62,7 @@ TEST_CASE("--isolate: a sample that segfaults or aborts in a plugin costs that s
     test::TempDir tmp;
     test::write_file(tmp / "p.yaml", kCrashing);
     const auto r = test::run_cli(cli_args({"run", tmp / "p.yaml", "--out", tmp / "run", "--cache", tmp / "cache", "--isolate",
-                                           "--threads", threads}));
+                                           "--threads", threads}), kLetSegfaultsThrough);
     CHECK_MESSAGE(r.exit_code == 3, r.err);  // some samples failed
     const auto errors = errors_of(tmp / "run");
     REQUIRE(errors.size() == 2);
@@ -88,7 +92,8 @@ nodes:
   segv: {type: test.misbehave, inputs: {x: source.value}, params: {sample: s0005, what: segfault}}
   model: {type: test.mean_model, inputs: {x: segv.y}}
 )");
-  const auto r = test::run_cli(cli_args({"run", tmp / "p.yaml", "--out", tmp / "run", "--cache", tmp / "cache", "--isolate"}));
+  const auto r = test::run_cli(cli_args({"run", tmp / "p.yaml", "--out", tmp / "run", "--cache", tmp / "cache", "--isolate"}),
+                               kLetSegfaultsThrough);
   CHECK_MESSAGE(r.exit_code == 3, r.err);
   const Json results = test::read_json(tmp / "run/results.json");
   CHECK(results["nodes"]["model"]["mean"].get<double>() == doctest::Approx(2.0));  // mean of 0..4, not 0..5

@@ -33,13 +33,16 @@ class BoundedSearch {
   std::vector<int> admitted(const Eigen::Ref<const Eigen::VectorXf>& query) const;
   std::vector<int> admitted_by_scan(const Eigen::Ref<const Eigen::VectorXf>& query) const;
 
+  // d(query, model) by the metric, as admitted() compares it; and the model's threshold.
+  float distance_to(const Eigen::Ref<const Eigen::VectorXf>& query, Eigen::Index model) const;
+  float threshold(Eigen::Index model) const { return thresholds_[static_cast<std::size_t>(model)]; }
+
   bool uses_kdtree() const { return static_cast<bool>(tree_); }
   Eigen::Index size() const { return models_.rows(); }
   Eigen::Index bins() const { return models_.cols(); }
   float radius() const { return radius_; }
 
  private:
-  float distance_to(const Eigen::Ref<const Eigen::VectorXf>& query, Eigen::Index model) const;
 
   RowMatrix models_, prepared_;
   std::vector<float> thresholds_;

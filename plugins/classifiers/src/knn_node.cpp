@@ -1,5 +1,6 @@
 // classifiers.knn: the nearest-neighbour classifier with physically guided model selection
 // (thesis §6.2–6.3) and incremental learning (§7.6.2).
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -45,14 +46,15 @@ class KnnNode : public Node {
           "angle, camera-to-object distance within physical_threshold, eq. 6.2) — and a neighbourhood spanning all "
           "angles of the object (eq. 6.3); Algorithm 4 greedily keeps the views that cover the most others (§6.3.2). "
           "Run: bounded search (§6.3.3) — every label with a model whose threshold admits the histogram scores 1 "
-          "(ties allowed), the rest 0; all zeros = unknown. With start_from, the training views are added to an "
+          "(ties allowed), the rest 0; all zeros = unknown (scoring: margin grades the admitted labels instead). "
+          "With start_from, the training views are added to an "
           "existing model store, each new object selected on its own examples (§7.6.2).");
     c.input<Histograms>("histograms", "one histogram per segment, of one feature");
     c.input<Frame>("frame", "ground truth of training views: object_label, viewing_angle (and object_id + instance "
                             "image to find the object's segment); without it, the sample metadata is used")
         .optional();
     c.input<Segments>("segments", "the segments: their centroids give the camera-to-object distance").optional();
-    c.output<ScoresList>("scores", "per segment: 1 for every label with an admitting model, else 0");
+    c.output<ScoresList>("scores", "per segment: > 0 for every label with an admitting model (1, or its margin), else 0");
     c.param_component("metric", "metric", "squared_chord",
                       "histogram distance; squared chord and Jeffreys did best in the thesis (§6.4)");
     c.param_float("physical_threshold", 0.10, "views of the same object and angle this close in camera-to-object "
@@ -76,6 +78,11 @@ class KnnNode : public Node {
     c.param_string("store_digest", "", "identity of start_from's contents (ignored by the node; `homesight learn` sets "
                                        "it, so the state cache never reuses a state made from an older store)");
     c.param_int("threads", 2, "threads for model selection (the result is the same for any number)").range(1, 256);
+    c.param_enum("scoring", "admitted", {"admitted", "margin"},
+                 "admitted (§6.3.3): 1 for every label with an admitting model, so a query inside several objects' "
+                 "thresholds is a tie; margin (an extension): the label's largest 1 - d/threshold over its admitting "
+                 "models, in (0, 1] — the same labels score, and the one whose model the query lies deepest inside "
+                 "wins (the node's report still counts ties as several admitted labels)");
     c.trainable();
   }
 
@@ -100,6 +107,7 @@ class KnnNode : public Node {
       }
     }
     threads_ = static_cast<int>(p.integer("threads"));
+    margin_ = p.string("scoring") == "margin";
   }
 
   // The fit streams (Node::fit_streams): each training sample leaves only its object's histogram
@@ -221,15 +229,26 @@ class KnnNode : public Node {
       Scores s;
       s.labels = labels;
       s.values = Eigen::VectorXf::Zero(static_cast<Eigen::Index>(labels.size()));
-      for (int m : search_.admitted(h.bins)) s.values[model_object_[static_cast<std::size_t>(m)]] = 1.0f;
-      const float found = s.values.sum();
-      s.confidence = found > 0 ? 1.0f : 0.0f;
+      for (int m : search_.admitted(h.bins)) {
+        float& v = s.values[model_object_[static_cast<std::size_t>(m)]];
+        v = std::max(v, margin_ ? margin(h.bins, m) : 1.0f);
+      }
+      const auto found = (s.values.array() > 0.0f).count();  // labels admitted
+      s.confidence = found > 0 ? s.values.maxCoeff() : 0.0f;
       queries_.fetch_add(1);
       if (found == 0) unknown_.fetch_add(1);
       if (found > 1) ties_.fetch_add(1);
       out.push_back(std::move(s));
     }
     ctx.out("scores", std::move(out));
+  }
+
+  // How deep inside model m's threshold the query lies: 1 on the model, → 0 at the threshold (a
+  // model with threshold 0 admits only exact matches, at margin 1). Never 0: it was admitted.
+  float margin(const Eigen::VectorXf& query, int m) const {
+    const float t = search_.threshold(m);
+    if (!(t > 0.0f)) return 1.0f;
+    return std::max(1e-6f, 1.0f - search_.distance_to(query, m) / t);
   }
 
   void reset() override {
@@ -336,6 +355,7 @@ class KnnNode : public Node {
   std::string models_dir_, start_from_, label_;
   Json feature_source_;
   int threads_ = 2;
+  bool margin_ = false;  // scoring: margin
 
   ModelStore store_;
   BoundedSearch search_;

@@ -20,12 +20,19 @@ class Majority : public Node {
     c.output<ScoresList>("scores", "the fused 0/1 vector per segment");
     c.param_float("vote_threshold", 0.5, "an input votes for a label it scores at least this (0/1 knn answers: 0.5)")
         .range(0.0, 1.0);
+    c.param_enum("vote", "threshold", {"threshold", "best"},
+                 "threshold: every label scored >= vote_threshold gets the input's vote (the thesis' 0/1 answers); "
+                 "best: only the input's top-scoring label(s), if above 0 (graded answers such as classifiers.knn "
+                 "scoring: margin)");
   }
-  void configure(const Params& p) override { threshold_ = float(p.number("vote_threshold")); }
+  void configure(const Params& p) override {
+    threshold_ = float(p.number("vote_threshold"));
+    vote_best_ = p.string("vote") == "best";
+  }
   void process(ProcessContext& ctx) override {
     const auto in = score_inputs(ctx, "scores");
     const std::size_t n = common_size(in, ctx.node(), "scores", ctx.sample().id);
-    ScoresList out = fuse_segments(in, n, [&](const std::vector<const Scores*>& s) { return majority_vote(s, threshold_); });
+    ScoresList out = fuse_segments(in, n, [&](const std::vector<const Scores*>& s) { return majority_vote(s, threshold_, vote_best_); });
     ++counts_.samples;
     for (const Scores& s : out) counts_.add(s);
     ctx.out("scores", std::move(out));
@@ -35,6 +42,7 @@ class Majority : public Node {
 
  private:
   float threshold_ = 0.5f;
+  bool vote_best_ = false;
   DecisionCounts counts_;
 };
 

@@ -16,11 +16,16 @@ LabelAxis union_axis(const std::vector<const Scores*>& inputs) {
 }
 }  // namespace
 
-Scores majority_vote(const std::vector<const Scores*>& inputs, float vote_threshold) {
+Scores majority_vote(const std::vector<const Scores*>& inputs, float vote_threshold, bool vote_best) {
   LabelAxis axis = union_axis(inputs);
   const Eigen::Index n = Eigen::Index(axis.size());
   Eigen::VectorXf votes = Eigen::VectorXf::Zero(n);
-  for (const Scores* s : inputs) votes += (axis.align_const(*s).array() >= vote_threshold).cast<float>().matrix();
+  for (const Scores* s : inputs) {
+    const Eigen::VectorXf v = axis.align_const(*s);
+    const float top = v.size() ? v.maxCoeff() : 0.0f;
+    if (vote_best) votes += ((v.array() == top) && (v.array() > 0.0f)).cast<float>().matrix();
+    else votes += (v.array() >= vote_threshold).cast<float>().matrix();
+  }
   Eigen::VectorXf kept = Eigen::VectorXf::Zero(n);
   float best = 0;
   for (Eigen::Index i = 0; i < n; ++i)

@@ -15,7 +15,9 @@ namespace homesight::fusion {
 // vote for it. Result on the union of the input labels (first-appearance order): 1 for every kept
 // label, 0 elsewhere (several 1s = a tie, none = unknown); confidence = the kept labels' share of
 // the votes (0 when none is kept).
-Scores majority_vote(const std::vector<const Scores*>& inputs, float vote_threshold);
+// vote_best: each input votes for its top-scoring label(s) instead (graded scores, e.g.
+// classifiers.knn with scoring: margin, where a threshold would not say which label is the answer).
+Scores majority_vote(const std::vector<const Scores*>& inputs, float vote_threshold, bool vote_best = false);
 
 // Weighted mean sum_i w_i s_i / sum_i w_i on the union of the labels (absent labels score 0).
 // `weights` empty = all 1. Confidence = the largest fused score.

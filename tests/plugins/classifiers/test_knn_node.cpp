@@ -57,6 +57,35 @@ TEST_CASE("figure 6-3: a red chair and a red sofa are one in colour, two in shap
   CHECK(r["run"]["unknown"] == 1);
 }
 
+TEST_CASE("scoring: margin grades the admitted labels: the tie of figure 6-3 goes to the model the query is deepest in") {
+  NodeHarness admitted(plugin_registry(), "classifiers.knn", "metric: l2");
+  NodeHarness margin(plugin_registry(), "classifiers.knn", "metric: l2\nscoring: margin");
+  std::vector<TrainingSample> a, m;
+  add_object(admitted, "chair", 0.50f, 0.50f, 0.04f, "colour", a);
+  add_object(admitted, "sofa", 0.53f, 0.47f, 0.04f, "colour", a);
+  add_object(margin, "chair", 0.50f, 0.50f, 0.04f, "colour", m);
+  add_object(margin, "sofa", 0.53f, 0.47f, 0.04f, "colour", m);
+  admitted.fit(a);
+  margin.fit(m);
+  for (const auto& q : {vec({0.52f, 0.48f}), vec({0.51f, 0.49f}), vec({0.535f, 0.465f}), vec({0.9f, 0.1f})}) {
+    const Scores tie = classify(admitted, q, "colour");
+    const Scores graded = classify(margin, q, "colour");
+    CAPTURE(q.transpose());
+    // The same labels score > 0 ...
+    for (Eigen::Index k = 0; k < tie.values.size(); ++k) CHECK((tie.values[k] > 0) == (graded.values[k] > 0));
+    CHECK(graded.values.maxCoeff() <= 1.0f);
+    // ... and the label whose model the query is nearer (relative to its threshold) wins.
+    if (tie.best().size() == 2) {
+      CHECK(graded.best().size() == 1);
+      const float to_chair = (q - vec({0.50f, 0.50f})).norm(), to_sofa = (q - vec({0.53f, 0.47f})).norm();
+      CHECK(graded.best().front() == (to_chair < to_sofa ? "chair" : "sofa"));
+    }
+  }
+  CHECK(classify(margin, vec({0.9f, 0.1f}), "colour").best().empty());  // unknown stays unknown
+  // The report counts ties as several admitted labels, whatever the scoring.
+  CHECK(margin.node().report()["run"]["ties"] == admitted.node().report()["run"]["ties"]);
+}
+
 TEST_CASE("the camera-to-object distance comes from the segment centroid") {
   // Two segments; the larger one is the object. The centroid distances 2.0 / 2.05 / 2.5 m make one
   // physical pair (v0, v1), so v0 is kept with threshold 0.1. Had the frame's distance (7 m for

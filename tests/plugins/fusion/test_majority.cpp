@@ -71,6 +71,19 @@ TEST_CASE("vote_threshold decides what a real-valued score votes for") {
   CHECK(values(fusion::majority_vote({&a, &b, &c}, 0.4f)) == std::vector<float>{1, 1});
 }
 
+TEST_CASE("vote: best — each input votes for its top label only (graded answers, knn scoring: margin)") {
+  // Margins: x is admitted by all three, but is the best answer of only one; y is the best of two.
+  const Scores a = scores({"x", "y"}, {0.9f, 0.2f}), b = scores({"x", "y"}, {0.1f, 0.3f}), c = scores({"x", "y"}, {0.2f, 0.6f});
+  CHECK(values(fusion::majority_vote({&a, &b, &c}, 0.0f)) == std::vector<float>{1, 1});  // thresholds: a tie
+  CHECK(values(fusion::majority_vote({&a, &b, &c}, 0.5f, true)) == std::vector<float>{0, 1});
+  // An all-zero input (unknown) votes for nothing; equal top scores vote for both.
+  const Scores none = scores({"x", "y"}, {0, 0}), both = scores({"x", "y"}, {0.5f, 0.5f});
+  CHECK(values(fusion::majority_vote({&none, &both, &a}, 0.5f, true)) == std::vector<float>{1, 0});
+  NodeHarness h = make("vote: best");
+  h.input("scores", Value::make(ScoresList{a})).input("scores", Value::make(ScoresList{b})).input("scores", Value::make(ScoresList{c}));
+  CHECK(h.process().get<ScoresList>("scores")[0].best() == std::vector<std::string>{"y"});
+}
+
 TEST_CASE("inputs of different segment counts: a data error naming the node and port") {
   NodeHarness h = make();
   h.input("scores", Value::make(ScoresList{scores(kLabels, {1, 0, 0, 0})}));
