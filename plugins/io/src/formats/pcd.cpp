@@ -2,6 +2,8 @@
 
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstring>
@@ -49,6 +51,29 @@ std::uint64_t header_count(const std::string& path, const std::string& key, cons
   long long v = 0;
   if (t.size() != 2 || !files::parse_int(t[1], v) || v < 0) bad(path, key + " is not a non-negative integer");
   return std::uint64_t(v);
+}
+
+// The address space this process uses now (bytes), from /proc/self/statm.
+std::uint64_t address_space_in_use() {
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t pages = 0;
+  statm >> pages;
+  return pages * std::uint64_t(sysconf(_SC_PAGESIZE));
+}
+
+// Under an address-space limit (`homesight run --max-memory`) a cloud that cannot fit in what is
+// left is refused before PCL starts, with the sizes, rather than by a std::bad_alloc half-way.
+void check_fits(const std::string& path, const Header& h, std::uint64_t file_size) {
+  rlimit lim{};
+  if (getrlimit(RLIMIT_AS, &lim) != 0 || lim.rlim_cur == RLIM_INFINITY) return;
+  // PCL's blob, the XYZRGBA cloud (32 B a point) and an XYZ detour (16 B); a binary file is mapped whole.
+  const std::uint64_t need = h.points * (h.point_bytes() + 48) + (h.data == "binary" ? file_size : 0);
+  const std::uint64_t used = address_space_in_use();
+  const std::uint64_t left = lim.rlim_cur > used ? lim.rlim_cur - used : 0;
+  if (need > left)
+    throw data_error("PCD file " + path + " holds " + std::to_string(h.points) + " points: loading it needs about " +
+                     std::to_string(need >> 20) + " MB, more than the " + std::to_string(left >> 20) +
+                     " MB left under the memory limit (" + std::to_string(lim.rlim_cur >> 20) + " MB, --max-memory)");
 }
 
 // Parses and checks the header and that the file holds as much data as the header promises.
@@ -171,6 +196,7 @@ Header read_header(const std::string& path) {
     }
     if (n != h.points) bad(path, "it has " + std::to_string(n) + " points but its header says " + std::to_string(h.points));
   }
+  check_fits(path, h, file_size);
   return h;
 }
 
