@@ -8,8 +8,12 @@
 #
 # Recognition is the thesis' best online configuration (§6.4, Tables A.5–A.12): one nearest-
 # neighbour classifier per feature with the squared-chord distance on SPRH 5x5, opponent colour
-# 16x16 and transformed RGB 32, fused by majority (§6.3.3), then by sector around each object
-# (§6.3.4, figure 6-5). Both data sets are rendered on the fly by the simulator (thesis §3.3-3.4):
+# 16x16 and transformed RGB 32, fused per view, then by sector around each object (§6.3.4,
+# figure 6-5). One change from the thesis: its 0/1 answers fused by majority (§6.3.3) tie on 95 %
+# of this home's views (strict recall 0 %: large thresholds admit many objects), so each knn
+# grades the objects it admits (`scoring: margin`) and the answers are averaged (`fusion.mean`):
+# strict recall 47 %, no ties (docs/classifiers.md, "Scoring"). pipelines/thesis/ keeps the
+# thesis' scoring and vote. Both data sets are rendered on the fly by the simulator (thesis §3.3-3.4):
 # training = every object of the home alone, 6 viewing angles, `per_angle` views from 1 to 4 m;
 # test = the robot's tour of the home (warm sunlight, back-light, occlusions, fast turns).
 pipeline: demo
@@ -64,31 +68,31 @@ nodes:
   # §6.2-6.3: a nearest-neighbour classifier per feature, squared chord (its default).
   knn_sprh:
     type: classifiers.knn
-    params: {metric: squared_chord}
+    params: {metric: squared_chord, scoring: margin}
     inputs: {histograms: sprh.histograms, frame: source.frame, segments: segment.segments}
   knn_opponent_color:
     type: classifiers.knn
-    params: {metric: squared_chord}
+    params: {metric: squared_chord, scoring: margin}
     inputs: {histograms: opponent_color.histograms, frame: source.frame, segments: segment.segments}
   knn_transformed_rgb:
     type: classifiers.knn
-    params: {metric: squared_chord}
+    params: {metric: squared_chord, scoring: margin}
     inputs: {histograms: transformed_rgb.histograms, frame: source.frame, segments: segment.segments}
-  # §6.3.3, figure 6-4: majority vote over the three answers.
-  majority:
-    type: fusion.majority
+  # §6.3.3 fuses the three answers by majority vote (figure 6-4); graded answers are averaged.
+  fused:
+    type: fusion.mean
     inputs: {scores: [knn_sprh.scores, knn_opponent_color.scores, knn_transformed_rgb.scores]}
 
   # §6.3.4, figure 6-5: the views of one object are associated by position (30 cm), then each
   # of 12 sectors around it gets one vote, so a robot that stops in front of it cannot outvote.
   sectors:
     type: multiview.sectors
-    inputs: {frame: source.frame, segments: segment.segments, scores: majority.scores}
+    inputs: {frame: source.frame, segments: segment.segments, scores: fused.scores}
 
   # §3.5, §6.4.2: recall (single view and multi-view), ties, precision/recall, confusion matrix.
   recognition:
     type: eval.recognition
-    inputs: {frame: source.frame, segments: segment.segments, scores: majority.scores,
+    inputs: {frame: source.frame, segments: segment.segments, scores: fused.scores,
              map: sectors.map, detections: sectors.detections}
   # Figure 1-2: artifacts/map/semantic_map.{json,svg,png}.
   map:
