@@ -105,7 +105,7 @@ Json finished_run(const Graph& g, const RunOptions& opt) {
 // Prints what the eval nodes found (stdout) and a one-line summary (stderr).
 int report_run(const RunSummary& s) {
   // What the eval nodes found goes to stdout (the run directory has it all as JSON).
-  if (s.results.contains("nodes") && !s.results["nodes"].empty()) std::cout << s.results["nodes"].dump(2) << "\n";
+  if (s.results.contains("nodes") && !s.results["nodes"].empty()) std::cout << s.results["nodes"].dump(2, ' ', false, Json::error_handler_t::replace) << "\n";
   std::cerr << "homesight: " << s.samples << " samples, " << s.failed << " failed" << (s.interrupted ? ", interrupted" : "")
             << "; run directory " << s.out_dir << "\n";
   return s.exit_code();

@@ -273,7 +273,7 @@ void SampleEvaluator::write_taps() {
         row["item"] = item;
         row["type"] = v.type();
         row["value"] = j;
-        lines += row.dump();
+        lines += row.dump(-1, ' ', false, Json::error_handler_t::replace);
         lines += '\n';
       };
       if (tap.ops && tap.ops->is_list && value.is_array()) {

@@ -214,7 +214,7 @@ void Executor::enumerate(Instance& source) {
                                          .add(s.identity)
                                          .add(s.sequence)
                                          .add_u64(static_cast<std::uint64_t>(static_cast<std::int64_t>(s.view)))
-                                         .add(s.meta.dump())
+                                         .add(s.meta.dump(-1, ' ', false, Json::error_handler_t::replace))
                                          .done());
   }
   source.enumerated = true;

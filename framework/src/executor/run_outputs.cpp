@@ -90,7 +90,11 @@ Json plugins_json(const std::vector<PluginRecord>& plugins) {
   return out;
 }
 
-void write_json_file(const std::string& path, const Json& j) { write_file_atomic(path, j.dump(2) + "\n"); }
+// Text that is not UTF-8 (a file name from a foreign file system in a sample id or an error) is
+// written with U+FFFD in its place: throwing here would lose a finished run's results.
+void write_json_file(const std::string& path, const Json& j) {
+  write_file_atomic(path, j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
+}
 
 void print_timing_table(const std::vector<NodeProfile>& profile) {
   std::size_t width = 4;
