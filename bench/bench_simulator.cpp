@@ -4,20 +4,15 @@
 //
 //   build-sim/bench/bench_simulator --benchmark_counters_tabular=true
 //
-// The renderer is internal to the io plugin, so its sources are compiled in here.
+// The renderer is internal to the io plugin: this links its homesight_io_internals library.
 #include <benchmark/benchmark.h>
 
 #include <map>
 #include <memory>
 #include <mutex>
 
-#include "../plugins/io/src/simulator/bvh.cpp"
-#include "../plugins/io/src/simulator/geometry.cpp"
-#include "../plugins/io/src/simulator/kinect.cpp"
-#include "../plugins/io/src/simulator/object_library.cpp"
-#include "../plugins/io/src/simulator/presets.cpp"
-#include "../plugins/io/src/simulator/room.cpp"
-#include "../plugins/io/src/simulator/scene.cpp"
+#include "simulator/presets.h"
+#include "simulator/scene.h"
 
 using namespace homesight::io::sim;
 
