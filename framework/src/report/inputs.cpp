@@ -31,7 +31,7 @@ Json read_json(const std::string& path) {
   if (!read_bytes(path, text)) throw data_error("cannot read the file").at(SourceLocation{path, 0, 0});
   try {
     return Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, or out_of_range for a number past a double
     // nlohmann's message: "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
     std::string what = e.what();
     const auto p = what.find("] ");

@@ -102,7 +102,7 @@ class KnnNode : public Node {
     if (!source.empty()) {
       try {
         feature_source_ = Json::parse(source);
-      } catch (const Json::parse_error& e) {
+      } catch (const Json::exception& e) {
         throw config_error("feature_source is not JSON (" + std::string(e.what()) + ")").node(name_).param("feature_source");
       }
     }

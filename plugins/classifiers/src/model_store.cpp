@@ -189,7 +189,7 @@ ModelStore ModelStore::read_state_unchecked(std::istream& is, const std::string&
   Json m;
   try {
     m = Json::parse(bin::read_string(is));
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, or out_of_range for a number past a double
     throw data_error(what + ": corrupt manifest (" + std::string(e.what()) + ")");
   }
   ModelStore s = from_manifest(m, what);
@@ -217,7 +217,7 @@ ModelStore ModelStore::read_directory(const std::string& dir) {
   Json m;
   try {
     m = Json::parse(f);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, or out_of_range for a number past a double
     throw data_error(mpath.string() + ": bad JSON (" + std::string(e.what()) + ")");
   }
   ModelStore s = from_manifest(m, mpath.string());

@@ -92,3 +92,19 @@ TEST_CASE("fuzz: a knn state whose histograms are cut short is refused") {
   CHECK(msg.find("truncated") != std::string::npos);
   CHECK(peak_rss_mb() - before < 48);
 }
+
+TEST_CASE("fuzz: a model store manifest with a number too big for a double is a data error naming the file") {
+  // CI's fuzz_model_store (crash-9a6c36fe, foreign exception): nlohmann throws out_of_range 406,
+  // not parse_error, for '222...e222222222222', and only parse_error was caught.
+  test::TempDir tmp;
+  test::write_file(tmp / "store/manifest.json", "2222222222222222222222222e222222222222\n");
+  try {
+    ModelStore::read_directory(tmp / "store");
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(e.category() == ErrorCategory::Data);
+    CHECK(e.message().find("manifest.json: bad JSON") != std::string::npos);
+  }
+  const auto msg = data_error_of(kKnnState + u32(1) + u64(9) + "1e9999999", [](std::istream& is) { ModelStore::read_state(is, "knn state"); });
+  CHECK(msg.find("corrupt manifest") != std::string::npos);
+}

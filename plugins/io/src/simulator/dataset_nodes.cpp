@@ -74,7 +74,7 @@ class DatasetSource : public SourceNode {
       const std::string at = index + ":" + std::to_string(line_no) + ": ";
       try {
         e.line = Json::parse(text);
-      } catch (const Json::parse_error& err) {
+      } catch (const Json::exception& err) {  // parse_error, or out_of_range for a number past a double
         throw data_error(at + "bad JSON (" + std::string(err.what()) + ")");
       }
       if (!e.line.is_object()) throw data_error(at + "expected a JSON object per line");
