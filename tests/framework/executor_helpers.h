@@ -26,6 +26,12 @@ inline RunOptions quiet_options(const std::string& out, const std::string& cache
 
 inline Json read_json(const std::string& path) { return Json::parse(read_file(path)); }
 
+// CLI arguments with the test plugin's directory on the plugin path (for run_cli).
+inline std::vector<std::string> with_test_plugins(std::vector<std::string> args) {
+  args.insert(args.begin(), {"--plugin-path", test_plugin_dir()});
+  return args;
+}
+
 // The profile.json row of `node` (null when absent).
 inline Json profile_row(const std::string& run_dir, const std::string& node) {
   for (const auto& row : read_json(run_dir + "/profile.json"))

@@ -9,13 +9,6 @@
 
 using namespace homesight;
 
-namespace {
-std::vector<std::string> cli_args(std::vector<std::string> args) {
-  args.insert(args.begin(), {"--plugin-path", test::test_plugin_dir()});
-  return args;
-}
-}  // namespace
-
 #if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 TEST_CASE("--max-memory: an allocation past the limit fails the sample that asked, with a clear error") {
   test::TempDir tmp;
@@ -27,7 +20,7 @@ nodes:
   greedy: {type: test.misbehave, inputs: {x: source.value}, params: {sample: s0001, what: allocate, megabytes: 8192}}
   collect: {type: test.collect, inputs: {x: greedy.y}}
 )");
-  const auto r = test::run_cli(cli_args({"run", tmp / "p.yaml", "--out", tmp / "run", "--max-memory", "2G"}));
+  const auto r = test::run_cli(test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "run", "--max-memory", "2G"}));
   CHECK_MESSAGE(r.exit_code == 3, r.err);
   const Json errors = test::read_json(tmp / "run/errors.json");
   REQUIRE(errors.size() == 1);
@@ -45,7 +38,7 @@ TEST_CASE("a 10,000-node pipeline validates and runs inside --max-memory 1G") {
     yaml += "  n" + std::to_string(i) + ": {type: test.noop, inputs: {x: n" + std::to_string(i - 1) + ".y}}\n";
   yaml += "  model: {type: test.mean_model, inputs: {x: n9999.y}}\n  collect: {type: test.collect, inputs: {x: model.y}}\n";
   test::write_file(tmp / "long.yaml", yaml);
-  const auto r = test::run_cli(cli_args({"run", tmp / "long.yaml", "--out", tmp / "run", "--no-cache", "--max-memory", "1G"}));
+  const auto r = test::run_cli(test::with_test_plugins({"run", tmp / "long.yaml", "--out", tmp / "run", "--no-cache", "--max-memory", "1G"}));
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
   const Json results = test::read_json(tmp / "run/results.json");
   CHECK(results["samples"] == 3);

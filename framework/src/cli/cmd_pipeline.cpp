@@ -231,5 +231,4 @@ int cmd_run(Args& args, const std::vector<std::string>& plugin_dirs) {
   return report_run(execute(nullptr));
 }
 
-
 }  // namespace homesight::cli

@@ -203,44 +203,31 @@ void SampleEvaluator::check_outputs(std::size_t unit) const {
     }
 }
 
-namespace {
-// The index of the first bin or score that is NaN or infinite, or -1.
-Eigen::Index first_non_finite(const Eigen::VectorXf& v) {
-  for (Eigen::Index i = 0; i < v.size(); ++i)
-    if (!std::isfinite(v[i])) return i;
-  return -1;
-}
-}  // namespace
-
 // A NaN feature or score would poison every distance and vote downstream without a trace: it
 // fails the sample at the node that made it (issue 9 §3).
 void SampleEvaluator::check_finite(std::size_t unit) const {
-  const UnitPlan& u = plan_.units[unit];
-  const auto& ports = u.inst->contract->outputs();
+  const auto& ports = plan_.units[unit].inst->contract->outputs();
   for (std::size_t port = 0; port < ports.size(); ++port) {
     const auto& values = outputs_[unit].slot_values(port);
     if (values.empty()) continue;
-    const Value& v = values.front();
-    auto complain = [&](const std::string& what, Eigen::Index at, float value) {
-      throw data_error("output '" + ports[port].name + "' " + what + " a non-finite value (" + std::to_string(value) +
-                       ") at index " + std::to_string(at))
-          .port(ports[port].name);
+    const std::string& name = ports[port].name;
+    // One vector (`item` < 0), or item `item` of a list of `kind` ("histogram", "scores").
+    auto scan = [&](const Eigen::VectorXf& v, const char* kind, long item) {
+      for (Eigen::Index i = 0; i < v.size(); ++i) {
+        if (std::isfinite(v[i])) continue;
+        const std::string where = item < 0 ? "has" : std::string("holds, in ") + kind + " " + std::to_string(item) + ",";
+        throw data_error("output '" + name + "' " + where + " a non-finite value (" + std::to_string(v[i]) +
+                         ") at index " + std::to_string(i))
+            .port(name);
+      }
     };
-    if (v.is<Histogram>()) {
-      const auto& h = v.get<Histogram>();
-      if (const auto i = first_non_finite(h.bins); i >= 0) complain("has", i, h.bins[i]);
-    } else if (v.is<Histograms>()) {
-      const auto& hs = v.get<Histograms>();
-      for (std::size_t k = 0; k < hs.size(); ++k)
-        if (const auto i = first_non_finite(hs[k].bins); i >= 0) complain("holds, in histogram " + std::to_string(k) + ",", i, hs[k].bins[i]);
-    } else if (v.is<Scores>()) {
-      const auto& s = v.get<Scores>();
-      if (const auto i = first_non_finite(s.values); i >= 0) complain("has", i, s.values[i]);
-    } else if (v.is<ScoresList>()) {
-      const auto& sl = v.get<ScoresList>();
-      for (std::size_t k = 0; k < sl.size(); ++k)
-        if (const auto i = first_non_finite(sl[k].values); i >= 0) complain("holds, in scores " + std::to_string(k) + ",", i, sl[k].values[i]);
-    }
+    const Value& v = values.front();
+    if (v.is<Histogram>()) scan(v.get<Histogram>().bins, "histogram", -1);
+    else if (v.is<Scores>()) scan(v.get<Scores>().values, "scores", -1);
+    else if (v.is<Histograms>())
+      for (std::size_t k = 0; k < v.get<Histograms>().size(); ++k) scan(v.get<Histograms>()[k].bins, "histogram", long(k));
+    else if (v.is<ScoresList>())
+      for (std::size_t k = 0; k < v.get<ScoresList>().size(); ++k) scan(v.get<ScoresList>()[k].values, "scores", long(k));
   }
 }
 
