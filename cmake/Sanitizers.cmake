@@ -13,8 +13,15 @@ if(_homesight_instrumented GREATER 1)
   message(FATAL_ERROR "HOMESIGHT_SANITIZE, HOMESIGHT_TSAN and HOMESIGHT_FUZZ are exclusive: use one build directory each")
 endif()
 
+# Eigen assumes malloc is unaligned under ASan (__SANITIZE_ADDRESS__) and frees with its own
+# offset scheme, but the uninstrumented libpcl allocates Eigen-aligned clouds with plain malloc:
+# freeing those here read before the block (heap-buffer-overflow). ASan's malloc is 16-byte
+# aligned on x86-64, as glibc's is, so both sides use plain malloc/free.
+set(_homesight_eigen_malloc EIGEN_MALLOC_ALREADY_ALIGNED=1)
+
 if(HOMESIGHT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_definitions(${_homesight_eigen_malloc})
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -31,6 +38,7 @@ if(HOMESIGHT_FUZZ)
   # libFuzzer's main (-fsanitize=fuzzer, see fuzz/CMakeLists.txt).
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
+  add_compile_definitions(${_homesight_eigen_malloc})
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -6,8 +6,12 @@
 # and makes the script exit non-zero. Replay one: build-fuzz/bin/<target> <file>.
 #   scripts/fuzz.sh [SECONDS]        FUZZ_JOBS=N (parallel targets, default 2)
 #   FUZZ_TARGETS="fuzz_pcd_reader"   only these
-#   FUZZ_SEED=N                      fixed mutation seed (CI: a clean clone then explores the same
-#                                    inputs every run, so a red run means the change, not luck)
+#   FUZZ_SEED=N                      fixed mutation seed
+#   FUZZ_RUNS="target=N ..."         a fixed number of inputs per target instead of a time (each
+#                                    still stops at 3 x SECONDS). With FUZZ_SEED, a clean clone
+#                                    (CI) then tries the same inputs every run, so a red run means
+#                                    the change, not luck: a time budget alone ran a different
+#                                    number of inputs each run, depending on the machine's load.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -42,8 +46,11 @@ run_one() {
   [ "$t" = fuzz_graph_loader ] && dict=(-dict=fuzz/yaml.dict)
   local seed=()
   [ -n "${FUZZ_SEED:-}" ] && seed=(-seed="$FUZZ_SEED")
+  local budget=(-max_total_time="$seconds") runs
+  runs=$(tr ' ' '\n' <<<"${FUZZ_RUNS:-}" | sed -n "s/^$t=//p")
+  [ -n "$runs" ] && budget=(-runs="$runs" -max_total_time=$((3 * seconds)))
   local rc=0
-  "$dir/bin/$t" "${seed[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536 \
+  "$dir/bin/$t" "${seed[@]}" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$found/" "${dict[@]}" "$corpus" "$dir/seeds/$t" \
     >"$dir/$t.log" 2>&1 || rc=$?
   echo "$rc" >"$dir/$t.rc"

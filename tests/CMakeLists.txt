@@ -69,3 +69,14 @@ endforeach()
 if(TARGET framework_test_report)
   target_link_libraries(framework_test_report PRIVATE homesight_report)
 endif()
+
+# The SDK test builds examples/third_party_plugin against the SDK this build installs, with the
+# same compiler: an instrumented SDK needs the plugin and its test built with the same sanitizers.
+if(TARGET sdk_test_third_party_plugin)
+  set(nested_flags "")
+  if(HOMESIGHT_SANITIZE)
+    set(nested_flags "-fsanitize=address,undefined -fno-omit-frame-pointer")
+  endif()
+  target_compile_definitions(sdk_test_third_party_plugin PRIVATE
+    HOMESIGHT_NESTED_CXX_COMPILER="${CMAKE_CXX_COMPILER}" HOMESIGHT_NESTED_CXX_FLAGS="${nested_flags}")
+endif()

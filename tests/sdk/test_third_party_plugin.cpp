@@ -20,7 +20,8 @@ TEST_CASE("an out-of-tree plugin builds against the installed SDK and loads with
   // The SDK headers expose neither Boost.DLL nor yaml-cpp.
   CHECK(sh("grep -rqE '#include *.(boost/dll|yaml-cpp)' '" + prefix + "/include/homesight'") != 0);
   REQUIRE(sh("cmake -S '" + test::source_dir() + "/examples/third_party_plugin' -B '" + build +
-             "' -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH='" + prefix + "'") == 0);
+             "' -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH='" + prefix + "' -DCMAKE_CXX_COMPILER='" +
+             HOMESIGHT_NESTED_CXX_COMPILER + "' -DCMAKE_CXX_FLAGS='" + HOMESIGHT_NESTED_CXX_FLAGS + "'") == 0);
   REQUIRE(sh("ninja -C '" + build + "'") == 0);
   CHECK(sh("ctest --test-dir '" + build + "'") == 0);
 

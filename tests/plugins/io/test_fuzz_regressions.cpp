@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 
 #include <cstdint>
+#include <cstring>
 #include <string>
 
 #include "formats/pcd.h"
@@ -73,5 +74,31 @@ TEST_CASE("fuzz: a PCD header with a second POINTS line is refused before PCL si
     const std::string twice = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\n" +
                               key + "\nDATA ascii\n1 2 3\n";
     CHECK(pcd_error(twice).find("two " + key.substr(0, key.find(' ')) + " lines") != std::string::npos);
+  }
+}
+
+TEST_CASE("fuzz: a binary PCD whose body starts with a header keyword decodes from just after its DATA line") {
+  // CI's fuzz_pcd_reader (crash-0c274527, allocation-size-too-big inside pcl::PCDReader::read, and
+  // a SEGV there the run after): a header ours accepted, a body starting with "COLUMNS" (PCL's old
+  // name for FIELDS). The body is decoded by our own header now, so PCL's parser never sees it.
+  const std::string h = "# .PC@ v5.77\nFIELDS x y z rgb[\nSIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\nWIDTH 6\nHEIGHT 1\n"
+                        "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 6\nDATA binary\n";
+  const std::string body(
+      "\x43\x4f\x4c\x55\x4d\x4e\x53\x00\x00\x00\x00\x00\x00\x00\x80\x00\x00\x80\x3f\x40\x80\xff\x00\xcd\xcc\xcc\x3d\xcd"
+      "\xcc\x4c\xbe\x80\x81\x47\xae\x41\x3f\xff\x00\xcd\xcc\x4c\x3e\xcd\xcc\xcc\xbe\x5c\x8f\x82\x3f\x00\x42\x80\xff\x9a"
+      "\x99\x99\x3e\x9a\x99\x19\xbf\x0a\xd7\x83\x3f\x43\x80\xff\x00\xcd\xcc\xcc\x3e\xcd\xcc\x4c\xbf\xb8\x1e\x85\x3f\x44"
+      "\x80\xff\x00\x00\x00\x00\x3f\x00\x00\x80\xbf\x66\x66\x86\x3f\x45\x80\xff\x00",
+      103);
+  test::TempDir tmp;
+  const std::string file = tmp / "crash-0c274527.pcd";
+  test::write_file(file, h + body);
+  const auto cloud = io::pcd::load(file);
+  REQUIRE(cloud->size() == 6);
+  for (std::size_t i = 0; i < 6; ++i) {
+    float xyz[3];
+    std::memcpy(xyz, body.data() + 16 * i, sizeof xyz);
+    CHECK(std::memcmp(&(*cloud)[i].x, &xyz[0], 4) == 0);
+    CHECK(std::memcmp(&(*cloud)[i].z, &xyz[2], 4) == 0);
+    CHECK((*cloud)[i].r == 0);  // "rgb[" is not a colour field
   }
 }

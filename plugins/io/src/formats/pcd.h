@@ -1,5 +1,5 @@
 #pragma once
-// PCD files: loading into the Frame's XYZRGBA cloud (after checking the header ourselves, because
+// PCD files: loading into the Frame's XYZRGBA cloud (header and body decoded by us, because
 // PCL 1.13 crashes or allocates without bound on some corrupt files) and writing atomically.
 #include <string>
 
