@@ -5,14 +5,14 @@
 
 namespace homesight::seg {
 
-float distance_to_view_border(const Eigen::Vector3f& p, const Intrinsics& k, int width, int height) {
+ViewBorder::ViewBorder(const Intrinsics& k, int width, int height)
+    : fx_(k.fx), fy_(k.fy), l_(k.cx + 0.5), r_(width - 0.5 - k.cx), t_(k.cy + 0.5), b_(height - 0.5 - k.cy) {
   // Left plane: x·fx + (cx + ½)·z = 0, inside positive; the others alike.
-  const double l = k.cx + 0.5, r = width - 0.5 - k.cx, t = k.cy + 0.5, b = height - 0.5 - k.cy;
-  const double dl = (p.x() * k.fx + l * p.z()) / std::hypot(k.fx, l);
-  const double dr = (r * p.z() - p.x() * k.fx) / std::hypot(k.fx, r);
-  const double dt = (p.y() * k.fy + t * p.z()) / std::hypot(k.fy, t);
-  const double db = (b * p.z() - p.y() * k.fy) / std::hypot(k.fy, b);
-  return float(std::min(std::min(dl, dr), std::min(dt, db)));
+  nl_ = std::hypot(fx_, l_), nr_ = std::hypot(fx_, r_), nt_ = std::hypot(fy_, t_), nb_ = std::hypot(fy_, b_);
+}
+
+float distance_to_view_border(const Eigen::Vector3f& p, const Intrinsics& k, int width, int height) {
+  return ViewBorder(k, width, height).distance(p.x(), p.y(), p.z());
 }
 
 void describe_segment(const CloudView& view, Segment& s) {
@@ -60,14 +60,14 @@ CandidateSet reject_candidates(const CloudView& view, const VoxelSet& voxels, co
   std::vector<Segment> all(nc);
   for (std::size_t c = 0; c < nc; ++c) all[c].indices.reserve(std::size_t(count[c]));
   std::vector<float> border(nc, 1e9f);
-  const int W = view.width, H = view.height;
+  const ViewBorder frustum(view.intrinsics, view.width, view.height);
   for (int i = lo; i <= hi; ++i) {
     const int c = cluster_of_point[std::size_t(i)];
     if (c < 0) continue;
     all[std::size_t(c)].indices.push_back(i);
     if (out.border_checked) {
       const auto& p = view.points[i];
-      border[std::size_t(c)] = std::min(border[std::size_t(c)], distance_to_view_border({p.x, p.y, p.z}, view.intrinsics, W, H));
+      border[std::size_t(c)] = std::min(border[std::size_t(c)], frustum.distance(p.x, p.y, p.z));
     }
   }
   for (std::size_t c = 0; c < nc; ++c) {

@@ -1,6 +1,7 @@
 #pragma once
 // Thesis §4.3.6: rejection of candidates the recogniser cannot use, and their restoration to
 // full resolution through the voxel index.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,22 @@ namespace homesight::seg {
 // frustum — the four planes through the optical centre and the image's outer pixel edges
 // (u = −½, u = W − ½, v = −½, v = H − ½). Negative outside the field of view.
 float distance_to_view_border(const Eigen::Vector3f& p, const Intrinsics& k, int width, int height);
+
+// The same, with the four planes' norms computed once per frame: it runs for every point of every
+// candidate, where four hypot() calls a point were a tenth of segmentation.geometric's time.
+class ViewBorder {
+ public:
+  ViewBorder(const Intrinsics& k, int width, int height);
+  float distance(float x, float y, float z) const {
+    const double dl = (x * fx_ + l_ * z) / nl_, dr = (r_ * z - x * fx_) / nr_;
+    const double dt = (y * fy_ + t_ * z) / nt_, db = (b_ * z - y * fy_) / nb_;
+    return float(std::min(std::min(dl, dr), std::min(dt, db)));
+  }
+
+ private:
+  double fx_, fy_, l_, r_, t_, b_;  // focal lengths; the principal point's distances to the edges
+  double nl_, nr_, nt_, nb_;        // the planes' norms
+};
 
 struct CandidateSet {
   Segments kept, rejected;  // full resolution; candidates in cluster order

@@ -38,9 +38,11 @@ GeometricResult segment_geometric(const CloudView& view, const Plane& calibrated
       } else {
         thread_local std::vector<std::uint8_t> usable;
         usable.assign(view.size, 0);
-        for (int i : in_range) usable[std::size_t(i)] = 1;
+        std::uint8_t* mark = usable.data();  // not through the thread_local in the loop: a TLS lookup per point
+        for (int i : in_range) mark[std::size_t(i)] = 1;
         IntegralNormals& normals = IntegralNormals::for_this_thread();
-        normals.prepare(view, usable.data(), s.normals);
+        // Normals are asked for on the band only (ascending indices): its rows.
+        normals.prepare(view, usable.data(), s.normals, band.front() / view.width, band.back() / view.width + 1);
         fp = refine_floor(view, band, calibrated.coefficients, s.floor,
                           [&](int i, Eigen::Vector3f& n) { return normals.normal(i, n); });
       }

@@ -28,8 +28,13 @@ class IntegralNormals {
 
   // Builds the window sums over the organized `view`. `usable` (one byte per pixel, or null for
   // "every finite point") marks the points that take part, e.g. those the distance filter kept.
-  void prepare(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s);
-  // The unit normal at pixel i, oriented towards the camera; false (and NaN) when it has none.
+  // Only rows [row_begin, row_end) will be asked for normals (-1: to the last row): the work is
+  // done on them and the half window around them, with the same results as on the whole frame
+  // (the floor band, where segmentation.geometric needs normals, is a part of the image).
+  void prepare(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin = 0,
+               int row_end = -1);
+  // The unit normal at pixel i, oriented towards the camera; false (and NaN) when it has none or
+  // lies outside the rows prepared.
   bool normal(int i, Eigen::Vector3f& n) const;
   bool ready() const { return ready_; }
 
@@ -37,7 +42,8 @@ class IntegralNormals {
   const CloudView* view_ = nullptr;
   std::vector<std::uint8_t> usable_;
   cv::Mat diff_x_, diff_y_;  // CV_32FC4 neighbour differences (Δx, Δy, Δz, 1), 0 where none
-  cv::Mat sum_x_, sum_y_;    // their window sums
+  cv::Mat sum_x_, sum_y_;    // their window sums, over rows [row0_, row0_ + rows)
+  int row0_ = 0, out_begin_ = 0, out_end_ = 0;  // sums start at row0_; normals in [out_begin_, out_end_)
   bool ready_ = false;
 };
 

@@ -133,6 +133,7 @@ GeometricResult segment_pcl_organized(const Frame& frame, const Plane& calibrate
   // §4.3.6, counting voxels per candidate.
   r.candidates.border_checked = true;
   const float inv = float(1.0 / s.voxels.leaf);
+  const ViewBorder frustum(view.intrinsics, view.width, view.height);
   for (const auto& comp : components) {
     Segment seg;
     for (auto i : comp.indices)
@@ -145,7 +146,7 @@ GeometricResult segment_pcl_organized(const Frame& frame, const Plane& calibrate
       const auto& p = view.points[std::size_t(i)];
       cells.insert(FlatIdMap::cell_key(std::int64_t(std::floor(p.x * inv)), std::int64_t(std::floor(p.y * inv)),
                                        std::int64_t(std::floor(p.z * inv))));
-      border = std::min(border, distance_to_view_border({p.x, p.y, p.z}, view.intrinsics, view.width, view.height));
+      border = std::min(border, frustum.distance(p.x, p.y, p.z));
     }
     r.voxels += cells.size();
     describe_segment(view, seg);
