@@ -1,9 +1,8 @@
 // Fault isolation (issue 9 §3): a frame whose segmentation finds nothing costs nothing but its own
-// recognitions. The demo pipeline (pipelines/demo.yaml, at 2 views per angle) runs with a node
+// recognitions. The demo pipeline (pipelines/demo.yaml, 2 views per angle, 12 online frames) runs with a node
 // that empties every other test frame's candidate set: every feature, classifier, vote,
 // multi-view and evaluation node must take the empty set in its stride (the run aborts on any
 // error), and those frames still count as frames with no candidate.
-#include <regex>
 #include <string>
 
 #include "homesight/node.h"
@@ -41,17 +40,25 @@ Registry& registry() {
   return r;
 }
 
+// Replaces every `from` in `text` by `to`; how many.
+int replace_all(std::string& text, const std::string& from, const std::string& to) {
+  int n = 0;
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()), ++n)
+    text.replace(at, from.size(), to);
+  return n;
+}
+
 RunSummary run_demo(const test::TempDir& tmp, const std::string& name, bool drop) {
   std::string yaml = test::read_file(test::source_dir() + "/pipelines/demo.yaml");
   if (drop) {
     // Everything downstream of the segmentation reads the emptied set.
-    yaml = std::regex_replace(yaml, std::regex(R"(segments: segment\.segments)"), "segments: drop.segments");
-    yaml = std::regex_replace(yaml, std::regex(R"(\n  # §3\.3\.4)"),
-                              "\n  drop:\n    type: test.drop_segments\n    inputs: {segments: segment.segments}\n  # §3.3.4");
+    REQUIRE(replace_all(yaml, "segments: segment.segments", "segments: drop.segments") > 0);
+    REQUIRE(replace_all(yaml, "\n  # §3.3.4", "\n  drop:\n    type: test.drop_segments\n    inputs: {segments: segment.segments}\n  # §3.3.4") == 1);
   }
   test::write_file(tmp / (name + ".yaml"), yaml);
   LoadOptions load;
   load.vars = {"per_angle=2"};
+  load.sets = {"test.frames=12"};  // 12 of the tour's 40 frames, 6 of them emptied
   const Graph g = load_graph(tmp / (name + ".yaml"), registry(), load);
   RunOptions o;
   o.out_dir = tmp / name;
