@@ -21,10 +21,6 @@ namespace homesight::io::pcd {
 
 namespace {
 
-[[noreturn]] void bad(const std::string& path, const std::string& why) {
-  throw data_error("corrupt PCD file " + path + ": " + why);
-}
-
 std::uint8_t pcl_datatype(char type, int size) {
   using F = pcl::PCLPointField;
   switch (type) {
@@ -69,7 +65,7 @@ std::vector<std::uint8_t> unpack(const std::string& path, const Header& h) {
   std::vector<std::uint8_t> by_field(h.raw_bytes());
   const unsigned got = pcl::lzfDecompress(packed.data(), h.compressed_bytes, by_field.data(), unsigned(by_field.size()));
   if (got != by_field.size())
-    bad(path, "the compressed block does not unpack to " + std::to_string(by_field.size()) + " bytes (corrupt LZF data)");
+    corrupt(path, "the compressed block does not unpack to " + std::to_string(by_field.size()) + " bytes (corrupt LZF data)");
   std::vector<std::uint8_t> out(by_field.size());
   const std::size_t step = h.point_bytes();
   std::size_t block = 0, offset = 0;
@@ -91,18 +87,16 @@ void put(std::vector<std::uint8_t>& out, T v) {
 // One ascii value as its field's element type; false when it is not a number of that type (an
 // integer field takes integers only, in range; a float field any finite value it can hold, or nan/inf).
 bool put_value(std::vector<std::uint8_t>& out, char type, int size, const std::string& w) {
-  char* end = nullptr;
-  errno = 0;
   if (type == 'F') {
-    const double d = std::strtod(w.c_str(), &end);
-    if (end != w.c_str() + w.size() || errno == ERANGE) return false;
+    double d = 0;
+    if (!files::parse_double(w, d)) return false;
     if (size == 8) return put(out, d), true;
     if (std::isfinite(d) && std::fabs(d) > double(std::numeric_limits<float>::max())) return false;
     return put(out, float(d)), true;
   }
   if (type == 'I') {
-    const long long v = std::strtoll(w.c_str(), &end, 10);
-    if (end != w.c_str() + w.size() || errno == ERANGE) return false;
+    long long v = 0;
+    if (!files::parse_int(w, v)) return false;
     const long long hi = size == 8 ? std::numeric_limits<long long>::max() : (1LL << (8 * size - 1)) - 1;
     if (v > hi || v < -hi - 1) return false;
     switch (size) {
@@ -113,6 +107,8 @@ bool put_value(std::vector<std::uint8_t>& out, char type, int size, const std::s
     }
   }
   if (w[0] == '-') return false;  // strtoull would wrap it
+  char* end = nullptr;
+  errno = 0;
   const unsigned long long v = std::strtoull(w.c_str(), &end, 10);
   if (end != w.c_str() + w.size() || errno == ERANGE) return false;
   if (size < 8 && v > (1ULL << (8 * size)) - 1) return false;
@@ -142,17 +138,17 @@ std::vector<std::uint8_t> parse_ascii(const std::string& path, const Header& h) 
     if (t.empty()) continue;
     if (++n > h.points) break;
     if (t.size() != values)
-      bad(path, "line " + std::to_string(line_no) + " has " + std::to_string(t.size()) + " values, " + std::to_string(values) + " expected");
+      corrupt(path, "line " + std::to_string(line_no) + " has " + std::to_string(t.size()) + " values, " + std::to_string(values) + " expected");
     std::size_t k = 0;
     for (std::size_t f = 0; f < h.fields.size(); ++f)
       for (int c = 0; c < h.counts[f]; ++c, ++k)
         if (!put_value(out, h.types[f], h.sizes[f], t[k]))
-          bad(path, "line " + std::to_string(line_no) + ": '" + t[k].substr(0, 40) + "' is not a " +
+          corrupt(path, "line " + std::to_string(line_no) + ": '" + t[k].substr(0, 40) + "' is not a " +
                         (h.types[f] == 'F' ? std::string("number") : std::to_string(8 * h.sizes[f]) + "-bit integer") +
                         " (field '" + h.fields[f].substr(0, 40) + "')");
   }
   if (n != h.points)
-    bad(path, "it has " + std::string(n > h.points ? "more than " + std::to_string(h.points) : std::to_string(n)) +
+    corrupt(path, "it has " + std::string(n > h.points ? "more than " + std::to_string(h.points) : std::to_string(n)) +
                   " points but its header says " + std::to_string(h.points));
   return out;
 }

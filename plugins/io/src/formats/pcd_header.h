@@ -27,6 +27,9 @@ struct Header {
   int field(const std::string& name) const;  // index, or -1
 };
 
+// Throws the data Error for a malformed PCD file: "corrupt PCD file PATH: WHY".
+[[noreturn]] void corrupt(const std::string& path, const std::string& why);
+
 // Parses and checks the header of `path`, and that the file is long enough for what it promises
 // (binary), or that its compressed block can unpack to it (binary_compressed). Ascii bodies are
 // checked line by line as they are decoded. Refuses, under an address-space limit (`homesight

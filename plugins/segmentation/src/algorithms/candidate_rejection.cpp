@@ -11,10 +11,6 @@ ViewBorder::ViewBorder(const Intrinsics& k, int width, int height)
   nl_ = std::hypot(fx_, l_), nr_ = std::hypot(fx_, r_), nt_ = std::hypot(fy_, t_), nb_ = std::hypot(fy_, b_);
 }
 
-float distance_to_view_border(const Eigen::Vector3f& p, const Intrinsics& k, int width, int height) {
-  return ViewBorder(k, width, height).distance(p.x(), p.y(), p.z());
-}
-
 void describe_segment(const CloudView& view, Segment& s) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   BoundingBox box;

@@ -11,13 +11,11 @@
 
 namespace homesight::seg {
 
-// The perpendicular distance (m) from p to the nearest side plane of the camera's viewing
+// The perpendicular distance (m) from a point to the nearest side plane of the camera's viewing
 // frustum — the four planes through the optical centre and the image's outer pixel edges
-// (u = −½, u = W − ½, v = −½, v = H − ½). Negative outside the field of view.
-float distance_to_view_border(const Eigen::Vector3f& p, const Intrinsics& k, int width, int height);
-
-// The same, with the four planes' norms computed once per frame: it runs for every point of every
-// candidate, where four hypot() calls a point were a tenth of segmentation.geometric's time.
+// (u = −½, u = W − ½, v = −½, v = H − ½). Negative outside the field of view. The planes' norms
+// are computed once per frame: this runs for every point of every candidate, where four hypot()
+// calls a point were a tenth of segmentation.geometric's time.
 class ViewBorder {
  public:
   ViewBorder(const Intrinsics& k, int width, int height);
