@@ -6,7 +6,9 @@
 //   build/bin/bench_segmentation                  # Google Benchmark timings, then the comparison
 //   build/bin/bench_segmentation --benchmark_filter=none   # the comparison only
 // Environment: HOMESIGHT_BENCH_SCENES (simulated scenes, default 10), HOMESIGHT_BENCH_REPEATS
-// (timings per frame and method in the comparison, default 5).
+// (timings per frame and method in the comparison, default 5), HOMESIGHT_BENCH_METHODS (a
+// comma-separated subset of the three methods for the comparison, e.g. to profile one; the
+// speed-ups and targets need all three).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -111,12 +113,17 @@ double median(std::vector<double> v) {
 int compare() {
   const auto& fs = frames();
   const int repeats = env_int("HOMESIGHT_BENCH_REPEATS", 5);
+  const char* only = std::getenv("HOMESIGHT_BENCH_METHODS");
+  std::vector<std::string> methods;
+  for (const char* m : kMethods)
+    if (!only || ("," + std::string(only) + ",").find("," + std::string(m) + ",") != std::string::npos) methods.push_back(m);
+  const std::size_t nm = methods.size();
   std::vector<std::unique_ptr<NodeHarness>> nodes;
-  for (const char* m : kMethods) nodes.push_back(std::make_unique<NodeHarness>(registry(), m));
-  std::vector<std::vector<double>> ms(3), ms_sim(3), ms_real(3);
+  for (const auto& m : methods) nodes.push_back(std::make_unique<NodeHarness>(registry(), m));
+  std::vector<std::vector<double>> ms(nm), ms_sim(nm), ms_real(nm);
   for (int r = 0; r < repeats; ++r)
     for (const BenchFrame& f : fs)
-      for (std::size_t m = 0; m < 3; ++m) {
+      for (std::size_t m = 0; m < nm; ++m) {
         nodes[m]->input("frame", f.frame).input("plane", f.plane);
         const auto t0 = std::chrono::steady_clock::now();
         PortValues out = nodes[m]->process();
@@ -127,10 +134,14 @@ int compare() {
       }
   std::printf("\nSame-run comparison: %zu frames x %d repeats, one thread (median ms per frame)\n", fs.size(), repeats);
   std::printf("%-28s %10s %10s %10s\n", "method", "all", "simulated", "real");
-  double med[3];
-  for (std::size_t m = 0; m < 3; ++m) {
+  std::vector<double> med(nm);
+  for (std::size_t m = 0; m < nm; ++m) {
     med[m] = median(ms[m]);
-    std::printf("%-28s %10.2f %10.2f %10.2f\n", kMethods[m], med[m], median(ms_sim[m]), median(ms_real[m]));
+    std::printf("%-28s %10.2f %10.2f %10.2f\n", methods[m].c_str(), med[m], median(ms_sim[m]), median(ms_real[m]));
+  }
+  if (nm != 3) {
+    std::printf("(HOMESIGHT_BENCH_METHODS chose %zu of the 3 methods: no speed-ups, no target check)\n", nm);
+    return 0;
   }
   const double stock = med[1] / med[0], organized = med[2] / med[0];
   std::printf("speed-up over pcl_stock %.1fx, over pcl_organized %.1fx\n", stock, organized);

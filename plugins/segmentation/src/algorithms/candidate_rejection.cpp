@@ -34,43 +34,58 @@ CandidateSet reject_candidates(const CloudView& view, const VoxelSet& voxels, co
   CandidateSet out;
   out.border_checked = view.organized;
   const std::size_t nc = clusters.size();
-  // Full resolution: mark each point with its cluster, then one scan in index order gives every
-  // candidate its indices ascending without sorting.
+  // Full resolution: the voxels' points in frame order give every candidate its indices
+  // ascending without sorting.
   std::vector<int> cluster_of_voxel(voxels.size(), -1);
   for (std::size_t c = 0; c < nc; ++c)
     for (int v : clusters[c]) cluster_of_voxel[std::size_t(v)] = int(c);
+  const std::vector<int>& points = voxels.sorted_points;
+  std::vector<int> cluster_of(points.size());
   std::vector<int> count(nc, 0);
-  int lo = int(view.size), hi = -1;
-  thread_local std::vector<int> cluster_of_point;  // reused: one int per pixel
-  cluster_of_point.assign(view.size, -1);
-  for (std::size_t v = 0; v < voxels.size(); ++v) {
-    const int c = cluster_of_voxel[v];
-    if (c < 0) continue;
-    for (int k = voxels.offsets[v]; k < voxels.offsets[v + 1]; ++k) {
-      const int i = voxels.members[std::size_t(k)];
-      cluster_of_point[std::size_t(i)] = c;
-      lo = std::min(lo, i), hi = std::max(hi, i);
-      ++count[std::size_t(c)];
-    }
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const int c = cluster_of_voxel[std::size_t(voxels.sorted_voxels[k])];
+    cluster_of[k] = c;
+    if (c >= 0) ++count[std::size_t(c)];
   }
+  // Indices, centroid sums, bounding boxes and border distances, in one pass.
   std::vector<Segment> all(nc);
   for (std::size_t c = 0; c < nc; ++c) all[c].indices.reserve(std::size_t(count[c]));
-  std::vector<float> border(nc, 1e9f);
+  std::vector<Eigen::Vector3d> sums(nc, Eigen::Vector3d::Zero());
+  BoundingBox none;
+  none.x0 = none.y0 = 1 << 30;
+  none.x1 = none.y1 = -1;
+  std::vector<BoundingBox> boxes(nc, none);
+  std::vector<ViewBorder::Nearest> nearest(nc);
   const ViewBorder frustum(view.intrinsics, view.width, view.height);
-  for (int i = lo; i <= hi; ++i) {
-    const int c = cluster_of_point[std::size_t(i)];
+  const int W = std::max(1, view.width);
+  int v = 0, row_begin = 0;  // the current point's image row and its first index
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const int c = cluster_of[k];
     if (c < 0) continue;
-    all[std::size_t(c)].indices.push_back(i);
+    const int i = points[k];
+    const std::size_t ci = std::size_t(c);
+    all[ci].indices.push_back(i);
+    const auto& p = view.points[i];
+    sums[ci] += Eigen::Vector3d(p.x, p.y, p.z);
     if (out.border_checked) {
-      const auto& p = view.points[i];
-      border[std::size_t(c)] = std::min(border[std::size_t(c)], frustum.distance(p.x, p.y, p.z));
+      if (i >= row_begin + W) v = i / W, row_begin = v * W;  // a division per row, not per point
+      const int u = i - row_begin;
+      BoundingBox& b = boxes[ci];
+      b.x0 = std::min(b.x0, u), b.x1 = std::max(b.x1, u);
+      b.y0 = std::min(b.y0, v), b.y1 = std::max(b.y1, v);
+      frustum.add(nearest[ci], p.x, p.y, p.z);
     }
+  }
+  for (std::size_t c = 0; c < nc; ++c) {
+    Segment& seg = all[c];
+    const bool any = !seg.indices.empty();
+    seg.centroid = any ? Eigen::Vector3f((sums[c] / double(seg.indices.size())).cast<float>()) : Eigen::Vector3f::Zero();
+    seg.bbox = out.border_checked && any ? boxes[c] : BoundingBox{};
   }
   for (std::size_t c = 0; c < nc; ++c) {
     const std::size_t nv = clusters[c].size();
     const bool size_ok = nv >= std::size_t(std::max<long long>(0, s.min_voxels)) && (s.max_voxels < 0 || nv <= std::size_t(s.max_voxels));
-    const bool border_ok = !out.border_checked || border[c] >= float(s.border_margin);
-    describe_segment(view, all[c]);
+    const bool border_ok = !out.border_checked || frustum.distance(nearest[c]) >= float(s.border_margin);
     if (size_ok && border_ok) {
       out.kept.push_back(std::move(all[c]));
       out.kept_voxels.push_back(nv);

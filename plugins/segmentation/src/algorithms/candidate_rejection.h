@@ -13,16 +13,27 @@ namespace homesight::seg {
 
 // The perpendicular distance (m) from a point to the nearest side plane of the camera's viewing
 // frustum — the four planes through the optical centre and the image's outer pixel edges
-// (u = −½, u = W − ½, v = −½, v = H − ½). Negative outside the field of view. The planes' norms
-// are computed once per frame: this runs for every point of every candidate, where four hypot()
-// calls a point were a tenth of segmentation.geometric's time.
+// (u = −½, u = W − ½, v = −½, v = H − ½). Negative outside the field of view. A candidate's
+// distance is the least over its points: each plane's unnormalised distance is folded into a
+// running minimum (`Nearest`), and the planes' norms divide once per candidate — dividing by a
+// positive constant keeps the order, so this is the minimum of the points' distances, exactly.
 class ViewBorder {
  public:
   ViewBorder(const Intrinsics& k, int width, int height);
+  struct Nearest {
+    double left = 1e300, right = 1e300, top = 1e300, bottom = 1e300;
+  };
+  void add(Nearest& m, float x, float y, float z) const {
+    m.left = std::min(m.left, x * fx_ + l_ * z), m.right = std::min(m.right, r_ * z - x * fx_);
+    m.top = std::min(m.top, y * fy_ + t_ * z), m.bottom = std::min(m.bottom, b_ * z - y * fy_);
+  }
+  float distance(const Nearest& m) const {
+    return float(std::min(std::min(m.left / nl_, m.right / nr_), std::min(m.top / nt_, m.bottom / nb_)));
+  }
   float distance(float x, float y, float z) const {
-    const double dl = (x * fx_ + l_ * z) / nl_, dr = (r_ * z - x * fx_) / nr_;
-    const double dt = (y * fy_ + t_ * z) / nt_, db = (b_ * z - y * fy_) / nb_;
-    return float(std::min(std::min(dl, dr), std::min(dt, db)));
+    Nearest m;
+    add(m, x, y, z);
+    return distance(m);
   }
 
  private:

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 
 namespace homesight::seg {
 
@@ -26,20 +25,21 @@ bool upright(const PlaneCoefficients& pl, const FloorSearch& s) {
 }
 
 // Planes out of one view, largest first.
-std::vector<RansacPlane> planes_of(const CloudView& v, std::vector<int> pts, const FloorSearch& s, int max_planes,
-                                   std::mt19937_64& rng) {
+std::vector<RansacPlane> planes_of(const CloudView& v, const std::vector<int>& indices, const FloorSearch& s,
+                                   int max_planes, std::mt19937_64& rng) {
+  PointSet pts = gather(v, indices);
   RansacSettings rs;
   rs.threshold = s.threshold;
   rs.iterations = s.iterations;
   rs.score_sample = 3000;
   std::vector<RansacPlane> out;
   const std::size_t min_support = std::max<std::size_t>(50, pts.size() / 50);
+  rs.min_inliers = min_support - 1;
   for (int k = 0; k < max_planes && pts.size() >= min_support; ++k) {
-    RansacPlane pl = ransac_plane(v, pts, rs, rng);
-    if (!pl.found || pl.inliers.size() < min_support) break;
-    std::vector<int> rest;
-    std::set_difference(pts.begin(), pts.end(), pl.inliers.begin(), pl.inliers.end(), std::back_inserter(rest));
-    pts = std::move(rest);
+    RansacPlane pl = ransac_plane(pts, rs, rng);
+    if (!pl.found || pl.count < min_support) break;
+    pts = std::move(pl.outliers);
+    pl.inliers = PointSet{};  // the callers want the plane and its count
     pl.plane = orient_towards_camera(pl.plane);
     out.push_back(std::move(pl));
   }
@@ -73,7 +73,7 @@ FloorFound calibrate_floor(const std::vector<const CloudView*>& frames, const Fl
     if (!upright(pl.plane, s)) continue;
     f.found = true;
     f.plane = pl.plane;
-    f.support = pl.inliers.size();
+    f.support = pl.count;
     return f;
   }
   f.reason = "no plane within the tilt limit of the up axis in the calibration frames";
@@ -96,14 +96,14 @@ FloorFound find_floor_in_frame(const CloudView& frame, const FloorSearch& s) {
     return f;
   }
   std::size_t largest = 0;
-  for (const auto& pl : up) largest = std::max(largest, pl.inliers.size());
+  for (const auto& pl : up) largest = std::max(largest, pl.count);
   // Lowest along up = the camera highest above it: the largest signed distance of the camera.
   const RansacPlane* best = nullptr;
   for (const auto& pl : up)
-    if (3 * pl.inliers.size() >= largest && (!best || pl.plane[3] > best->plane[3])) best = &pl;
+    if (3 * pl.count >= largest && (!best || pl.plane[3] > best->plane[3])) best = &pl;
   f.found = true;
   f.plane = best->plane;
-  f.support = best->inliers.size();
+  f.support = best->count;
   return f;
 }
 

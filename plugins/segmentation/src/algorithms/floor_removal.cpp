@@ -14,6 +14,16 @@ std::vector<int> floor_band(const CloudView& view, const std::vector<int>& point
   return out;
 }
 
+FloorPlane floor_from_support(const PlaneAccumulator& support, const PlaneCoefficients& calibrated, const FloorSettings& s) {
+  FloorPlane out{calibrated, false, support.count()};
+  PlaneCoefficients pca;
+  if (support.count() > std::size_t(std::max<long long>(0, s.min_points)) && support.plane(pca)) {
+    out.plane = orient_like(pca, calibrated.head<3>());
+    out.refined = true;
+  }
+  return out;
+}
+
 FloorSplit split_by_floor(const CloudView& view, const std::vector<int>& points, const PlaneCoefficients& floor,
                           const FloorSettings& s) {
   FloorSplit out;

@@ -21,27 +21,30 @@ struct FloorPlane {
   bool refined = false;   // false: too few floor points seen, the calibrated plane is kept
   std::size_t support = 0;  // band points with an agreeing normal
 };
+// The plane Algorithm 1 ends with, from the sums of the band points with an agreeing normal.
+FloorPlane floor_from_support(const PlaneAccumulator& support, const PlaneCoefficients& calibrated, const FloorSettings& s);
+
+// A band point's normal agrees with the floor's: n · n_floor > normal_dot (written out, so the
+// composite's unrolled loop and the chain compute it alike).
+inline bool floor_like(float nx, float ny, float nz, const Eigen::Vector3f& floor_normal, float min_dot) {
+  return nx * floor_normal[0] + ny * floor_normal[1] + nz * floor_normal[2] > min_dot;
+}
+
 template <class NormalAt>
 FloorPlane refine_floor(const CloudView& view, const std::vector<int>& band, const PlaneCoefficients& calibrated,
                         const FloorSettings& s, NormalAt&& normal_at) {
-  FloorPlane out{calibrated, false, 0};
-  if (band.size() <= std::size_t(std::max<long long>(0, s.min_points))) return out;  // cannot be exceeded
+  PlaneAccumulator acc;
+  if (band.size() <= std::size_t(std::max<long long>(0, s.min_points)))  // cannot be exceeded
+    return FloorPlane{calibrated, false, 0};
   const Eigen::Vector3f nf = calibrated.head<3>();
   const float min_dot = float(s.normal_dot);
-  PlaneAccumulator acc;
   Eigen::Vector3f n;
   for (int i : band) {
-    if (!normal_at(i, n) || n.dot(nf) <= min_dot) continue;
+    if (!normal_at(i, n) || !floor_like(n[0], n[1], n[2], nf, min_dot)) continue;
     const auto& p = view.points[i];
     acc.add(p.x, p.y, p.z);
   }
-  out.support = acc.count();
-  PlaneCoefficients pca;
-  if (acc.count() > std::size_t(s.min_points) && acc.plane(pca)) {
-    out.plane = orient_like(pca, nf);
-    out.refined = true;
-  }
-  return out;
+  return floor_from_support(acc, calibrated, s);
 }
 
 // Step 3: split `points` by their height above the (refined) floor: at most `margin` above it

@@ -1,8 +1,10 @@
 #pragma once
-// The whole chapter 4 chain in one pass over shared buffers (segmentation.geometric): the same
-// stage functions the chain nodes call, without the values between them, and with normals
-// computed only where floor removal reads them — and not at all when too few points lie near
-// the calibrated floor for Algorithm 1 to re-estimate it.
+// The whole chapter 4 chain over shared buffers (segmentation.geometric), with the chain nodes'
+// results: the distance filter, floor band, floor refinement, floor split and label image are
+// three fused passes over the pixels instead of a list per stage; normals are streamed only over
+// the floor band's rows, where floor removal reads them, and not at all when too few points lie
+// near the calibrated floor for Algorithm 1 to re-estimate it. Wall removal, the voxel grid,
+// clustering and rejection are the chain's own functions.
 #include <string>
 #include <vector>
 

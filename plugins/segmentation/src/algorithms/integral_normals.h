@@ -11,9 +11,18 @@
 // compares the two on the real scans). Depth edges (the depth-change factor) are handled by
 // dropping the differences that straddle one: |Δz| > 2 · factor · (z + 1) per pixel step, PCL's
 // threshold.
+//
+// The window sums are streamed row by row rather than kept as images: running column sums over
+// a ring of difference rows, then prefix sums along the row, from which a pixel's window is one
+// subtraction — segmentation.geometric reads them once, on the floor band, while they are in
+// cache. The running column sums restart every kRestartRows rows, so a row's sums do not depend
+// on which row a scan began at: the composite (band rows only) and segmentation.normals (every
+// row) get bit-identical normals.
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
-#include <opencv2/core.hpp>
+#include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "algorithms/cloud_view.h"
@@ -21,30 +30,84 @@
 
 namespace homesight::seg {
 
+// A pixel's window sums: of the horizontal neighbour differences (Δx, Δy, Δz, count) and of the
+// vertical ones.
+struct NormalWindow {
+  float h[4], v[4];
+};
+
+// One row of window sums: prefix sums along the row of the column sums, zero-padded so that the
+// window of pixel u is prefix[u + k] − prefix[u].
+class NormalRow {
+ public:
+  NormalRow(const NormalWindow* prefix, int k) : prefix_(prefix), k_(k) {}
+  NormalWindow at(int u) const {
+    const NormalWindow& a = prefix_[u + k_];
+    const NormalWindow& b = prefix_[u];
+    NormalWindow w;
+    for (int c = 0; c < 4; ++c) w.h[c] = a.h[c] - b.h[c], w.v[c] = a.v[c] - b.v[c];
+    return w;
+  }
+
+ private:
+  const NormalWindow* prefix_;
+  int k_;
+};
+
 class IntegralNormals {
  public:
+  static constexpr int kRestartRows = 32;
+
   // One estimator per thread, its buffers reused from frame to frame.
   static IntegralNormals& for_this_thread();
 
-  // Builds the window sums over the organized `view`. `usable` (one byte per pixel, or null for
-  // "every finite point") marks the points that take part, e.g. those the distance filter kept.
-  // Only rows [row_begin, row_end) will be asked for normals (-1: to the last row): the work is
-  // done on them and the half window around them, with the same results as on the whole frame
-  // (the floor band, where segmentation.geometric needs normals, is a part of the image).
-  void prepare(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin = 0,
-               int row_end = -1);
-  // The unit normal at pixel i, oriented towards the camera; false (and NaN) when it has none or
-  // lies outside the rows prepared.
-  bool normal(int i, Eigen::Vector3f& n) const;
-  bool ready() const { return ready_; }
+  // Streams the window sums of rows [row_begin, row_end) of the organized `view` (-1: to the
+  // last row), in order: row_fn(v, row) with row.at(u) for u in [0, width). `usable` (one byte
+  // per pixel, or null for "every finite point") marks the points that take part, e.g. those
+  // the distance filter kept. False (no call) when the view is not organized or smaller than 3×3.
+  template <class RowFn>
+  bool scan(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin, int row_end,
+            RowFn&& row_fn) {
+    return scan_rows(view, usable, s, row_begin, row_end, &call<RowFn>, &row_fn);
+  }
+
+  // The unit normal of the pixel with these window sums at point p, oriented towards the camera
+  // (the origin); `ok` false when the window holds no difference in either direction (n is
+  // then meaningless). Without a branch, so that a loop over a row overlaps the square roots
+  // and divisions of neighbouring pixels; normal() below is the same arithmetic.
+  static void normal_of(const NormalWindow& w, const pcl::PointXYZRGBA& p, float& nx, float& ny, float& nz, bool& ok) {
+    const float ax = w.v[0], ay = w.v[1], az = w.v[2], bx = w.h[0], by = w.h[1], bz = w.h[2];
+    const float cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;  // a × b
+    const float len = std::sqrt(cx * cx + cy * cy + cz * cz);
+    ok = (w.h[3] >= 0.5f) & (w.v[3] >= 0.5f) & (len > 0.f) & (len <= std::numeric_limits<float>::max());
+    const float inv = 1.f / (ok ? len : 1.f);
+    nx = cx * inv, ny = cy * inv, nz = cz * inv;
+    const float towards = nx * p.x + ny * p.y + nz * p.z > 0.f ? -1.f : 1.f;  // the viewpoint is the origin
+    nx *= towards, ny *= towards, nz *= towards;
+  }
+  // The same, as a vector: false (and NaN) without a normal.
+  static bool normal(const NormalWindow& w, const pcl::PointXYZRGBA& p, Eigen::Vector3f& n) {
+    bool ok;
+    normal_of(w, p, n[0], n[1], n[2], ok);
+    if (!ok) n.setConstant(std::numeric_limits<float>::quiet_NaN());
+    return ok;
+  }
 
  private:
-  const CloudView* view_ = nullptr;
-  std::vector<std::uint8_t> usable_;
-  cv::Mat diff_x_, diff_y_;  // CV_32FC4 neighbour differences (Δx, Δy, Δz, 1), 0 where none
-  cv::Mat sum_x_, sum_y_;    // their window sums, over rows [row0_, row0_ + rows)
-  int row0_ = 0, out_begin_ = 0, out_end_ = 0;  // sums start at row0_; normals in [out_begin_, out_end_)
-  bool ready_ = false;
+  using RowCallback = void (*)(void* fn, int v, const NormalRow& row);
+  template <class RowFn>
+  static void call(void* fn, int v, const NormalRow& row) {
+    (*static_cast<std::remove_reference_t<RowFn>*>(fn))(v, row);
+  }
+  bool scan_rows(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin, int row_end,
+                 RowCallback cb, void* fn);
+  void difference_row(const CloudView& view, int r, NormalWindow* out, NormalWindow* columns, bool leaving) const;
+
+  std::vector<std::uint8_t> usable_;   // usable and finite, for the rows a scan reads
+  std::vector<NormalWindow> ring_;     // the last k difference rows, row r in slot r mod k
+  std::vector<NormalWindow> columns_;  // column sums of the current row, with k zero columns of padding
+  std::vector<NormalWindow> prefix_;   // the current row's prefix sums of columns_
+  float factor_ = 0.02f;
 };
 
 }  // namespace homesight::seg

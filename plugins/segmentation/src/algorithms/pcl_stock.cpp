@@ -158,6 +158,7 @@ GeometricResult segment_pcl_stock(const Frame& frame, const Plane& calibrated, c
       voxels.offsets.push_back(int(voxels.members.size()));
       voxels.centroids.push_back((*voxel_cloud)[v].getVector3fMap());
     }
+    index_members(voxels, view.size);
   }
   r.voxels = voxels.size();
 

@@ -24,25 +24,17 @@ PlaneCoefficients usable_plane(const Eigen::Vector4f& c) {
 bool PlaneAccumulator::plane(PlaneCoefficients& out) const {
   if (n_ < 3) return false;
   const double inv = 1.0 / double(n_);
-  const Eigen::Vector3d mean(s_[0] * inv, s_[1] * inv, s_[2] * inv);
+  const Eigen::Vector3d mean(sx_ * inv, sy_ * inv, sz_ * inv);
+  const double ss[3][3] = {{sxx_, sxy_, sxz_}, {sxy_, syy_, syz_}, {sxz_, syz_, szz_}};
   Eigen::Matrix3d cov;
   for (int i = 0; i < 3; ++i)
-    for (int j = i; j < 3; ++j) cov(i, j) = cov(j, i) = ss_[i][j] * inv - mean[i] * mean[j];
+    for (int j = i; j < 3; ++j) cov(i, j) = cov(j, i) = ss[i][j] * inv - mean[i] * mean[j];
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
   if (es.info() != Eigen::Success) return false;
   const Eigen::Vector3d normal = es.eigenvectors().col(0);  // smallest eigenvalue first
   if (!normal.allFinite() || normal.norm() < 0.5) return false;
   out = PlaneCoefficients(float(normal[0]), float(normal[1]), float(normal[2]), float(-normal.dot(mean)));
   return true;
-}
-
-bool fit_plane_least_squares(const CloudView& view, const std::vector<int>& indices, PlaneCoefficients& out) {
-  PlaneAccumulator acc;
-  for (int i : indices) {
-    const auto& p = view.points[i];
-    acc.add(p.x, p.y, p.z);
-  }
-  return acc.plane(out);
 }
 
 namespace {
@@ -57,33 +49,57 @@ bool plane_through(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eig
   return true;
 }
 
-std::vector<int> inliers_of(const CloudView& view, const std::vector<int>& candidates, const PlaneCoefficients& pl,
-                            float threshold) {
-  std::vector<int> in;
-  in.reserve(candidates.size());
-  for (int i : candidates)
-    if (std::fabs(signed_distance(pl, view.points[i])) <= threshold) in.push_back(i);
-  return in;
+// The inlier test, as signed_distance() computes it, over the set's arrays.
+inline bool inlier(float a, float b, float c, float d, float x, float y, float z, float threshold) {
+  return std::fabs(a * x + b * y + c * z + d) <= threshold;
+}
+
+std::size_t count_inliers(const PointSet& pts, const PlaneCoefficients& pl, float threshold) {
+  const float a = pl[0], b = pl[1], c = pl[2], d = pl[3];
+  const float* X = pts.x.data();
+  const float* Y = pts.y.data();
+  const float* Z = pts.z.data();
+  std::uint32_t n = 0;  // 32 bits: the loop vectorises 4 points wide
+  for (std::size_t k = 0; k < pts.size(); ++k) n += inlier(a, b, c, d, X[k], Y[k], Z[k], threshold);
+  return n;
+}
+
+// Splits the candidates by `pl` (without a branch per point: walls and objects interleave).
+void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers, PointSet& in,
+                    PointSet& out) {
+  const std::size_t n = pts.size();
+  in.resize(inliers + 1), out.resize(n - inliers + 1);  // one spare slot each: both are written
+  const float a = pl[0], b = pl[1], c = pl[2], d = pl[3];
+  std::size_t na = 0, nb = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const float x = pts.x[k], y = pts.y[k], z = pts.z[k];
+    const int i = pts.index[k];
+    const bool t = inlier(a, b, c, d, x, y, z, threshold);
+    in.index[na] = i, in.x[na] = x, in.y[na] = y, in.z[na] = z;
+    out.index[nb] = i, out.x[nb] = x, out.y[nb] = y, out.z[nb] = z;
+    na += t, nb += !t;
+  }
+  in.resize(na), out.resize(nb);
 }
 
 }  // namespace
 
-RansacPlane ransac_plane(const CloudView& view, const std::vector<int>& candidates, const RansacSettings& s,
-                         std::mt19937_64& rng) {
+RansacPlane ransac_plane(const PointSet& candidates, const RansacSettings& s, std::mt19937_64& rng) {
   RansacPlane result;
   if (candidates.size() < 3) return result;
 
-  // The scoring sample: every candidate when few, else a random draw (with replacement).
-  std::vector<Eigen::Vector3f> sample;
+  // The scoring sample: every candidate when few, else a random draw (with replacement); kept
+  // as separate coordinate arrays so that scoring a hypothesis is one vectorised loop.
   const std::size_t n = candidates.size();
   const bool subsample = s.score_sample > 0 && n > std::size_t(s.score_sample);
   const std::size_t m = subsample ? std::size_t(s.score_sample) : n;
-  sample.reserve(m);
+  std::vector<float> sx(m), sy(m), sz(m);
   std::uniform_int_distribution<std::size_t> pick(0, n - 1);
   for (std::size_t k = 0; k < m; ++k) {
-    const auto& p = view.points[candidates[subsample ? pick(rng) : k]];
-    sample.emplace_back(p.x, p.y, p.z);
+    const std::size_t j = subsample ? pick(rng) : k;
+    sx[k] = candidates.x[j], sy[k] = candidates.y[j], sz[k] = candidates.z[j];
   }
+  auto sample = [&](std::size_t k) { return Eigen::Vector3f(sx[k], sy[k], sz[k]); };
 
   const float thr = float(s.threshold);
   std::uniform_int_distribution<std::size_t> pick_sample(0, m - 1);
@@ -92,9 +108,11 @@ RansacPlane ransac_plane(const CloudView& view, const std::vector<int>& candidat
   double needed = double(s.iterations);
   for (int it = 0; it < s.iterations && double(it) < needed; ++it) {
     PlaneCoefficients h;
-    if (!plane_through(sample[pick_sample(rng)], sample[pick_sample(rng)], sample[pick_sample(rng)], h)) continue;
-    std::size_t score = 0;
-    for (const auto& p : sample) score += std::fabs(h.head<3>().dot(p) + h[3]) <= thr;
+    const std::size_t a = pick_sample(rng), b = pick_sample(rng), c = pick_sample(rng);
+    if (!plane_through(sample(a), sample(b), sample(c), h)) continue;
+    const float ha = h[0], hb = h[1], hc = h[2], hd = h[3];
+    std::uint32_t score = 0;  // 32 bits: the loop vectorises 4 points wide
+    for (std::size_t k = 0; k < m; ++k) score += inlier(ha, hb, hc, hd, sx[k], sy[k], sz[k], thr);
     if (score > best_score) {
       best_score = score;
       best = h;
@@ -107,15 +125,24 @@ RansacPlane ransac_plane(const CloudView& view, const std::vector<int>& candidat
   }
   if (best_score < 3) return result;
 
-  std::vector<int> in = inliers_of(view, candidates, best, thr);
-  PlaneCoefficients refined;
-  if (in.size() >= 3 && fit_plane_least_squares(view, in, refined)) {
-    std::vector<int> again = inliers_of(view, candidates, refined, thr);
-    if (again.size() >= in.size()) best = refined, in = std::move(again);
+  // Least squares on the best hypothesis' inliers; keep the refit when it holds at least as many.
+  PlaneAccumulator acc;
+  {
+    const float a = best[0], b = best[1], c = best[2], d = best[3];
+    for (std::size_t k = 0; k < n; ++k) {
+      const float x = candidates.x[k], y = candidates.y[k], z = candidates.z[k];
+      if (inlier(a, b, c, d, x, y, z, thr)) acc.add(x, y, z);
+    }
   }
-  result.found = in.size() >= 3;
+  result.count = acc.count();
+  PlaneCoefficients refined;
+  if (acc.count() >= 3 && acc.plane(refined)) {
+    const std::size_t again = count_inliers(candidates, refined, thr);
+    if (again >= result.count) best = refined, result.count = again;
+  }
+  result.found = result.count >= 3;
   result.plane = best;
-  result.inliers = std::move(in);
+  if (result.count > s.min_inliers) split_by_plane(candidates, best, thr, result.count, result.inliers, result.outliers);
   return result;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "algorithms/cloud_view.h"
+#include "algorithms/point_set.h"
 
 namespace homesight::seg {
 
@@ -31,13 +32,21 @@ PlaneCoefficients usable_plane(const Eigen::Vector4f& coefficients);
 // covariance's smallest eigenvector (PCA). Double sums: 300k points of a metre or so.
 class PlaneAccumulator {
  public:
+  // Scalar members, not arrays: a local accumulator then lives in registers in the hot loops.
   void add(float x, float y, float z) {
+    const double px = x, py = y, pz = z;
     ++n_;
-    const double p[3] = {x, y, z};
-    for (int i = 0; i < 3; ++i) {
-      s_[i] += p[i];
-      for (int j = i; j < 3; ++j) ss_[i][j] += p[i] * p[j];
-    }
+    sx_ += px, sy_ += py, sz_ += pz;
+    sxx_ += px * px, sxy_ += px * py, sxz_ += px * pz;
+    syy_ += py * py, syz_ += py * pz, szz_ += pz * pz;
+  }
+  // add(x, y, z) when `take`, else nothing — without a branch (adding zero leaves a sum as it is).
+  void add_if(bool take, float x, float y, float z) {
+    const double px = take ? double(x) : 0.0, py = take ? double(y) : 0.0, pz = take ? double(z) : 0.0;
+    n_ += take;
+    sx_ += px, sy_ += py, sz_ += pz;
+    sxx_ += px * px, sxy_ += px * py, sxz_ += px * pz;
+    syy_ += py * py, syz_ += py * pz, szz_ += pz * pz;
   }
   std::size_t count() const { return n_; }
   // False when fewer than 3 points or degenerate.
@@ -45,29 +54,34 @@ class PlaneAccumulator {
 
  private:
   std::size_t n_ = 0;
-  double s_[3] = {0, 0, 0};
-  double ss_[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  double sx_ = 0, sy_ = 0, sz_ = 0;
+  double sxx_ = 0, sxy_ = 0, sxz_ = 0, syy_ = 0, syz_ = 0, szz_ = 0;
 };
-
-bool fit_plane_least_squares(const CloudView& view, const std::vector<int>& indices, PlaneCoefficients& out);
 
 struct RansacSettings {
   double threshold = 0.05;   // m, inlier distance
   int iterations = 200;      // hypotheses at most
   int score_sample = 2000;   // hypotheses are scored on this many random candidates (0 = all)
   double probability = 0.99;  // stop once a better hypothesis is this unlikely
+  // A plane with at most this many inliers is reported (found, plane, count) without its inlier
+  // and outlier lists: the caller discards it, and the lists are a pass that costs.
+  std::size_t min_inliers = 0;
 };
 
 struct RansacPlane {
   bool found = false;
   PlaneCoefficients plane = PlaneCoefficients(0, -1, 0, 0);
-  std::vector<int> inliers;  // ascending, a subset of the candidates
+  std::size_t count = 0;      // inliers
+  PointSet inliers;   // a subset of the candidates (empty when count ≤ min_inliers)
+  PointSet outliers;  // the other candidates (likewise)
 };
 
-// RANSAC plane among `candidates` (indices into view, ascending): hypotheses from three random
+// RANSAC plane among `candidates`: hypotheses from three random
 // points, scored on a random sample of the candidates; the best is refitted by least squares on
 // all its inliers, whose set is then taken again (as PCL's optimised SACSegmentation does).
-RansacPlane ransac_plane(const CloudView& view, const std::vector<int>& candidates, const RansacSettings& s,
-                         std::mt19937_64& rng);
+// The refit sums the inliers without listing them, its inliers are counted, and a last pass
+// splits the candidates into inliers and outliers at once (callers iterate on the outliers
+// without a set difference) — only for a plane of more than min_inliers.
+RansacPlane ransac_plane(const PointSet& candidates, const RansacSettings& s, std::mt19937_64& rng);
 
 }  // namespace homesight::seg

@@ -1,5 +1,6 @@
 #include "algorithms/voxel_grid.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "algorithms/flat_hash.h"
@@ -7,19 +8,60 @@
 namespace homesight::seg {
 
 VoxelSet voxelize(const CloudView& view, const std::vector<int>& points, double leaf) {
+  return voxelize(view, gather(view, points), leaf);
+}
+
+VoxelSet voxelize(const CloudView& view, const PointSet& points, double leaf) {
   VoxelSet out;
   const std::size_t n = points.size();
   if (n == 0) {
     out.offsets.push_back(0);
     return out;
   }
+  // `points` ascending (callers' contract) keeps `out.sorted_points` ascending.
   const float inv = float(1.0 / leaf);
-  FlatIdMap cells(n / 4 + 16);
+  FlatIdMap cells(n / 16 + 64);  // a 2 cm voxel holds tens of Kinect points; the map grows if not
   std::vector<int> voxel_of(n);
+  // The cells first, in one loop over the coordinate arrays that vectorises (floor by truncation
+  // and correction; coordinates clamped to the ±2^20 cells a key holds).
+  Buffer<std::uint64_t> keys(n);
+  {
+    const float lim = float(1 << 20) - 1.f;
+    auto cell = [lim](float v) {
+      v = std::min(std::max(v, -lim), lim);
+      const int t = int(v);
+      return std::int64_t(t - (v < float(t)));
+    };
+    for (std::size_t k = 0; k < n; ++k)
+      keys[k] = FlatIdMap::cell_key(cell(points.x[k] * inv), cell(points.y[k] * inv), cell(points.z[k] * inv));
+  }
+  // Neighbouring pixels mostly fall in the same voxel: the cell of the previous point, then the
+  // cell last seen in the same image column (the row above, for an organized cloud), are tried
+  // before the hash map. The centroid sums are taken in the same pass.
+  std::vector<Eigen::Vector3d> sums;
+  sums.reserve(n / 8 + 16);
+  const int W = std::max(1, view.width);
+  std::vector<std::uint64_t> column_key(std::size_t(W), 0);
+  std::vector<int> column_voxel(std::size_t(W), -1);
+  std::uint64_t last_key = 0;
+  int last_voxel = -1, row_begin = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    const auto& p = view.points[points[k]];
-    voxel_of[k] = cells.insert(FlatIdMap::cell_key(std::int64_t(std::floor(p.x * inv)), std::int64_t(std::floor(p.y * inv)),
-                                                   std::int64_t(std::floor(p.z * inv))));
+    const int i = points.index[k];
+    const std::uint64_t key = keys[k];
+    if (i >= row_begin + W) row_begin = i - i % W;  // a division per row, not per point
+    const std::size_t u = std::size_t(i - row_begin);
+    if (last_voxel < 0 || key != last_key) {
+      last_key = key;
+      if (column_voxel[u] >= 0 && column_key[u] == key) {
+        last_voxel = column_voxel[u];
+      } else {
+        last_voxel = cells.insert(key);
+        if (std::size_t(last_voxel) == sums.size()) sums.emplace_back(Eigen::Vector3d::Zero());
+      }
+    }
+    column_key[u] = key, column_voxel[u] = last_voxel;
+    voxel_of[k] = last_voxel;
+    sums[std::size_t(last_voxel)] += Eigen::Vector3d(points.x[k], points.y[k], points.z[k]);
   }
   const std::size_t nv = cells.size();
   // Counting sort of the points by voxel (stable, so members stay ascending).
@@ -28,16 +70,22 @@ VoxelSet voxelize(const CloudView& view, const std::vector<int>& points, double 
   for (std::size_t v = 0; v < nv; ++v) out.offsets[v + 1] += out.offsets[v];
   out.members.resize(n);
   std::vector<int> fill(out.offsets.begin(), out.offsets.end() - 1);
-  std::vector<Eigen::Vector3d> sums(nv, Eigen::Vector3d::Zero());
-  for (std::size_t k = 0; k < n; ++k) {
-    const int v = voxel_of[k];
-    out.members[std::size_t(fill[v]++)] = points[k];
-    const auto& p = view.points[points[k]];
-    sums[v] += Eigen::Vector3d(p.x, p.y, p.z);
-  }
+  for (std::size_t k = 0; k < n; ++k) out.members[std::size_t(fill[std::size_t(voxel_of[k])]++)] = points.index[k];
   out.centroids.resize(nv);
   for (std::size_t v = 0; v < nv; ++v) out.centroids[v] = (sums[v] / double(out.points(v))).cast<float>();
+  out.sorted_points.assign(points.index.begin(), points.index.end());
+  out.sorted_voxels = std::move(voxel_of);
   return out;
+}
+
+void index_members(VoxelSet& voxels, std::size_t frame_size) {
+  std::vector<int> voxel_at(frame_size, -1);
+  for (std::size_t v = 0; v < voxels.size(); ++v)
+    for (int k = voxels.offsets[v]; k < voxels.offsets[v + 1]; ++k) voxel_at[std::size_t(voxels.members[std::size_t(k)])] = int(v);
+  voxels.sorted_points.clear();
+  voxels.sorted_voxels.clear();
+  for (std::size_t i = 0; i < frame_size; ++i)
+    if (voxel_at[i] >= 0) voxels.sorted_points.push_back(int(i)), voxels.sorted_voxels.push_back(voxel_at[i]);
 }
 
 }  // namespace homesight::seg

@@ -6,16 +6,6 @@
 
 namespace homesight::seg {
 
-namespace {
-// a \ b for ascending index lists.
-std::vector<int> minus(const std::vector<int>& a, const std::vector<int>& b) {
-  std::vector<int> out;
-  out.reserve(a.size() - std::min(a.size(), b.size()));
-  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
-  return out;
-}
-}  // namespace
-
 std::size_t points_behind(const CloudView& view, const PlaneCoefficients& plane, double margin, std::size_t sample) {
   if (view.size == 0) return 0;
   const Eigen::Vector3f n = plane.head<3>();
@@ -42,32 +32,41 @@ bool is_wall(const CloudView& view, const PlaneCoefficients& plane,
   return double(b) <= s.max_behind * double(inliers);
 }
 
-WallRemoval remove_walls(const CloudView& view, const std::vector<int>& points, const PlaneCoefficients& floor,
+WallRemoval remove_walls(const CloudView& view, const PointSet& points, const PlaneCoefficients& floor,
                          const WallSettings& s) {
   WallRemoval out;
-  std::vector<int> temp = points;
+  PointSet temp;
+  const PointSet* current = &points;  // the temporary cloud: `points`, then each plane's outliers
   std::mt19937_64 rng(s.seed);
   RansacSettings rs;
   rs.threshold = s.threshold;
   rs.iterations = s.iterations;
   rs.score_sample = s.score_sample;
   const std::size_t min_points = std::size_t(std::max<long long>(0, s.min_points));
+  rs.min_inliers = min_points;
   std::vector<int> walls;
-  for (int k = 0; k < s.max_planes && temp.size() >= std::max<std::size_t>(min_points, 3); ++k) {
-    RansacPlane pl = ransac_plane(view, temp, rs, rng);
-    if (!pl.found || pl.inliers.size() <= min_points) break;
-    WallPlane wp{pl.plane, pl.inliers.size(), false, 0};
-    wp.wall = is_wall(view, pl.plane, pl.inliers.size(), floor, s, &wp.behind);
+  PointSet kept;  // the inliers of planes that are not walls: they stay
+  for (int k = 0; k < s.max_planes && current->size() >= std::max<std::size_t>(min_points, 3); ++k) {
+    RansacPlane pl = ransac_plane(*current, rs, rng);
+    if (!pl.found || pl.count <= min_points) break;
+    WallPlane wp{pl.plane, pl.count, false, 0};
+    wp.wall = is_wall(view, pl.plane, pl.count, floor, s, &wp.behind);
     out.planes.push_back(wp);
-    temp = minus(temp, pl.inliers);
     if (wp.wall) {
       std::vector<int> merged;
       merged.reserve(walls.size() + pl.inliers.size());
-      std::merge(walls.begin(), walls.end(), pl.inliers.begin(), pl.inliers.end(), std::back_inserter(merged));
+      std::merge(walls.begin(), walls.end(), pl.inliers.index.begin(), pl.inliers.index.end(), std::back_inserter(merged));
       walls = std::move(merged);
+    } else {
+      kept = merge(kept, pl.inliers);
     }
+    temp = std::move(pl.outliers);
+    current = &temp;
   }
-  out.remaining = minus(points, walls);
+  // What the planes left, and the planes that are not walls.
+  if (!kept.empty()) out.remaining = merge(*current, kept);
+  else if (current == &temp) out.remaining = std::move(temp);
+  else out.remaining = points;
   out.walls = std::move(walls);
   return out;
 }

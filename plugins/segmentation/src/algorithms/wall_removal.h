@@ -28,7 +28,7 @@ bool is_wall(const CloudView& view, const PlaneCoefficients& plane,
              std::size_t inliers, const PlaneCoefficients& floor, const WallSettings& s, std::size_t* behind = nullptr);
 
 struct WallRemoval {
-  std::vector<int> remaining;  // ascending
+  PointSet remaining;          // ascending
   std::vector<int> walls;      // ascending
   std::vector<WallPlane> planes;  // every large plane found, in order
 };
@@ -38,7 +38,7 @@ struct WallRemoval {
 // a large horizontal plane — a table — stays for the object stage). Stops when no plane is
 // found, the plane is not larger than min_points, or fewer than min_points points remain (the
 // thesis' stopping rule, its typo corrected), or after max_planes planes.
-WallRemoval remove_walls(const CloudView& view, const std::vector<int>& points, const PlaneCoefficients& floor,
+WallRemoval remove_walls(const CloudView& view, const PointSet& points, const PlaneCoefficients& floor,
                          const WallSettings& s);
 
 }  // namespace homesight::seg

@@ -1,4 +1,6 @@
 // segmentation.normals — integral-image normals, average 3-D gradient (thesis §3.3.4).
+#include <limits>
+
 #include "algorithms/integral_normals.h"
 #include "nodes/node_support.h"
 #include "nodes/registration.h"
@@ -31,21 +33,27 @@ class NormalsNode : public Node {
       usable.assign(view.size, 0);
       for (int i : checked_indices(ctx, "indices", view)) usable[std::size_t(i)] = 1;
     }
-    IntegralNormals& est = IntegralNormals::for_this_thread();
-    est.prepare(view, usable.empty() ? nullptr : usable.data(), s_);
-    if (!est.ready() && view.size > 0) log_.add(ctx.sample().id, "unorganized cloud: no integral-image normals");
     auto cloud = std::make_shared<pcl::PointCloud<pcl::Normal>>();
-    cloud->resize(view.size);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    pcl::Normal none;
+    none.normal_x = none.normal_y = none.normal_z = none.curvature = nan;
+    cloud->points.assign(view.size, none);
     cloud->width = std::uint32_t(view.width);
     cloud->height = std::uint32_t(view.height);
     cloud->is_dense = false;
-    Eigen::Vector3f n;
-    for (std::size_t i = 0; i < view.size; ++i) {
-      est.normal(int(i), n);
-      auto& o = (*cloud)[i];
-      o.normal_x = n[0], o.normal_y = n[1], o.normal_z = n[2];
-      o.curvature = std::numeric_limits<float>::quiet_NaN();
-    }
+    const std::uint8_t* in = usable.empty() ? nullptr : usable.data();
+    const bool organized = IntegralNormals::for_this_thread().scan(
+        view, in, s_, 0, -1, [&](int v, const NormalRow& sums) {
+          const std::size_t row = std::size_t(v) * std::size_t(view.width);
+          Eigen::Vector3f n;
+          for (int u = 0; u < view.width; ++u) {
+            const std::size_t i = row + std::size_t(u);
+            if ((in && !in[i]) || !view.valid(i) || !IntegralNormals::normal(sums.at(u), view.points[i], n)) continue;
+            auto& o = (*cloud)[i];
+            o.normal_x = n[0], o.normal_y = n[1], o.normal_z = n[2];
+          }
+        });
+    if (!organized && view.size > 0) log_.add(ctx.sample().id, "unorganized cloud: no integral-image normals");
     ctx.out<Normals>("normals", Normals{cloud});
     watch.emit(ctx);
   }

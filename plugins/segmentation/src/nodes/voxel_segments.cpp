@@ -41,6 +41,7 @@ VoxelSet segments_to_voxels(const ProcessContext& ctx, const std::string& port, 
     v.offsets.push_back(int(v.members.size()));
     v.centroids.push_back(segs[k].centroid);
   }
+  index_members(v, view.size);
   return v;
 }
 

@@ -26,8 +26,8 @@ class WallRemovalNode : public Node {
   void process(ProcessContext& ctx) override {
     const StopWatch watch;
     const CloudView view(frame_input(ctx));
-    WallRemoval w = remove_walls(view, checked_indices(ctx, "indices", view), ctx.in<Plane>("plane").coefficients, s_);
-    ctx.out<Indices>("indices", Indices{std::move(w.remaining)});
+    WallRemoval w = remove_walls(view, gather(view, checked_indices(ctx, "indices", view)), ctx.in<Plane>("plane").coefficients, s_);
+    ctx.out<Indices>("indices", Indices{std::vector<int>(w.remaining.index.begin(), w.remaining.index.end())});
     ctx.out<Indices>("walls", Indices{std::move(w.walls)});
     watch.emit(ctx);
   }
