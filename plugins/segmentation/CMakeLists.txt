@@ -1,5 +1,6 @@
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 file(GLOB_RECURSE segmentation_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-homesight_add_plugin(segmentation SOURCES ${segmentation_sources} LIBS ${PCL_LIBRARIES} ${OpenCV_LIBS})
+homesight_add_plugin(segmentation SOURCES ${segmentation_sources} LIBS ${PCL_LIBRARIES})
 target_include_directories(homesight_segmentation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_include_directories(homesight_segmentation SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# No stage reads errno: without it a square root is one instruction, not a branch to the libm
+# call that would set it (the floor band's normals take one per pixel).
+target_compile_options(homesight_segmentation PRIVATE -fno-math-errno)

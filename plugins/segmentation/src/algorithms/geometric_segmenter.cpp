@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "algorithms/euclidean_clustering.h"
 #include "algorithms/floor_projection.h"
@@ -67,13 +68,15 @@ FloorPlane refine_floor_on_band(const CloudView& view, const std::uint8_t* mark,
   const Eigen::Vector3f nf = calibrated.head<3>();
   const float min_dot = float(s.floor.normal_dot);
   PlaneAccumulator acc;
+  const pcl::PointXYZRGBA* points = view.points;
+  const int W = view.width;
   IntegralNormals::for_this_thread().scan(
-      view, mark, s.normals, range.band_rows_begin, range.band_rows_end, [&](int v, const NormalRow& sums) {
-        const std::size_t row = std::size_t(v) * std::size_t(view.width);
+      view, mark, s.normals, range.band_rows_begin, range.band_rows_end, [&acc, nf, min_dot, mark, points, W](int v, const NormalRow& sums) {
+        const std::size_t row = std::size_t(v) * std::size_t(W);
         const std::uint8_t* m = mark + row;
-        const pcl::PointXYZRGBA* P = view.points + row;
+        const pcl::PointXYZRGBA* P = points + row;
         PlaneAccumulator a = acc;  // a local copy the compiler keeps in registers, written back per row
-        for (int u = 0; u < view.width; ++u) {
+        for (int u = 0; u < W; ++u) {
           if (m[u] != kInBand) continue;
           float nx, ny, nz;
           bool ok;

@@ -2,19 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace homesight::seg {
 
-namespace {
-
-void add(NormalWindow& a, const NormalWindow& b) {
-  for (int c = 0; c < 4; ++c) a.h[c] += b.h[c], a.v[c] += b.v[c];
-}
-void subtract(NormalWindow& a, const NormalWindow& b) {
-  for (int c = 0; c < 4; ++c) a.h[c] -= b.h[c], a.v[c] -= b.v[c];
-}
-
-}  // namespace
 
 IntegralNormals& IntegralNormals::for_this_thread() {
   thread_local IntegralNormals n;
@@ -34,17 +25,21 @@ void IntegralNormals::difference_row(const CloudView& view, int r, NormalWindow*
   auto continuous = [factor](float za, float zb) { return std::fabs(za - zb) <= 2.f * factor * (std::fabs(za) + 1.f) * 2.f; };
   const std::size_t row = std::size_t(r) * std::size_t(W);
   const bool vertical = r >= 1 && r + 1 < H;
+  // (x, y, z, ·) of a point as one vector; the fourth lane is replaced by the count.
+  auto xyz = [P](std::size_t i) {
+    Float4 q;
+    std::memcpy(&q, P[i].data, sizeof q);
+    return q;
+  };
   for (int u = 0; u < W; ++u) {
     NormalWindow d{};
     if (u >= 1 && u + 1 < W) {
       const std::size_t l = row + std::size_t(u) - 1, rt = row + std::size_t(u) + 1;
-      if (U[l] & U[rt] & continuous(P[l].z, P[rt].z))
-        d.h[0] = P[rt].x - P[l].x, d.h[1] = P[rt].y - P[l].y, d.h[2] = P[rt].z - P[l].z, d.h[3] = 1.f;
+      if (U[l] & U[rt] & continuous(P[l].z, P[rt].z)) d.h = xyz(rt) - xyz(l), d.h[3] = 1.f;
     }
     if (vertical) {
       const std::size_t a = row - std::size_t(W) + std::size_t(u), b = row + std::size_t(W) + std::size_t(u);
-      if (U[a] & U[b] & continuous(P[a].z, P[b].z))
-        d.v[0] = P[b].x - P[a].x, d.v[1] = P[b].y - P[a].y, d.v[2] = P[b].z - P[a].z, d.v[3] = 1.f;
+      if (U[a] & U[b] & continuous(P[a].z, P[b].z)) d.v = xyz(b) - xyz(a), d.v[3] = 1.f;
     }
     if (columns) {
       if (leaving) subtract(columns[u], out[u]);

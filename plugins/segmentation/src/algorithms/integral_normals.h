@@ -30,11 +30,16 @@
 
 namespace homesight::seg {
 
+// Four floats added as one (the GCC/Clang vector extension: SSE on x86-64, NEON on arm64).
+typedef float Float4 __attribute__((vector_size(16)));
+
 // A pixel's window sums: of the horizontal neighbour differences (Δx, Δy, Δz, count) and of the
 // vertical ones.
 struct NormalWindow {
-  float h[4], v[4];
+  Float4 h, v;
 };
+inline void add(NormalWindow& a, const NormalWindow& b) { a.h += b.h, a.v += b.v; }
+inline void subtract(NormalWindow& a, const NormalWindow& b) { a.h -= b.h, a.v -= b.v; }
 
 // One row of window sums: prefix sums along the row of the column sums, zero-padded so that the
 // window of pixel u is prefix[u + k] − prefix[u].
@@ -44,9 +49,7 @@ class NormalRow {
   NormalWindow at(int u) const {
     const NormalWindow& a = prefix_[u + k_];
     const NormalWindow& b = prefix_[u];
-    NormalWindow w;
-    for (int c = 0; c < 4; ++c) w.h[c] = a.h[c] - b.h[c], w.v[c] = a.v[c] - b.v[c];
-    return w;
+    return NormalWindow{a.h - b.h, a.v - b.v};
   }
 
  private:

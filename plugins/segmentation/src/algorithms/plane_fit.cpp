@@ -24,8 +24,10 @@ PlaneCoefficients usable_plane(const Eigen::Vector4f& c) {
 bool PlaneAccumulator::plane(PlaneCoefficients& out) const {
   if (n_ < 3) return false;
   const double inv = 1.0 / double(n_);
-  const Eigen::Vector3d mean(sx_ * inv, sy_ * inv, sz_ * inv);
-  const double ss[3][3] = {{sxx_, sxy_, sxz_}, {sxy_, syy_, syz_}, {sxz_, syz_, szz_}};
+  const double sxx = ss_xx_xy_[0], sxy = ss_xx_xy_[1], sxz = ss_xz_yz_[0], syz = ss_xz_yz_[1];
+  const double syy = ss_yy_zz_[0], szz = ss_yy_zz_[1];
+  const Eigen::Vector3d mean(s_xy_[0] * inv, s_xy_[1] * inv, s_z_[0] * inv);
+  const double ss[3][3] = {{sxx, sxy, sxz}, {sxy, syy, syz}, {sxz, syz, szz}};
   Eigen::Matrix3d cov;
   for (int i = 0; i < 3; ++i)
     for (int j = i; j < 3; ++j) cov(i, j) = cov(j, i) = ss[i][j] * inv - mean[i] * mean[j];

@@ -32,30 +32,26 @@ PlaneCoefficients usable_plane(const Eigen::Vector4f& coefficients);
 // covariance's smallest eigenvector (PCA). Double sums: 300k points of a metre or so.
 class PlaneAccumulator {
  public:
-  // Scalar members, not arrays: a local accumulator then lives in registers in the hot loops.
-  void add(float x, float y, float z) {
-    const double px = x, py = y, pz = z;
-    ++n_;
-    sx_ += px, sy_ += py, sz_ += pz;
-    sxx_ += px * px, sxy_ += px * py, sxz_ += px * pz;
-    syy_ += py * py, syz_ += py * pz, szz_ += pz * pz;
-  }
+  void add(float x, float y, float z) { add_if(true, x, y, z); }
   // add(x, y, z) when `take`, else nothing — without a branch (adding zero leaves a sum as it is).
+  // The sums run two doubles to a vector (the GCC/Clang vector extension); each is still the
+  // plain running sum in the order the points come.
   void add_if(bool take, float x, float y, float z) {
     const double px = take ? double(x) : 0.0, py = take ? double(y) : 0.0, pz = take ? double(z) : 0.0;
     n_ += take;
-    sx_ += px, sy_ += py, sz_ += pz;
-    sxx_ += px * px, sxy_ += px * py, sxz_ += px * pz;
-    syy_ += py * py, syz_ += py * pz, szz_ += pz * pz;
+    const Double2 xy = {px, py}, xx = {px, px}, zz = {pz, pz}, yz = {py, pz};
+    s_xy_ += xy, s_z_ += Double2{pz, 0.0};
+    ss_xx_xy_ += xx * xy, ss_xz_yz_ += zz * xy, ss_yy_zz_ += yz * yz;
   }
   std::size_t count() const { return n_; }
   // False when fewer than 3 points or degenerate.
   bool plane(PlaneCoefficients& out) const;
 
  private:
+  typedef double Double2 __attribute__((vector_size(16)));
   std::size_t n_ = 0;
-  double sx_ = 0, sy_ = 0, sz_ = 0;
-  double sxx_ = 0, sxy_ = 0, sxz_ = 0, syy_ = 0, syz_ = 0, szz_ = 0;
+  Double2 s_xy_ = {0, 0}, s_z_ = {0, 0};                                // Σx Σy, Σz
+  Double2 ss_xx_xy_ = {0, 0}, ss_xz_yz_ = {0, 0}, ss_yy_zz_ = {0, 0};  // Σxx Σxy, Σxz Σyz, Σyy Σzz
 };
 
 struct RansacSettings {
