@@ -83,6 +83,18 @@ TEST_CASE("the composite node and the chain of nodes agree") {
     check_same(c, ch);
     CHECK(count_label(c.labels, 5) > 0);
   }
+  SUBCASE("an odd normal window, and a floor band starting mid-way through a restart block") {
+    // The composite streams normals over the band's rows only, the chain over every row: their
+    // window sums must agree bit for bit whatever row the band starts at and whatever the window.
+    Scene scene = room_scene();
+    scene.noise = 0.003;
+    const Frame f = render(scene);
+    for (const char* smoothing : {"normal_smoothing: 7", "normal_smoothing: 4", "normal_smoothing: 1"}) {
+      CAPTURE(smoothing);
+      const Outcome c = run_segmenter("segmentation.geometric", f, floor_plane(scene), smoothing);
+      check_same(c, run_chain(f, floor_plane(scene), {{"normals", smoothing}}).out);
+    }
+  }
   for (const char* name : {"milk_cartoon_all_small_clorox.pcd", "region_growing_rgb_tutorial.pcd"}) {
     SUBCASE(name) {
       auto f = load_real(name);
