@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "algorithms/euclidean_clustering.h"
@@ -28,36 +29,42 @@ struct RangePass {
   int band_rows_begin = 0, band_rows_end = 0;  // rows holding band points
 };
 
+// Finite without a branch or a library call, so that the pixel loops vectorise: x·0 is 0 for a
+// finite x, NaN for an infinite or NaN one.
+inline bool finite(float x) { return x * 0.f == 0.f; }
+
 // Pass 1 (§4.3.2 and Algorithm 1 step 1): the distance filter and the band around the
 // calibrated floor as one mark per pixel; labels start as invalid, too far, or rejected (what no
-// later stage claims).
+// later stage claims). Written without branches, the loop vectorises (four points at a time).
 RangePass mark_range(const CloudView& view, double max_distance, const PlaneCoefficients* calibrated, double band,
-                     std::uint8_t* mark, std::uint8_t* labels) {
+                     std::uint8_t* __restrict mark, std::uint8_t* __restrict labels) {
   RangePass r;
-  const float zmax = float(max_distance), b = float(band);
-  const int W = std::max(1, view.width);
-  int first = -1, last = -1;
-  for (std::size_t i = 0; i < view.size; ++i) {
-    const auto& p = view.points[i];
-    // The distance filter's test (points_in_range); x and y are NaN together with z in Kinect
-    // clouds, but check.
-    if (!(p.z > 0.f && p.z <= zmax && std::isfinite(p.x) && std::isfinite(p.y))) {
-      mark[i] = kOut;
-      labels[i] = view.valid(i) ? kTooFar : kInvalid;
-      continue;
-    }
-    ++r.in_range;
-    labels[i] = kRejected;
-    if (calibrated && std::fabs(signed_distance(*calibrated, p)) < b) {
-      mark[i] = kInBand;
-      ++r.band;
-      if (first < 0) first = int(i);
-      last = int(i);
-    } else {
-      mark[i] = kInRange;
-    }
+  const float zmax = float(max_distance), b = calibrated ? float(band) : 0.f;  // no plane: an empty band
+  const PlaneCoefficients plane = calibrated ? *calibrated : PlaneCoefficients(0, 0, 0, 0);
+  const float pa = plane[0], pb = plane[1], pc = plane[2], pd = plane[3];
+  const pcl::PointXYZRGBA* __restrict P = view.points;
+  unsigned in_range = 0, in_band = 0;
+  const std::size_t size = view.size;  // a local: byte stores may alias the view
+  for (std::size_t i = 0; i < size; ++i) {
+    const float x = P[i].x, y = P[i].y, z = P[i].z;
+    const bool fx = finite(x), fy = finite(y), fz = finite(z);
+    // The distance filter's test (points_in_range): x and y are NaN together with z in Kinect
+    // clouds, but check. The band: floor_band's |signed_distance| < band, the same arithmetic.
+    const bool in = (z > 0.f) & (z <= zmax) & fx & fy;
+    const bool near_floor = in & (std::fabs(pa * x + pb * y + pc * z + pd) < b);
+    mark[i] = std::uint8_t(in + near_floor);               // kOut, kInRange, kInBand
+    labels[i] = std::uint8_t(5 * (fx & fy & fz) - in);  // kInvalid, kTooFar, or kRejected (in ⇒ finite)
+    in_range += in, in_band += near_floor;
   }
-  if (first >= 0) r.band_rows_begin = first / W, r.band_rows_end = last / W + 1;
+  static_assert(kOut == 0 && kInRange == 1 && kInBand == 2 && kInvalid == 0 && kTooFar == 5 && kRejected == 4,
+                "mark_range computes the codes");
+  r.in_range = in_range, r.band = in_band;
+  if (in_band > 0) {
+    const int W = std::max(1, view.width);
+    const auto* first = static_cast<const std::uint8_t*>(std::memchr(mark, kInBand, view.size));
+    const auto* last = static_cast<const std::uint8_t*>(memrchr(mark, kInBand, view.size));
+    r.band_rows_begin = int((first - mark) / W), r.band_rows_end = int((last - mark) / W) + 1;
+  }
   return r;
 }
 
@@ -89,32 +96,48 @@ FloorPlane refine_floor_on_band(const CloudView& view, const std::uint8_t* mark,
 }
 
 // Pass 3 (Algorithm 1 step 3): floor and too-high points labelled, the rest gathered for the
-// wall stage.
-PointSet split_on_floor(const CloudView& view, const std::uint8_t* mark, std::size_t in_range,
-                        const PlaneCoefficients* floor, const FloorSettings& s, std::uint8_t* labels, GeometricResult& r) {
-  PointSet rest;
-  rest.resize(in_range);
-  const float margin = float(s.margin), top = float(s.max_height);
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < view.size; ++i) {
-    if (mark[i] == kOut) continue;
-    const auto& p = view.points[i];
-    if (floor) {
-      const float h = signed_distance(*floor, p);
-      if (h <= margin) {
-        labels[i] = kFloor, ++r.floor_points;
-        continue;
-      }
-      if (h > top) {
-        ++r.high_points;
-        continue;
-      }
-    }
-    rest.index[n] = int(i), rest.x[n] = p.x, rest.y[n] = p.y, rest.z[n] = p.z;
-    ++n;
+// wall stage. The classification vectorises; the gathering is a second, light loop.
+PointSet split_on_floor(const CloudView& view, const std::uint8_t* __restrict mark, std::size_t in_range,
+                        const PlaneCoefficients* floor, const FloorSettings& s, std::uint8_t* __restrict labels,
+                        GeometricResult& r) {
+  // No floor known: every point in range remains (a plane through the camera, and limits no
+  // height reaches).
+  const PlaneCoefficients plane = floor ? *floor : PlaneCoefficients(0, 0, 0, 0);
+  const float pa = plane[0], pb = plane[1], pc = plane[2], pd = plane[3];
+  const float margin = floor ? float(s.margin) : -std::numeric_limits<float>::infinity();
+  const float top = floor ? float(s.max_height) : std::numeric_limits<float>::infinity();
+  const pcl::PointXYZRGBA* __restrict P = view.points;
+  thread_local std::vector<std::uint8_t> rest_buffer;
+  rest_buffer.resize(view.size);
+  std::uint8_t* __restrict rest = rest_buffer.data();
+  unsigned on_floor = 0, high = 0;
+  const std::size_t size = view.size;  // a local: byte stores may alias the view
+  for (std::size_t i = 0; i < size; ++i) {
+    // split_by_floor's height: signed_distance(), the same arithmetic.
+    const float h = pa * P[i].x + pb * P[i].y + pc * P[i].z + pd;
+    const bool in = mark[i] != kOut;
+    const bool is_floor = in & (h <= margin), is_high = in & !(h <= margin) & (h > top);
+    labels[i] = is_floor ? std::uint8_t(kFloor) : labels[i];
+    rest[i] = in & !is_floor & !is_high;
+    on_floor += is_floor, high += is_high;
   }
-  rest.resize(n);
-  return rest;
+  r.floor_points = on_floor, r.high_points = high;
+  PointSet out;
+  out.resize(in_range - on_floor - high);
+  // Gathered eight flags at a time: the floor and what is out of range come in long runs.
+  std::size_t n = 0;
+  auto take = [&](std::size_t i) {
+    if (rest[i]) out.index[n] = int(i), out.x[n] = P[i].x, out.y[n] = P[i].y, out.z[n] = P[i].z, ++n;
+  };
+  std::size_t i = 0;
+  for (; i + 8 <= size; i += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, rest + i, sizeof word);
+    if (word)
+      for (std::size_t j = i; j < i + 8; ++j) take(j);
+  }
+  for (; i < size; ++i) take(i);
+  return out;
 }
 
 }  // namespace
