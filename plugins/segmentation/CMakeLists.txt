@@ -1,6 +1,7 @@
 file(GLOB_RECURSE segmentation_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 homesight_add_plugin(segmentation SOURCES ${segmentation_sources} LIBS ${PCL_LIBRARIES})
 target_include_directories(homesight_segmentation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# No stage reads errno: without it a square root is one instruction, not a branch to the libm
-# call that would set it (the floor band's normals take one per pixel).
-target_compile_options(homesight_segmentation PRIVATE -fno-math-errno)
+# No stage reads errno or enables floating-point traps: a square root is then one instruction,
+# not a branch to the libm call that would set errno (the floor band's normals take one per
+# pixel), and masked pixel loops vectorise. Neither flag changes a computed value.
+target_compile_options(homesight_segmentation PRIVATE -fno-math-errno -fno-trapping-math)

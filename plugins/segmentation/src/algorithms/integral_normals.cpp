@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace homesight::seg {
 
@@ -12,41 +11,70 @@ IntegralNormals& IntegralNormals::for_this_thread() {
   return n;
 }
 
+// Row q's points as separate arrays, padded by one unusable point on each side, in slot q mod 3:
+// a difference row reads rows r − 1, r and r + 1, and each row is gathered once for the three
+// (within one scan: scan_rows empties the slots first). An unusable point is gathered as 0 with
+// a usable factor of 0, so its masked differences stay finite.
+const IntegralNormals::GatheredRow& IntegralNormals::gathered(const CloudView& view, int q) {
+  GatheredRow& g = rows_[q % 3];
+  if (g.row == q) return g;
+  const std::size_t W = std::size_t(view.width);
+  g.row = q;
+  g.x.assign(W + 2, 0.f), g.y.assign(W + 2, 0.f), g.z.assign(W + 2, 0.f), g.usable.assign(W + 2, 0.f);
+  const pcl::PointXYZRGBA* P = view.points + std::size_t(q) * W;
+  const std::uint8_t* U = usable_.data() + std::size_t(q) * W;
+  for (std::size_t u = 0; u < W; ++u) {
+    const bool ok = U[u] != 0;
+    g.x[u + 1] = ok ? P[u].x : 0.f, g.y[u + 1] = ok ? P[u].y : 0.f, g.z[u + 1] = ok ? P[u].z : 0.f;
+    g.usable[u + 1] = ok ? 1.f : 0.f;
+  }
+  return g;
+}
+
+namespace {
+
+// The masked differences of one row over gathered (padded) rows c (this row), a (above) and b
+// (below): eight floats a pixel into o. A function of its own, with restrict parameters, so
+// that GCC vectorises it.
+void masked_differences(std::size_t W, float edge, float vertical_mask, const float* __restrict cx,
+                        const float* __restrict cy, const float* __restrict cz, const float* __restrict cu,
+                        const float* __restrict ax, const float* __restrict ay, const float* __restrict az,
+                        const float* __restrict au, const float* __restrict bx, const float* __restrict by,
+                        const float* __restrict bz, const float* __restrict bu, float* __restrict o) {
+  // Padded rows: pixel u is at u + 1, its left neighbour at u, its right one at u + 2.
+  for (std::size_t u = 0; u < W; ++u) {
+    const float zl = cz[u], zr = cz[u + 2], za = az[u + 1], zb = bz[u + 1];
+    // The padding's usable factor is 0: no horizontal difference at the image's sides.
+    const float mh = cu[u] * cu[u + 2] * float(std::fabs(zl - zr) <= edge * (std::fabs(zl) + 1.f) * 2.f);
+    const float mv = vertical_mask * au[u + 1] * bu[u + 1] * float(std::fabs(za - zb) <= edge * (std::fabs(za) + 1.f) * 2.f);
+    float* d = o + 8 * u;
+    d[0] = (cx[u + 2] - cx[u]) * mh, d[1] = (cy[u + 2] - cy[u]) * mh, d[2] = (zr - zl) * mh, d[3] = mh;
+    d[4] = (bx[u + 1] - ax[u + 1]) * mv, d[5] = (by[u + 1] - ay[u + 1]) * mv, d[6] = (zb - za) * mv, d[7] = mv;
+  }
+}
+
+}  // namespace
+
 // Row r's neighbour differences: horizontal between u − 1 and u + 1, vertical between r − 1 and
 // r + 1, each (Δx, Δy, Δz, 1) where both neighbours are usable and no depth edge lies between
-// them, else zero (as outside the image). With `columns`, the row also enters the column sums
-// as it is written, the ring row it replaces (`leaving`) leaving them: (sum − old) + new.
+// them, else zero (as outside the image). With `columns`, the row also enters the column sums,
+// the ring row it replaces (`leaving`) leaving them: (sum − old) + new. Masks are 0/1 factors
+// over the gathered rows, so the loop vectorises.
 void IntegralNormals::difference_row(const CloudView& view, int r, NormalWindow* out, NormalWindow* columns,
-                                     bool leaving) const {
-  const int W = view.width, H = view.height;
-  const pcl::PointXYZRGBA* P = view.points;
-  const std::uint8_t* U = usable_.data();
-  const float factor = factor_;
-  auto continuous = [factor](float za, float zb) { return std::fabs(za - zb) <= 2.f * factor * (std::fabs(za) + 1.f) * 2.f; };
-  const std::size_t row = std::size_t(r) * std::size_t(W);
-  const bool vertical = r >= 1 && r + 1 < H;
-  // (x, y, z, ·) of a point as one vector; the fourth lane is replaced by the count.
-  auto xyz = [P](std::size_t i) {
-    Float4 q;
-    std::memcpy(&q, P[i].data, sizeof q);
-    return q;
-  };
-  for (int u = 0; u < W; ++u) {
-    NormalWindow d{};
-    if (u >= 1 && u + 1 < W) {
-      const std::size_t l = row + std::size_t(u) - 1, rt = row + std::size_t(u) + 1;
-      if (U[l] & U[rt] & continuous(P[l].z, P[rt].z)) d.h = xyz(rt) - xyz(l), d.h[3] = 1.f;
-    }
-    if (vertical) {
-      const std::size_t a = row - std::size_t(W) + std::size_t(u), b = row + std::size_t(W) + std::size_t(u);
-      if (U[a] & U[b] & continuous(P[a].z, P[b].z)) d.v = xyz(b) - xyz(a), d.v[3] = 1.f;
-    }
-    if (columns) {
-      if (leaving) subtract(columns[u], out[u]);
-      add(columns[u], d);
-    }
-    out[u] = d;
-  }
+                                     bool leaving) {
+  const std::size_t W = std::size_t(view.width);
+  const bool vertical = r >= 1 && r + 1 < view.height;
+  const GatheredRow& c = gathered(view, r);
+  const GatheredRow& a = vertical ? gathered(view, r - 1) : c;  // above and below
+  const GatheredRow& b = vertical ? gathered(view, r + 1) : c;
+  // |Δz| > 2 · factor · (z + 1) per pixel step, over two steps: PCL's depth-change threshold.
+  if (columns && leaving)
+    for (std::size_t u = 0; u < W; ++u) subtract(columns[u], out[u]);
+  masked_differences(W, 2.f * factor_, vertical ? 1.f : 0.f, c.x.data(), c.y.data(), c.z.data(), c.usable.data(), a.x.data(),
+                     a.y.data(), a.z.data(), a.usable.data(), b.x.data(), b.y.data(), b.z.data(), b.usable.data(),
+                     reinterpret_cast<float*>(out));  // eight floats a pixel: h (Δx, Δy, Δz, n), v (likewise)
+  if (columns)
+    for (std::size_t u = 0; u < W; ++u) add(columns[u], out[u]);
 }
 
 bool IntegralNormals::scan_rows(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin,
@@ -64,6 +92,7 @@ bool IntegralNormals::scan_rows(const CloudView& view, const std::uint8_t* usabl
   const int rlo = std::max(0, first - h0), rhi = std::min(H, out_end + h1);  // difference rows read
   const int ulo = std::max(0, rlo - 1), uhi = std::min(H, rhi + 1);           // and the points they read
   usable_.resize(view.size);
+  for (GatheredRow& g : rows_) g.row = -1;
   for (std::size_t i = std::size_t(ulo) * W, end = std::size_t(uhi) * W; i < end; ++i)
     usable_[i] = (usable ? usable[i] != 0 : true) && view.valid(i);
 

@@ -104,12 +104,18 @@ class IntegralNormals {
   }
   bool scan_rows(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin, int row_end,
                  RowCallback cb, void* fn);
-  void difference_row(const CloudView& view, int r, NormalWindow* out, NormalWindow* columns, bool leaving) const;
+  struct GatheredRow {
+    int row = -1;
+    std::vector<float> x, y, z, usable;  // usable: 1 or 0, a factor in the vectorised loop
+  };
+  const GatheredRow& gathered(const CloudView& view, int q);
+  void difference_row(const CloudView& view, int r, NormalWindow* out, NormalWindow* columns, bool leaving);
 
   std::vector<std::uint8_t> usable_;   // usable and finite, for the rows a scan reads
   std::vector<NormalWindow> ring_;     // the last k difference rows, row r in slot r mod k
   std::vector<NormalWindow> columns_;  // column sums of the current row, with k zero columns of padding
   std::vector<NormalWindow> prefix_;   // the current row's prefix sums of columns_
+  GatheredRow rows_[3];
   float factor_ = 0.02f;
 };
 
