@@ -20,7 +20,10 @@ const IntegralNormals::GatheredRow& IntegralNormals::gathered(const CloudView& v
   if (g.row == q) return g;
   const std::size_t W = std::size_t(view.width);
   g.row = q;
-  g.x.assign(W + 2, 0.f), g.y.assign(W + 2, 0.f), g.z.assign(W + 2, 0.f), g.usable.assign(W + 2, 0.f);
+  for (std::vector<float>* a : {&g.x, &g.y, &g.z, &g.usable}) {
+    a->resize(W + 2);
+    a->front() = a->back() = 0.f;  // the padding; the pixels are all written below
+  }
   const pcl::PointXYZRGBA* P = view.points + std::size_t(q) * W;
   const std::uint8_t* U = usable_.data() + std::size_t(q) * W;
   for (std::size_t u = 0; u < W; ++u) {
@@ -67,9 +70,9 @@ void IntegralNormals::difference_row(const CloudView& view, int r, NormalWindow*
   const GatheredRow& c = gathered(view, r);
   const GatheredRow& a = vertical ? gathered(view, r - 1) : c;  // above and below
   const GatheredRow& b = vertical ? gathered(view, r + 1) : c;
-  // |Δz| > 2 · factor · (z + 1) per pixel step, over two steps: PCL's depth-change threshold.
   if (columns && leaving)
     for (std::size_t u = 0; u < W; ++u) subtract(columns[u], out[u]);
+  // The depth-change threshold, PCL's: |Δz| > 2 · factor · (z + 1) per pixel step, over two steps.
   masked_differences(W, 2.f * factor_, vertical ? 1.f : 0.f, c.x.data(), c.y.data(), c.z.data(), c.usable.data(), a.x.data(),
                      a.y.data(), a.z.data(), a.usable.data(), b.x.data(), b.y.data(), b.z.data(), b.usable.data(),
                      reinterpret_cast<float*>(out));  // eight floats a pixel: h (Δx, Δy, Δz, n), v (likewise)

@@ -41,8 +41,6 @@ struct PointSet {
 
   std::size_t size() const { return index.size(); }
   bool empty() const { return index.empty(); }
-  void reserve(std::size_t n) { index.reserve(n), x.reserve(n), y.reserve(n), z.reserve(n); }
-  void push_back(int i, float px, float py, float pz) { index.push_back(i), x.push_back(px), y.push_back(py), z.push_back(pz); }
   void resize(std::size_t n) { index.resize(n), x.resize(n), y.resize(n), z.resize(n); }
 };
 
