@@ -7,6 +7,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 file(GLOB io_internal_sources CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/src/formats/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/src/simulator/bvh.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/simulator/cloud_pool.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/src/simulator/geometry.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/src/simulator/kinect.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/src/simulator/object_library.cpp

@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "cloud_pool.h"
 #include "rng.h"
 #include "textures.h"
 
@@ -267,6 +268,7 @@ void cast_depth(const Scene& scene, const Eigen::Isometry3d& camera_to_map, cons
 void render_frame(const Scene& scene, const Eigen::Isometry3d& camera_to_map, const SensorModel& sensor,
                   const RenderRequest& request, Frame& out) {
   static const ToneTable tone;
+  out.cloud.reset();  // an earlier frame's cloud held only here goes back to the pool, for this one
   const Intrinsics& K = sensor.intrinsics;
   const int W = K.width, H = K.height;
   const std::size_t n = static_cast<std::size_t>(W) * H;
@@ -400,7 +402,7 @@ void render_frame(const Scene& scene, const Eigen::Isometry3d& camera_to_map, co
                          : static_cast<float>(sensor.exposure);
   const float cn = static_cast<float>(sensor.colour_noise) * 2.449490f;  // triangular noise of std colour_noise
 
-  auto cloud = std::make_shared<Frame::Cloud>();
+  const std::shared_ptr<Frame::Cloud> cloud = frame_cloud_pool().acquire();
   cloud->width = static_cast<std::uint32_t>(W);
   cloud->height = static_cast<std::uint32_t>(H);
   cloud->is_dense = false;

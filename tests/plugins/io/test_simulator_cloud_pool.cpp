@@ -1,0 +1,95 @@
+// The renderer's cloud pool: a cloud let go comes back reset but with its capacity, the pool keeps
+// no more than it was asked to, clouds may outlive it, and a reused cloud renders the same frame
+// as a new one.
+#include <cstring>
+#include <thread>
+
+#include "simulator/cloud_pool.h"
+#include "simulator/kinect.h"
+#include "simulator/scene.h"
+#include "test_support.h"
+
+using namespace homesight;
+using namespace homesight::io::sim;
+
+TEST_CASE("a released cloud comes back empty, reset, with its capacity") {
+  CloudPool pool(2);
+  const pcl::PointXYZRGBA* storage = nullptr;
+  {
+    auto c = pool.acquire();
+    c->points.resize(1000);
+    c->width = 1000;
+    c->height = 1;
+    c->is_dense = false;
+    c->header.frame_id = "camera";
+    c->sensor_origin_ = Eigen::Vector4f(1, 2, 3, 1);
+    storage = c->points.data();
+    CHECK(pool.idle() == 0);
+  }
+  CHECK(pool.idle() == 1);
+  auto again = pool.acquire();
+  CHECK(pool.idle() == 0);
+  CHECK(again->points.empty());
+  CHECK(again->points.capacity() >= 1000);
+  CHECK(again->points.data() == storage);
+  CHECK(again->width == 0);
+  CHECK(again->height == 0);
+  CHECK(again->is_dense);
+  CHECK(again->header.frame_id.empty());
+  CHECK(again->sensor_origin_ == Eigen::Vector4f::Zero());
+}
+
+TEST_CASE("the pool keeps at most max_kept idle clouds") {
+  CloudPool pool(2);
+  {
+    auto a = pool.acquire(), b = pool.acquire(), c = pool.acquire();
+  }
+  CHECK(pool.idle() == 2);
+}
+
+TEST_CASE("clouds outlive their pool and may be let go on another thread") {
+  std::shared_ptr<Frame::Cloud> survivor, other;
+  {
+    CloudPool pool(1);
+    survivor = pool.acquire();
+    other = pool.acquire();
+    std::thread([c = std::move(other)]() mutable { c.reset(); }).join();
+    CHECK(pool.idle() == 1);
+  }
+  survivor->points.resize(10);
+  survivor.reset();  // the pool is gone; its store lives on in the deleter until now
+}
+
+TEST_CASE("a frame rendered into a recycled cloud equals one rendered into a fresh cloud") {
+  Scene s;
+  Material m;
+  m.albedo = Vec3(0.6f, 0.3f, 0.2f);
+  m.texture = Texture::Noise;
+  const int mat = s.add_material(m);
+  s.add_primitive(Shape::Box, Vec3(0, 0, 2.05f), Mat3::Identity(), Vec3(6, 6, 0.05f), mat, 1, 2);
+  s.add_primitive(Shape::Ellipsoid, Vec3(0.2f, 0.1f, 1.5f), Mat3::Identity(), Vec3(0.3f, 0.2f, 0.2f), mat, 2, 3);
+  s.light.lamp_position = Vec3(0, 0, 0);
+  s.finalize();
+  RenderRequest req;
+  req.seed = 42;
+  Frame first, second;
+  render_frame(s, Eigen::Isometry3d::Identity(), SensorModel{}, req, first);
+  // Scribble over an idle cloud and render again: every byte of the new frame is written anew.
+  {
+    auto c = frame_cloud_pool().acquire();
+    c->points.assign(640 * 480, pcl::PointXYZRGBA(1, 2, 3, 4));
+  }
+  render_frame(s, Eigen::Isometry3d::Identity(), SensorModel{}, req, second);
+  REQUIRE(first.cloud->size() == second.cloud->size());
+  CHECK(first.cloud->width == second.cloud->width);
+  CHECK(first.cloud->height == second.cloud->height);
+  CHECK(first.cloud->is_dense == second.cloud->is_dense);
+  // The fields a cloud carries (x, y, z, rgba), bit for bit (NaN included); PCL leaves the
+  // point's padding bytes unset, and nothing reads or writes them.
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < first.cloud->size(); ++i) {
+    const auto &a = (*first.cloud)[i], &b = (*second.cloud)[i];
+    differing += std::memcmp(a.data, b.data, 3 * sizeof(float)) != 0 || a.rgba != b.rgba;
+  }
+  CHECK(differing == 0);
+}
