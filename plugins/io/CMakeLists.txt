@@ -17,6 +17,11 @@ file(GLOB io_internal_sources CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/src/simulator/dataset_format.cpp)
 homesight_add_plugin_internals(io SOURCES ${io_internal_sources} LIBS ${PCL_LIBRARIES} ${OpenCV_LIBS})
 target_include_directories(homesight_io_internals SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+# The renderer's per-pixel floor, round and square root become inline instructions instead of
+# libm calls (GCC expands them without SSE4.1 only when FP traps are off; errno is never read).
+# Neither flag changes a computed value: the simulated frames stay byte-identical.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/simulator/kinect.cpp
+                            PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 
 file(GLOB_RECURSE io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(REMOVE_ITEM io_sources ${io_internal_sources})

@@ -23,21 +23,60 @@ inline float lattice_value(int x, int y, int z, std::uint32_t seed) {
   return static_cast<float>(lattice_hash(x, y, z, seed) >> 8) * (1.0f / 16777216.0f);
 }
 
-// Smooth value noise in [0, 1) with unit feature size (trilinear, smoothstep-weighted).
+// floor() as an int, without the libm call: exact for |v| < 2^31 (texture coordinates are metres
+// over feature sizes of millimetres at the least).
+inline int floor_int(float v) {
+  const int i = static_cast<int>(v);
+  return i - (v < static_cast<float>(i));
+}
+
+// Smooth value noise in [0, 1) with unit feature size (trilinear, smoothstep-weighted). The eight
+// corner hashes are computed side by side (the xor of the axes' products is the lattice hash), so
+// the compiler can vectorise them.
 inline float value_noise(const Vec3& p, std::uint32_t seed) {
-  const float fx = std::floor(p[0]), fy = std::floor(p[1]), fz = std::floor(p[2]);
-  const int x = static_cast<int>(fx), y = static_cast<int>(fy), z = static_cast<int>(fz);
-  float tx = p[0] - fx, ty = p[1] - fy, tz = p[2] - fz;
+  const int x = floor_int(p[0]), y = floor_int(p[1]), z = floor_int(p[2]);
+  float tx = p[0] - static_cast<float>(x), ty = p[1] - static_cast<float>(y), tz = p[2] - static_cast<float>(z);
   tx = tx * tx * (3 - 2 * tx), ty = ty * ty * (3 - 2 * ty), tz = tz * tz * (3 - 2 * tz);
+  const std::uint32_t hx[2] = {static_cast<std::uint32_t>(x) * 0x8da6b343u, static_cast<std::uint32_t>(x + 1) * 0x8da6b343u};
+  const std::uint32_t hy[2] = {static_cast<std::uint32_t>(y) * 0xd8163841u, static_cast<std::uint32_t>(y + 1) * 0xd8163841u};
+  const std::uint32_t hz[2] = {static_cast<std::uint32_t>(z) * 0xcb1ab31fu, static_cast<std::uint32_t>(z + 1) * 0xcb1ab31fu};
+  float c[8];  // corner (i & 1, i >> 1 & 1, i >> 2)
+  for (int i = 0; i < 8; ++i) {
+    std::uint32_t h = seed ^ hx[i & 1] ^ hy[(i >> 1) & 1] ^ hz[i >> 2];
+    h ^= h >> 16;
+    h *= 0x7feb352du;
+    h ^= h >> 15;
+    h *= 0x846ca68bu;
+    h ^= h >> 16;
+    c[i] = static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
+  }
   auto lerp = [](float a, float b, float t) { return a + (b - a) * t; };
-  const float c00 = lerp(lattice_value(x, y, z, seed), lattice_value(x + 1, y, z, seed), tx);
-  const float c10 = lerp(lattice_value(x, y + 1, z, seed), lattice_value(x + 1, y + 1, z, seed), tx);
-  const float c01 = lerp(lattice_value(x, y, z + 1, seed), lattice_value(x + 1, y, z + 1, seed), tx);
-  const float c11 = lerp(lattice_value(x, y + 1, z + 1, seed), lattice_value(x + 1, y + 1, z + 1, seed), tx);
+  const float c00 = lerp(c[0], c[1], tx), c10 = lerp(c[2], c[3], tx);
+  const float c01 = lerp(c[4], c[5], tx), c11 = lerp(c[6], c[7], tx);
   return lerp(lerp(c00, c10, ty), lerp(c01, c11, ty), tz);
 }
 
-inline int floor_int(float v) { return static_cast<int>(std::floor(v)); }
+// value_noise(p.x, p.y, 0): with z on the lattice, tz = 0 and the upper corners weigh exactly
+// nothing, so four hashes give the same number.
+inline float value_noise_z0(float px, float py, std::uint32_t seed) {
+  const int x = floor_int(px), y = floor_int(py);
+  float tx = px - static_cast<float>(x), ty = py - static_cast<float>(y);
+  tx = tx * tx * (3 - 2 * tx), ty = ty * ty * (3 - 2 * ty);
+  const std::uint32_t hx[2] = {static_cast<std::uint32_t>(x) * 0x8da6b343u, static_cast<std::uint32_t>(x + 1) * 0x8da6b343u};
+  const std::uint32_t hy[2] = {static_cast<std::uint32_t>(y) * 0xd8163841u, static_cast<std::uint32_t>(y + 1) * 0xd8163841u};
+  float c[4];
+  for (int i = 0; i < 4; ++i) {
+    std::uint32_t h = seed ^ hx[i & 1] ^ hy[i >> 1];  // z = 0 contributes 0 * C = 0
+    h ^= h >> 16;
+    h *= 0x7feb352du;
+    h ^= h >> 15;
+    h *= 0x846ca68bu;
+    h ^= h >> 16;
+    c[i] = static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
+  }
+  auto lerp = [](float a, float b, float t) { return a + (b - a) * t; };
+  return lerp(lerp(c[0], c[1], tx), lerp(c[2], c[3], tx), ty);
+}
 
 inline Vec3 texture_albedo(const Material& m, const Vec3& p) {
   switch (m.texture) {
@@ -70,7 +109,7 @@ inline Vec3 texture_albedo(const Material& m, const Vec3& p) {
       const float in_len = along / 1.2f - std::floor(along / 1.2f);
       if (in_plank < 0.03f || in_len < 0.005f) return m.albedo2;
       const float tint = 0.85f + 0.3f * lattice_value(plank, floor_int(along / 1.2f), 0, 5u);
-      const float grain = 0.8f + 0.4f * value_noise(Vec3(p[0] * 3.0f, p[1] * 40.0f, 0.0f), 9u);
+      const float grain = 0.8f + 0.4f * value_noise_z0(p[0] * 3.0f, p[1] * 40.0f, 9u);
       return m.albedo * (tint * grain);
     }
     case Texture::Tiles: {
