@@ -58,10 +58,11 @@ nodes:
     type: segmentation.geometric
     cache: true
     inputs: {frame: source.frame, plane: floor.plane}
-  # §3.3.4: integral-image normals of the frame, for SPRH.
+  # §3.3.4: integral-image normals for SPRH, on the candidates' rows only (the whole-frame
+  # normals there, bit for bit).
   normals:
     type: segmentation.normals
-    inputs: {frame: source.frame}
+    inputs: {frame: source.frame, segments: segment.segments}
 
   # §6.3.1: the three features of chapter 6 at every size of the grid.
   sprh3:

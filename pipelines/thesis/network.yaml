@@ -45,9 +45,10 @@ nodes:
     type: segmentation.geometric
     cache: true
     inputs: {frame: source.frame, plane: floor.plane}
+  # §3.3.4: integral-image normals for SPRH, on the candidates' rows only.
   normals:
     type: segmentation.normals
-    inputs: {frame: source.frame}
+    inputs: {frame: source.frame, segments: segment.segments}
 
   # §5.3: the four features at the sizes of chapter 5.
   sift:

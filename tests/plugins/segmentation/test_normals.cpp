@@ -2,6 +2,8 @@
 // NaN holes — compared with stock PCL on synthetic holes and on the real scans.
 #include <pcl/features/integral_image_normal.h>
 
+#include <cstring>
+
 #include "seg_fixtures.h"
 
 using namespace homesight;
@@ -173,4 +175,66 @@ TEST_CASE("indices from another frame are refused with a clear message") {
   Indices bad{{5, 3}};
   CHECK_THROWS_WITH_AS(run_node("segmentation.normals", {{"frame", Value::make(f)}, {"indices", Value::make(bad)}}),
                        doctest::Contains("ascending"), Error);
+}
+
+namespace {
+
+// Two segments far apart in the image (two row spans) and one next to the first (merged span).
+Segments test_segments(const Frame& f) {
+  const int W = int(f.cloud->width), H = int(f.cloud->height);
+  Segments out(3);
+  auto box = [&](Segment& s, int u0, int u1, int v0, int v1) {
+    for (int v = v0; v < v1; ++v)
+      for (int u = u0; u < u1; ++u)
+        if (std::isfinite((*f.cloud)[std::size_t(v * W + u)].z)) s.indices.push_back(v * W + u);
+  };
+  box(out[0], 100, 220, 40, 90);
+  box(out[1], 400, 520, H - 120, H - 2);
+  box(out[2], 300, 340, 95, 130);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("normals of segments only: the segments' points get the whole-frame normals bit for bit, no other point any") {
+  std::vector<Frame> frames{render(Scene{})};
+  for (const char* name : {"milk_cartoon_all_small_clorox.pcd", "region_growing_rgb_tutorial.pcd"})
+    if (auto f = load_real(name)) frames.push_back(*f);
+  for (const Frame& f : frames) {
+    const Segments segs = test_segments(f);
+    const Normals all = normals_of(f);
+    const Normals some = run_node("segmentation.normals", {{"frame", Value::make(f)}, {"segments", Value::make(segs)}})
+                             .get<Normals>("normals");
+    std::vector<char> in(f.cloud->size(), 0);
+    for (const Segment& s : segs)
+      for (int i : s.indices) in[std::size_t(i)] = 1;
+    std::size_t same = 0, wanted = 0, stray = 0;
+    for (std::size_t i = 0; i < f.cloud->size(); ++i) {
+      const auto &a = (*all.normals)[i], &b = (*some.normals)[i];
+      if (!in[i]) {
+        stray += std::isfinite(b.normal_x);
+        continue;
+      }
+      ++wanted;
+      same += std::memcmp(a.normal, b.normal, 3 * sizeof(float)) == 0 ||
+              (!std::isfinite(a.normal_x) && !std::isfinite(b.normal_x));
+    }
+    REQUIRE(wanted > 1000);
+    CHECK(same == wanted);
+    CHECK(stray == 0);
+  }
+}
+
+TEST_CASE("segments from another frame are refused with a clear message; no segments, no normals") {
+  const Frame f = render(Scene{});
+  Segments bad(1);
+  bad[0].indices = {10, int(f.cloud->size()) + 5};
+  CHECK_THROWS_WITH_AS(run_node("segmentation.normals", {{"frame", Value::make(f)}, {"segments", Value::make(bad)}}),
+                       doctest::Contains("outside the frame"), Error);
+  const Normals none = run_node("segmentation.normals", {{"frame", Value::make(f)}, {"segments", Value::make(Segments{})}})
+                           .get<Normals>("normals");
+  REQUIRE(none.normals->size() == f.cloud->size());
+  std::size_t with = 0;
+  for (const auto& n : none.normals->points) with += std::isfinite(n.normal_x);
+  CHECK(with == 0);
 }

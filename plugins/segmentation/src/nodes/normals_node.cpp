@@ -1,7 +1,11 @@
 // segmentation.normals — integral-image normals, average 3-D gradient (thesis §3.3.4).
+#include <algorithm>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "algorithms/integral_normals.h"
+#include "homesight/types/segment.h"
 #include "nodes/node_support.h"
 #include "nodes/registration.h"
 #include "nodes/table41.h"
@@ -18,6 +22,11 @@ class NormalsNode : public Node {
           "Needs an organized cloud; an unorganized one gets no normals (all NaN), with a warning.");
     c.input<Frame>("frame", "the frame");
     c.input<Indices>("indices", "only these points take part (e.g. the distance filter's); all finite points when unconnected")
+        .optional();
+    c.input<Segments>("segments",
+                      "only these segments' points get normals (e.g. the candidates a shape feature describes): the "
+                      "rows they span are scanned, the rest of the frame is not; the normals are those of a "
+                      "whole-frame scan, bit for bit. The whole frame when unconnected")
         .optional();
     c.output<Normals>("normals", "one normal per point of the frame, NaN where there is none");
     declare_timing_output(c);
@@ -42,25 +51,73 @@ class NormalsNode : public Node {
     cloud->height = std::uint32_t(view.height);
     cloud->is_dense = false;
     const std::uint8_t* in = usable.empty() ? nullptr : usable.data();
-    const bool organized = IntegralNormals::for_this_thread().scan(
-        view, in, s_, 0, -1, [&](int v, const NormalRow& sums) {
-          const std::size_t row = std::size_t(v) * std::size_t(view.width);
-          Eigen::Vector3f n;
-          for (int u = 0; u < view.width; ++u) {
-            const std::size_t i = row + std::size_t(u);
-            if ((in && !in[i]) || !view.valid(i) || !IntegralNormals::normal(sums.at(u), view.points[i], n)) continue;
-            auto& o = (*cloud)[i];
-            o.normal_x = n[0], o.normal_y = n[1], o.normal_z = n[2];
-          }
-        });
+    // With segments: their points, and the row spans to scan.
+    std::vector<std::uint8_t> wanted;
+    std::vector<std::pair<int, int>> spans;
+    if (ctx.has("segments")) {
+      wanted.assign(view.size, 0);
+      spans = segment_rows(ctx, view, wanted);
+    } else {
+      spans.emplace_back(0, -1);
+    }
+    const std::uint8_t* want = wanted.empty() ? nullptr : wanted.data();
+    bool organized = true;
+    for (const auto& [first, last] : spans)
+      organized = IntegralNormals::for_this_thread().scan(view, in, s_, first, last, [&](int v, const NormalRow& sums) {
+        const std::size_t row = std::size_t(v) * std::size_t(view.width);
+        Eigen::Vector3f n;
+        for (int u = 0; u < view.width; ++u) {
+          const std::size_t i = row + std::size_t(u);
+          if ((want && !want[i]) || (in && !in[i]) || !view.valid(i) || !IntegralNormals::normal(sums.at(u), view.points[i], n))
+            continue;
+          auto& o = (*cloud)[i];
+          o.normal_x = n[0], o.normal_y = n[1], o.normal_z = n[2];
+        }
+      }) && organized;
     if (!organized && view.size > 0) log_.add(ctx.sample().id, "unorganized cloud: no integral-image normals");
     ctx.out<Normals>("normals", Normals{cloud});
     watch.emit(ctx);
   }
   void reset() override { log_.clear(); }
+
   Json report() override { return log_.report(); }
 
  private:
+  // Marks the segments' points in `wanted` and returns the row spans [first, last) to scan:
+  // the segments' rows, merged where the gap between them is less than a scan's lead-in (each
+  // scan starts its running sums up to kRestartRows + smoothing rows before its first row).
+  std::vector<std::pair<int, int>> segment_rows(const ProcessContext& ctx, const CloudView& view,
+                                                std::vector<std::uint8_t>& wanted) const {
+    const auto& segments = ctx.in<Segments>("segments");
+    const int W = std::max(1, view.width);
+    std::vector<std::pair<int, int>> rows;
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+      int lo = view.height, hi = -1;
+      for (int i : segments[k].indices) {
+        if (i < 0 || std::size_t(i) >= view.size)
+          throw data_error("segment " + std::to_string(k) + " on port 'segments' holds point " + std::to_string(i) +
+                           ", outside the frame's " + std::to_string(view.size) +
+                           " points: is it wired to the same frame's segmentation?")
+              .node(ctx.node())
+              .port("segments")
+              .sample(ctx.sample().id);
+        wanted[std::size_t(i)] = 1;
+        lo = std::min(lo, i / W), hi = std::max(hi, i / W);
+      }
+      if (hi >= lo) rows.emplace_back(lo, hi + 1);
+    }
+    std::sort(rows.begin(), rows.end());
+    std::vector<std::pair<int, int>> spans;
+    const int lead_in = IntegralNormals::kRestartRows + int(s_.smoothing);
+    for (const auto& r : rows) {
+      if (!spans.empty() && r.first <= spans.back().second + lead_in)
+        spans.back().second = std::max(spans.back().second, r.second);
+      else
+        spans.push_back(r);
+    }
+    return spans;
+  }
+
   NormalSettings s_;
   WarningLog log_;
 };
