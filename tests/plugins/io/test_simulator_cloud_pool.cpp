@@ -1,8 +1,6 @@
-// The renderer's cloud pool: a cloud let go comes back reset but with its capacity, the pool keeps
-// no more than it was asked to, clouds may outlive it, and a reused cloud renders the same frame
-// as a new one.
+// The renderer's cloud pool (the pool itself: tests/framework/test_cloud_pool.cpp): a frame
+// rendered into a recycled cloud is the frame rendered into a new one.
 #include <cstring>
-#include <thread>
 
 #include "simulator/cloud_pool.h"
 #include "simulator/kinect.h"
@@ -11,54 +9,6 @@
 
 using namespace homesight;
 using namespace homesight::io::sim;
-
-TEST_CASE("a released cloud comes back empty, reset, with its capacity") {
-  CloudPool pool(2);
-  const pcl::PointXYZRGBA* storage = nullptr;
-  {
-    auto c = pool.acquire();
-    c->points.resize(1000);
-    c->width = 1000;
-    c->height = 1;
-    c->is_dense = false;
-    c->header.frame_id = "camera";
-    c->sensor_origin_ = Eigen::Vector4f(1, 2, 3, 1);
-    storage = c->points.data();
-    CHECK(pool.idle() == 0);
-  }
-  CHECK(pool.idle() == 1);
-  auto again = pool.acquire();
-  CHECK(pool.idle() == 0);
-  CHECK(again->points.empty());
-  CHECK(again->points.capacity() >= 1000);
-  CHECK(again->points.data() == storage);
-  CHECK(again->width == 0);
-  CHECK(again->height == 0);
-  CHECK(again->is_dense);
-  CHECK(again->header.frame_id.empty());
-  CHECK(again->sensor_origin_ == Eigen::Vector4f::Zero());
-}
-
-TEST_CASE("the pool keeps at most max_kept idle clouds") {
-  CloudPool pool(2);
-  {
-    auto a = pool.acquire(), b = pool.acquire(), c = pool.acquire();
-  }
-  CHECK(pool.idle() == 2);
-}
-
-TEST_CASE("clouds outlive their pool and may be let go on another thread") {
-  std::shared_ptr<Frame::Cloud> survivor, other;
-  {
-    CloudPool pool(1);
-    survivor = pool.acquire();
-    other = pool.acquire();
-    std::thread([c = std::move(other)]() mutable { c.reset(); }).join();
-    CHECK(pool.idle() == 1);
-  }
-  survivor->points.resize(10);
-  survivor.reset();  // the pool is gone; its store lives on in the deleter until now
-}
 
 TEST_CASE("a frame rendered into a recycled cloud equals one rendered into a fresh cloud") {
   Scene s;
