@@ -7,6 +7,7 @@
 
 #include "cli.h"
 #include "homesight/error.h"
+#include "homesight/runtime/allocator.h"
 
 using namespace homesight;
 
@@ -55,6 +56,7 @@ int report_exception(std::exception_ptr failure) {
 }  // namespace homesight::cli
 
 int main(int argc, char** argv) {
+  keep_freed_memory();
   std::vector<std::string> plugin_dirs;
   std::vector<std::string> rest;
   std::string command;
