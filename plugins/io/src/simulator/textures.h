@@ -9,9 +9,9 @@
 
 namespace homesight::io::sim {
 
-inline std::uint32_t lattice_hash(int x, int y, int z, std::uint32_t seed) {
-  std::uint32_t h = seed ^ (static_cast<std::uint32_t>(x) * 0x8da6b343u) ^ (static_cast<std::uint32_t>(y) * 0xd8163841u) ^
-                    (static_cast<std::uint32_t>(z) * 0xcb1ab31fu);
+// The lattice hash of cell (x, y, z): the xor of one product per axis, then a 32-bit finaliser.
+constexpr std::uint32_t kLatticeX = 0x8da6b343u, kLatticeY = 0xd8163841u, kLatticeZ = 0xcb1ab31fu;
+inline std::uint32_t lattice_finalise(std::uint32_t h) {
   h ^= h >> 16;
   h *= 0x7feb352du;
   h ^= h >> 15;
@@ -19,9 +19,13 @@ inline std::uint32_t lattice_hash(int x, int y, int z, std::uint32_t seed) {
   h ^= h >> 16;
   return h;
 }
-inline float lattice_value(int x, int y, int z, std::uint32_t seed) {
-  return static_cast<float>(lattice_hash(x, y, z, seed) >> 8) * (1.0f / 16777216.0f);
+// The top 24 bits of a finalised hash as a number in [0, 1).
+inline float lattice_unit(std::uint32_t h) { return static_cast<float>(h >> 8) * (1.0f / 16777216.0f); }
+inline std::uint32_t lattice_hash(int x, int y, int z, std::uint32_t seed) {
+  return lattice_finalise(seed ^ (static_cast<std::uint32_t>(x) * kLatticeX) ^ (static_cast<std::uint32_t>(y) * kLatticeY) ^
+                          (static_cast<std::uint32_t>(z) * kLatticeZ));
 }
+inline float lattice_value(int x, int y, int z, std::uint32_t seed) { return lattice_unit(lattice_hash(x, y, z, seed)); }
 
 // floor() as an int, without the libm call: exact for |v| < 2^31 (texture coordinates are metres
 // over feature sizes of millimetres at the least).
@@ -30,51 +34,35 @@ inline int floor_int(float v) {
   return i - (v < static_cast<float>(i));
 }
 
+inline float smoothstep(float t) { return t * t * (3 - 2 * t); }
+inline float lerp(float a, float b, float t) { return a + (b - a) * t; }
+
 // Smooth value noise in [0, 1) with unit feature size (trilinear, smoothstep-weighted). The eight
 // corner hashes are computed side by side (the xor of the axes' products is the lattice hash), so
 // the compiler can vectorise them.
 inline float value_noise(const Vec3& p, std::uint32_t seed) {
   const int x = floor_int(p[0]), y = floor_int(p[1]), z = floor_int(p[2]);
-  float tx = p[0] - static_cast<float>(x), ty = p[1] - static_cast<float>(y), tz = p[2] - static_cast<float>(z);
-  tx = tx * tx * (3 - 2 * tx), ty = ty * ty * (3 - 2 * ty), tz = tz * tz * (3 - 2 * tz);
-  const std::uint32_t hx[2] = {static_cast<std::uint32_t>(x) * 0x8da6b343u, static_cast<std::uint32_t>(x + 1) * 0x8da6b343u};
-  const std::uint32_t hy[2] = {static_cast<std::uint32_t>(y) * 0xd8163841u, static_cast<std::uint32_t>(y + 1) * 0xd8163841u};
-  const std::uint32_t hz[2] = {static_cast<std::uint32_t>(z) * 0xcb1ab31fu, static_cast<std::uint32_t>(z + 1) * 0xcb1ab31fu};
+  const float tx = smoothstep(p[0] - static_cast<float>(x)), ty = smoothstep(p[1] - static_cast<float>(y)),
+              tz = smoothstep(p[2] - static_cast<float>(z));
+  const std::uint32_t hx[2] = {static_cast<std::uint32_t>(x) * kLatticeX, static_cast<std::uint32_t>(x + 1) * kLatticeX};
+  const std::uint32_t hy[2] = {static_cast<std::uint32_t>(y) * kLatticeY, static_cast<std::uint32_t>(y + 1) * kLatticeY};
+  const std::uint32_t hz[2] = {static_cast<std::uint32_t>(z) * kLatticeZ, static_cast<std::uint32_t>(z + 1) * kLatticeZ};
   float c[8];  // corner (i & 1, i >> 1 & 1, i >> 2)
-  for (int i = 0; i < 8; ++i) {
-    std::uint32_t h = seed ^ hx[i & 1] ^ hy[(i >> 1) & 1] ^ hz[i >> 2];
-    h ^= h >> 16;
-    h *= 0x7feb352du;
-    h ^= h >> 15;
-    h *= 0x846ca68bu;
-    h ^= h >> 16;
-    c[i] = static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
-  }
-  auto lerp = [](float a, float b, float t) { return a + (b - a) * t; };
+  for (int i = 0; i < 8; ++i) c[i] = lattice_unit(lattice_finalise(seed ^ hx[i & 1] ^ hy[(i >> 1) & 1] ^ hz[i >> 2]));
   const float c00 = lerp(c[0], c[1], tx), c10 = lerp(c[2], c[3], tx);
   const float c01 = lerp(c[4], c[5], tx), c11 = lerp(c[6], c[7], tx);
   return lerp(lerp(c00, c10, ty), lerp(c01, c11, ty), tz);
 }
 
 // value_noise(p.x, p.y, 0): with z on the lattice, tz = 0 and the upper corners weigh exactly
-// nothing, so four hashes give the same number.
+// nothing, so four hashes give the same number (z = 0 contributes 0 · kLatticeZ = 0).
 inline float value_noise_z0(float px, float py, std::uint32_t seed) {
   const int x = floor_int(px), y = floor_int(py);
-  float tx = px - static_cast<float>(x), ty = py - static_cast<float>(y);
-  tx = tx * tx * (3 - 2 * tx), ty = ty * ty * (3 - 2 * ty);
-  const std::uint32_t hx[2] = {static_cast<std::uint32_t>(x) * 0x8da6b343u, static_cast<std::uint32_t>(x + 1) * 0x8da6b343u};
-  const std::uint32_t hy[2] = {static_cast<std::uint32_t>(y) * 0xd8163841u, static_cast<std::uint32_t>(y + 1) * 0xd8163841u};
+  const float tx = smoothstep(px - static_cast<float>(x)), ty = smoothstep(py - static_cast<float>(y));
+  const std::uint32_t hx[2] = {static_cast<std::uint32_t>(x) * kLatticeX, static_cast<std::uint32_t>(x + 1) * kLatticeX};
+  const std::uint32_t hy[2] = {static_cast<std::uint32_t>(y) * kLatticeY, static_cast<std::uint32_t>(y + 1) * kLatticeY};
   float c[4];
-  for (int i = 0; i < 4; ++i) {
-    std::uint32_t h = seed ^ hx[i & 1] ^ hy[i >> 1];  // z = 0 contributes 0 * C = 0
-    h ^= h >> 16;
-    h *= 0x7feb352du;
-    h ^= h >> 15;
-    h *= 0x846ca68bu;
-    h ^= h >> 16;
-    c[i] = static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
-  }
-  auto lerp = [](float a, float b, float t) { return a + (b - a) * t; };
+  for (int i = 0; i < 4; ++i) c[i] = lattice_unit(lattice_finalise(seed ^ hx[i & 1] ^ hy[i >> 1]));
   return lerp(lerp(c[0], c[1], tx), lerp(c[2], c[3], tx), ty);
 }
 
