@@ -42,12 +42,31 @@ inline int bin_of(float x, int n) {
   return static_cast<int>(x);
 }
 
-// Each sample adds its weight to the one bin it falls in.
+// bin_of without branches, for the fixed-dimension loop below: the same bin for every finite x.
+inline int bin_of_select(float x, int n) {
+  const float top = static_cast<float>(n - 1);
+  x = x > 0.0f ? x : 0.0f;  // also NaN → 0: a valid index for a row that is then skipped
+  x = x < top ? x : top;
+  return static_cast<int>(x);
+}
+
+inline bool finite_select(float x) { return x - x == 0.0f; }  // false for ±inf and NaN
+
+// Each sample adds its weight to the one bin it falls in. The features call this for every
+// point or pair (hundreds of thousands a frame), so the common grids of 1 to 4 dimensions have a
+// loop of their own, without a branch per coordinate.
 class NoSpreading : public HistogramSpreading {
  public:
   void accumulate(const BinGrid& grid, const Eigen::Ref<const Positions>& pos, const Eigen::Ref<const Eigen::VectorXf>& w,
                   Eigen::Ref<Eigen::VectorXf> bins) const override {
     const auto stride = strides_of(grid, pos.cols(), pos.rows(), w.size(), bins.size());
+    switch (grid.layout.size()) {
+      case 1: return accumulate_fixed<1>(grid, stride, pos, w, bins);
+      case 2: return accumulate_fixed<2>(grid, stride, pos, w, bins);
+      case 3: return accumulate_fixed<3>(grid, stride, pos, w, bins);
+      case 4: return accumulate_fixed<4>(grid, stride, pos, w, bins);
+      default: break;
+    }
     const std::size_t dims = grid.layout.size();
     for (Eigen::Index i = 0; i < pos.rows(); ++i) {
       std::size_t idx = 0;
@@ -58,6 +77,28 @@ class NoSpreading : public HistogramSpreading {
         idx += static_cast<std::size_t>(bin_of(x, grid.layout[d])) * stride[d];
       }
       if (finite) bins[static_cast<Eigen::Index>(idx)] += w.size() ? w[i] : 1.0f;
+    }
+  }
+
+ private:
+  template <int Dims>
+  static void accumulate_fixed(const BinGrid& grid, const std::array<std::size_t, kMaxDims>& stride,
+                               const Eigen::Ref<const Positions>& pos, const Eigen::Ref<const Eigen::VectorXf>& w,
+                               Eigen::Ref<Eigen::VectorXf> bins) {
+    int n[Dims], step[Dims];
+    for (int d = 0; d < Dims; ++d) n[d] = grid.layout[static_cast<std::size_t>(d)], step[d] = int(stride[std::size_t(d)]);
+    const float* row = pos.data();
+    const Eigen::Index row_step = pos.outerStride(), rows = pos.rows();
+    const float* weight = w.size() ? w.data() : nullptr;
+    float* out = bins.data();
+    for (Eigen::Index i = 0; i < rows; ++i, row += row_step) {
+      int idx = 0;
+      bool finite = true;
+      for (int d = 0; d < Dims; ++d) {
+        finite &= finite_select(row[d]);
+        idx += bin_of_select(row[d], n[d]) * step[d];
+      }
+      if (finite) out[idx] += weight ? weight[i] : 1.0f;
     }
   }
 };

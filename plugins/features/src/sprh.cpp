@@ -1,12 +1,15 @@
 // features.sprh: the surflet-pair-relation histogram (Wahl et al. 2003; thesis §3.3.7, §5.3.4).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <memory>
+#include <vector>
 
-#include "common/fast_atan2.h"
 #include "common/feature_node.h"
 #include "common/object_size.h"
 #include "common/rng.h"
 #include "common/surface.h"
+#include "common/surflet_pairs.h"
 #include "registration.h"
 
 namespace homesight::features {
@@ -14,38 +17,31 @@ namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
 
-// The four relations of one surflet pair (thesis eq. 3.5–3.8), before quantisation.
-struct PairRelation {
-  float alpha, cos_phi, cos_theta, distance;
-};
+// A segment's surflets (points and unit normals, as SurfacePoints gives them), one array per
+// coordinate.
+class Surflets {
+ public:
+  explicit Surflets(const SurfacePoints& sp) {
+    const auto n = static_cast<std::size_t>(sp.size());
+    for (auto* a : {&x_, &y_, &z_, &nx_, &ny_, &nz_}) a->resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Eigen::Vector3f p = sp.point(static_cast<Eigen::Index>(k)), q = sp.normal(static_cast<Eigen::Index>(k));
+      x_[k] = p[0], y_[k] = p[1], z_[k] = p[2], nx_[k] = q[0], ny_[k] = q[1], nz_[k] = q[2];
+    }
+  }
+  Eigen::Vector3f point(std::size_t k) const { return Eigen::Vector3f(x_[k], y_[k], z_[k]); }
+  // The surflets `index[0 .. count)` into a batch's arrays.
+  void gather(const std::uint32_t* index, std::size_t count, float* px, float* py, float* pz, float* nx, float* ny,
+              float* nz) const {
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t i = index[k];
+      px[k] = x_[i], py[k] = y_[i], pz[k] = z_[i], nx[k] = nx_[i], ny[k] = ny_[i], nz[k] = nz_[i];
+    }
+  }
 
-// Surflet-pair relation (thesis §3.3.7): the reference surflet is the one whose normal makes the
-// smaller angle with the line joining the points (eq. 3.1); the frame is u = n_s (eq. 3.2),
-// v = (p_t − p_s) × u / |(p_t − p_s) × u| (eq. 3.3), w = u × v (eq. 3.4); then
-// α = atan2(w·n_t, u·n_t) (eq. 3.5), cos φ = u·(p_t − p_s)/d (eq. 3.6), cos θ = v·n_t (eq. 3.7),
-// d = |p_t − p_s| (eq. 3.8). φ and θ are kept as cosines and quantised uniformly in [−1, 1], as
-// Wahl does. Returns false for a degenerate pair (coincident points, normal along the line).
-inline bool relate(const Eigen::Vector3f& p1, const Eigen::Vector3f& n1, const Eigen::Vector3f& p2,
-                   const Eigen::Vector3f& n2, PairRelation& r) {
-  Eigen::Vector3f dp = p2 - p1;
-  const float d = dp.norm();
-  if (!(d > 0.0f)) return false;
-  const float c1 = n1.dot(dp) / d, c2 = n2.dot(dp) / d;
-  const bool swap = std::abs(c1) < std::abs(c2);
-  const Eigen::Vector3f& u = swap ? n2 : n1;
-  const Eigen::Vector3f& nt = swap ? n1 : n2;
-  if (swap) dp = -dp;
-  Eigen::Vector3f v = dp.cross(u);
-  const float vn = v.norm();
-  if (!(vn > 1e-12f * d)) return false;
-  v /= vn;
-  const Eigen::Vector3f w = u.cross(v);
-  r.alpha = fast_atan2(w.dot(nt), u.dot(nt));
-  r.cos_phi = swap ? -c2 : c1;
-  r.cos_theta = v.dot(nt);
-  r.distance = d;
-  return true;
-}
+ private:
+  std::vector<float> x_, y_, z_, nx_, ny_, nz_;
+};
 
 class Sprh : public FeatureNode {
  public:
@@ -88,48 +84,49 @@ class Sprh : public FeatureNode {
       normalise_l1(h.bins);
       return h;
     }
-    // Two passes over the same pair stream: the first finds the object size (the larger of
-    // the sweep bound and every sampled distance), the second bins the pairs in small chunks,
-    // so no per-pair buffer is needed.
-    const Rng start = Rng::derive(seed_, s.sample_index, s.segment_index);
-    auto draw = [n](Rng& rng, std::uint32_t& i, std::uint32_t& j) {
-      i = rng.below(n);
-      j = rng.below(n - 1);
-      j += j >= i;
-    };
-    Rng rng = start;
-    float size = object_size(sp.size(), [&sp](Eigen::Index k) { return sp.point(k); });
-    for (long long k = 0; k < pairs_; ++k) {
-      std::uint32_t i, j;
-      draw(rng, i, j);
-      size = std::max(size, (sp.point(j) - sp.point(i)).norm());
+    // The surflets side by side: pairs read them at random, and in place a segment's points
+    // lie spread over the frame's 10 MB cloud and 5 MB of normals.
+    const Surflets surflets(sp);
+    // The pairs, drawn once; the object size is the larger of the sweep bound and every
+    // sampled distance, so it is known before the first pair is binned.
+    const std::size_t P = static_cast<std::size_t>(pairs_);
+    std::vector<std::uint32_t> first(P), second(P);
+    Rng rng = Rng::derive(seed_, s.sample_index, s.segment_index);
+    for (std::size_t k = 0; k < P; ++k) {
+      first[k] = rng.below(n);
+      second[k] = rng.below(n - 1);
+      second[k] += second[k] >= first[k];
     }
+    float size = object_size(sp.size(), [&surflets](Eigen::Index k) { return surflets.point(static_cast<std::size_t>(k)); });
+    for (std::size_t k = 0; k < P; ++k)
+      size = std::max(size, (surflets.point(second[k]) - surflets.point(first[k])).norm());
     if (!(size > 0.0f)) {
       normalise_l1(h.bins);
       return h;
     }
-    constexpr int kChunk = 256;
-    HistogramSpreading::Positions pos(kChunk, 4);
+    // Batches of pairs related at once; the pairs that have a relation are binned in order.
+    constexpr std::size_t kBatch = SurfletPairBatch::kSize;
+    const auto batch = std::make_unique<SurfletPairBatch>();
+    const auto rel = std::make_unique<SurfletRelations>();
+    HistogramSpreading::Positions pos(static_cast<Eigen::Index>(kBatch), 4);
     const BinGrid grid{h.layout, {true, false, false, false}};
     const float alpha_scale = static_cast<float>(A) / (2.0f * kPi), cos_scale = 0.5f * static_cast<float>(A),
                 d_scale = static_cast<float>(D) / size;
-    rng = start;
-    PairRelation r{};
-    Eigen::Index rows = 0;
-    for (long long k = 0; k < pairs_; ++k) {
-      std::uint32_t i, j;
-      draw(rng, i, j);
-      if (relate(sp.point(i), sp.normal(i), sp.point(j), sp.normal(j), r)) {
-        pos(rows, 0) = (r.alpha + kPi) * alpha_scale;
-        pos(rows, 1) = (r.cos_phi + 1.0f) * cos_scale;
-        pos(rows, 2) = (r.cos_theta + 1.0f) * cos_scale;
-        pos(rows, 3) = r.distance * d_scale;
+    for (std::size_t b = 0; b < P; b += kBatch) {
+      const std::size_t count = std::min(kBatch, P - b);
+      surflets.gather(first.data() + b, count, batch->p1x, batch->p1y, batch->p1z, batch->n1x, batch->n1y, batch->n1z);
+      surflets.gather(second.data() + b, count, batch->p2x, batch->p2y, batch->p2z, batch->n2x, batch->n2y, batch->n2z);
+      relate_surflet_pairs(*batch, count, *rel);
+      Eigen::Index rows = 0;
+      for (std::size_t k = 0; k < count; ++k) {
+        if (!rel->ok[k]) continue;
+        pos(rows, 0) = (rel->alpha[k] + kPi) * alpha_scale;
+        pos(rows, 1) = (rel->cos_phi[k] + 1.0f) * cos_scale;
+        pos(rows, 2) = (rel->cos_theta[k] + 1.0f) * cos_scale;
+        pos(rows, 3) = rel->distance[k] * d_scale;
         ++rows;
       }
-      if (rows == kChunk || (k + 1 == pairs_ && rows > 0)) {
-        spreading().accumulate(grid, pos.topRows(rows), Eigen::VectorXf(), h.bins);
-        rows = 0;
-      }
+      if (rows > 0) spreading().accumulate(grid, pos.topRows(rows), Eigen::VectorXf(), h.bins);
     }
     normalise_l1(h.bins);
     return h;

@@ -1,5 +1,7 @@
 // features.transformed_rgb: per-channel normalised colour histograms (thesis §5.3.3).
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 
 #include "common/feature_node.h"
@@ -37,26 +39,38 @@ class TransformedRgb : public FeatureNode {
     h.layout = {3, bins_};
     h.bins = Eigen::VectorXf::Zero(3 * bins_);
     const auto& cloud = *s.frame.cloud;
-    const auto n = static_cast<Eigen::Index>(s.points.size());
+    const auto n = static_cast<double>(s.points.size());
     if (n > 0) {
-      Eigen::Matrix<float, Eigen::Dynamic, 3> rgb(n, 3);
-      Eigen::Index row = 0;
+      // A channel takes 256 values: the points are counted per value, and each value is
+      // normalised and binned once, with its count as weight (for no spreading, exactly what
+      // binning every point gives). Sums of counted integers are exact, so the mean is the
+      // per-point mean's double.
+      std::array<std::array<std::uint32_t, 256>, 3> count{};
       for (int i : s.points) {
         const auto& p = cloud[static_cast<std::size_t>(i)];
-        rgb.row(row++) << p.r, p.g, p.b;
+        ++count[0][p.r], ++count[1][p.g], ++count[2][p.b];
       }
       const BinGrid grid{{bins_}, {}};
-      HistogramSpreading::Positions pos(n, 1);
+      HistogramSpreading::Positions pos(256, 1);
+      Eigen::VectorXf weight(256);
       const double to_bins = static_cast<double>(bins_) / 6.0;
       for (int c = 0; c < 3; ++c) {
-        const Eigen::ArrayXd x = rgb.col(c).cast<double>().array();
-        const double mean = x.mean();
-        const double sd = std::sqrt((x - mean).square().mean());
-        if (sd > 0)
-          pos.col(0) = ((((x - mean) / sd).max(-3.0).min(3.0) + 3.0) * to_bins).cast<float>().matrix();
-        else
-          pos.setConstant(static_cast<float>(3.0 * to_bins));
-        spreading().accumulate(grid, pos, Eigen::VectorXf(), h.bins.segment(c * bins_, bins_));
+        const auto& k = count[static_cast<std::size_t>(c)];
+        double sum = 0.0;
+        for (int v = 0; v < 256; ++v) sum += double(v) * double(k[std::size_t(v)]);
+        const double mean = sum / n;
+        double squares = 0.0;
+        for (int v = 0; v < 256; ++v) squares += double(k[std::size_t(v)]) * (double(v) - mean) * (double(v) - mean);
+        const double sd = std::sqrt(squares / n);
+        Eigen::Index rows = 0;
+        for (int v = 0; v < 256; ++v) {
+          if (k[std::size_t(v)] == 0) continue;
+          const double x = sd > 0 ? std::clamp((double(v) - mean) / sd, -3.0, 3.0) : 0.0;
+          pos(rows, 0) = static_cast<float>((x + 3.0) * to_bins);
+          weight[rows] = static_cast<float>(k[std::size_t(v)]);
+          ++rows;
+        }
+        spreading().accumulate(grid, pos.topRows(rows), weight.head(rows), h.bins.segment(c * bins_, bins_));
       }
     }
     normalise_l1(h.bins);

@@ -1,5 +1,6 @@
 #include "common/feature_node.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace homesight::features {
@@ -27,14 +28,20 @@ namespace {
 void check(const FeatureInputs& in, const std::string& node, const std::string& sample) {
   if (!in.frame->cloud) throw data_error("the frame has no cloud").node(node).sample(sample).port("frame");
   const std::size_t n = in.frame->cloud->size();
-  for (std::size_t s = 0; s < in.segments->size(); ++s)
-    for (int i : (*in.segments)[s].indices)
+  for (std::size_t s = 0; s < in.segments->size(); ++s) {
+    // The range first (a loop that vectorises), the offending index only when there is one.
+    const auto& indices = (*in.segments)[s].indices;
+    int lo = 0, hi = 0;
+    for (int i : indices) lo = std::min(lo, i), hi = std::max(hi, i);
+    if (lo >= 0 && static_cast<std::size_t>(hi) < n) continue;
+    for (int i : indices)
       if (i < 0 || static_cast<std::size_t>(i) >= n)
         throw data_error("segment " + std::to_string(s) + " has point index " + std::to_string(i) +
                          " outside the frame's cloud of " + std::to_string(n) + " points")
             .node(node)
             .sample(sample)
             .port("segments");
+  }
   if (in.normals && (!in.normals->normals || in.normals->normals->size() != n))
     throw data_error("the normals have " + std::to_string(in.normals->normals ? in.normals->normals->size() : 0) +
                      " entries but the frame's cloud has " + std::to_string(n) + " points")
@@ -74,12 +81,17 @@ FeatureInputs FeatureNode::read_inputs(const PortValues& values, const std::stri
 SegmentView FeatureNode::view(const FeatureInputs& in, std::size_t segment, std::size_t sample_index) {
   const Segment& seg = (*in.segments)[segment];
   SegmentView v{*in.frame, seg, in.normals, {}, sample_index, segment};
-  v.points.reserve(seg.indices.size());
+  // Every index written, the next one written over it unless the point is finite: no branch to
+  // mispredict on the holes of a real frame.
+  v.points.resize(seg.indices.size());
   const auto& cloud = *in.frame->cloud;
+  std::size_t kept = 0;
   for (int i : seg.indices) {
     const auto& p = cloud[static_cast<std::size_t>(i)];
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) v.points.push_back(i);
+    v.points[kept] = i;
+    kept += (p.x - p.x == 0.0f) & (p.y - p.y == 0.0f) & (p.z - p.z == 0.0f);  // finite
   }
+  v.points.resize(kept);
   return v;
 }
 
