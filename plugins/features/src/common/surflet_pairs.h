@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "common/fast_atan2.h"
+#include "fast_atan2.h"
 
 namespace homesight::features {
 
