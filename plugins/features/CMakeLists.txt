@@ -3,7 +3,7 @@ file(GLOB_RECURSE features_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 homesight_add_plugin(features SOURCES ${features_sources} LIBS ${PCL_LIBRARIES} ${OpenCV_LIBS})
 target_include_directories(homesight_features PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(homesight_features SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-# SPRH relates its pairs in vectorised batches (common/surflet_pairs.h): square roots and
-# divisions vectorise only without errno and trap semantics. Neither changes a value.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/sprh.cpp
-                            PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# No feature reads errno or enables floating-point traps: square roots and divisions then
+# vectorise (SPRH relates its pairs in batches, common/surflet_pairs.cpp). Neither flag changes
+# a computed value.
+target_compile_options(homesight_features PRIVATE -fno-math-errno -fno-trapping-math)

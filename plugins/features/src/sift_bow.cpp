@@ -1,4 +1,15 @@
 // features.sift_bow: a bag of SIFT words (thesis §5.3.1), with a trainable vocabulary.
+// GCC 12 warns inside Eigen's matrix-vector kernel (BlasUtil.h:193, "iteration … invokes
+// undefined behavior") when it instantiates the descriptor × vocabulary product for a bound it
+// cannot see is small: a false positive in the library's code, silenced for these headers only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Waggressive-loop-optimizations"
+#endif
+#include <Eigen/Core>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>

@@ -8,8 +8,9 @@
 #include "common/feature_node.h"
 #include "common/object_size.h"
 #include "common/rng.h"
-#include "common/surface.h"
 #include "common/surflet_pairs.h"
+#include "common/surface.h"
+#include "common/surflets.h"
 #include "registration.h"
 
 namespace homesight::features {
@@ -17,31 +18,16 @@ namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
 
-// A segment's surflets (points and unit normals, as SurfacePoints gives them), one array per
-// coordinate.
-class Surflets {
- public:
-  explicit Surflets(const SurfacePoints& sp) {
-    const auto n = static_cast<std::size_t>(sp.size());
-    for (auto* a : {&x_, &y_, &z_, &nx_, &ny_, &nz_}) a->resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      const Eigen::Vector3f p = sp.point(static_cast<Eigen::Index>(k)), q = sp.normal(static_cast<Eigen::Index>(k));
-      x_[k] = p[0], y_[k] = p[1], z_[k] = p[2], nx_[k] = q[0], ny_[k] = q[1], nz_[k] = q[2];
-    }
-  }
-  Eigen::Vector3f point(std::size_t k) const { return Eigen::Vector3f(x_[k], y_[k], z_[k]); }
-  // The surflets `index[0 .. count)` into a batch's arrays.
-  void gather(const std::uint32_t* index, std::size_t count, float* px, float* py, float* pz, float* nx, float* ny,
-              float* nz) const {
-    for (std::size_t k = 0; k < count; ++k) {
-      const std::size_t i = index[k];
-      px[k] = x_[i], py[k] = y_[i], pz[k] = z_[i], nx[k] = nx_[i], ny[k] = ny_[i], nz[k] = nz_[i];
-    }
-  }
-
- private:
-  std::vector<float> x_, y_, z_, nx_, ny_, nz_;
-};
+// The largest of v[0 .. n) (finite), eight running maxima side by side: a maximum does not
+// depend on the order, and one running maximum would wait on itself at every element.
+float largest(const float* v, std::size_t n) {
+  float m[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  std::size_t k = 0;
+  for (; k + 8 <= n; k += 8)
+    for (int j = 0; j < 8; ++j) m[j] = v[k + j] > m[j] ? v[k + j] : m[j];
+  for (; k < n; ++k) m[0] = v[k] > m[0] ? v[k] : m[0];
+  return *std::max_element(m, m + 8);
+}
 
 class Sprh : public FeatureNode {
  public:
@@ -78,52 +64,55 @@ class Sprh : public FeatureNode {
     h.feature = "sprh";
     h.layout = {A, A, A, D};
     h.bins = Eigen::VectorXf::Zero(A * A * A * D);
-    const SurfacePoints sp = surface_points(s, normal_radius_);
-    const auto n = static_cast<std::uint32_t>(sp.size());
+    Scratch& scratch = Scratch::for_this_thread();
+    const Surflets surflets(s, normal_radius_, scratch.surflets);
+    const auto n = static_cast<std::uint32_t>(surflets.size());
     if (n < 2) {
       normalise_l1(h.bins);
       return h;
     }
-    // The surflets side by side: pairs read them at random, and in place a segment's points
-    // lie spread over the frame's 10 MB cloud and 5 MB of normals.
-    const Surflets surflets(sp);
-    // The pairs, drawn once; the object size is the larger of the sweep bound and every
-    // sampled distance, so it is known before the first pair is binned.
+    // The pairs, then their relations in vectorised batches; the object size is the larger of
+    // the sweep bound and every sampled distance, so the pairs are binned once it is known.
     const std::size_t P = static_cast<std::size_t>(pairs_);
-    std::vector<std::uint32_t> first(P), second(P);
+    if (scratch.pairs.size() < 2 * P) scratch.pairs.resize(2 * P);
+    std::uint32_t *first = scratch.pairs.data(), *second = first + P;
     Rng rng = Rng::derive(seed_, s.sample_index, s.segment_index);
     for (std::size_t k = 0; k < P; ++k) {
       first[k] = rng.below(n);
       second[k] = rng.below(n - 1);
       second[k] += second[k] >= first[k];
     }
-    float size = object_size(sp.size(), [&surflets](Eigen::Index k) { return surflets.point(static_cast<std::size_t>(k)); });
-    for (std::size_t k = 0; k < P; ++k)
-      size = std::max(size, (surflets.point(second[k]) - surflets.point(first[k])).norm());
+    if (scratch.relations.size() < 4 * P) scratch.relations.resize(4 * P), scratch.ok.resize(P);
+    float* r = scratch.relations.data();
+    const SurfletRelations rel{r, r + P, r + 2 * P, r + 3 * P, scratch.ok.data()};
+    SurfletPairBatch* batch = &scratch.batch;
+    constexpr std::size_t kBatch = SurfletPairBatch::kSize;
+    for (std::size_t b = 0; b < P; b += kBatch) {
+      const std::size_t count = std::min(kBatch, P - b);
+      surflets.gather(first + b, count, batch->p1x, batch->p1y, batch->p1z, batch->n1x, batch->n1y, batch->n1z);
+      surflets.gather(second + b, count, batch->p2x, batch->p2y, batch->p2z, batch->n2x, batch->n2y, batch->n2z);
+      relate_surflet_pairs(*batch, count, rel.at(b));
+    }
+    float size = object_size(surflets.x(), surflets.y(), surflets.z(), surflets.size());
+    size = std::max(size, largest(rel.distance, P));  // every sampled pair's distance
     if (!(size > 0.0f)) {
       normalise_l1(h.bins);
       return h;
     }
-    // Batches of pairs related at once; the pairs that have a relation are binned in order.
-    constexpr std::size_t kBatch = SurfletPairBatch::kSize;
-    const auto batch = std::make_unique<SurfletPairBatch>();
-    const auto rel = std::make_unique<SurfletRelations>();
+    // The pairs that have a relation, binned in order.
     HistogramSpreading::Positions pos(static_cast<Eigen::Index>(kBatch), 4);
     const BinGrid grid{h.layout, {true, false, false, false}};
     const float alpha_scale = static_cast<float>(A) / (2.0f * kPi), cos_scale = 0.5f * static_cast<float>(A),
                 d_scale = static_cast<float>(D) / size;
     for (std::size_t b = 0; b < P; b += kBatch) {
-      const std::size_t count = std::min(kBatch, P - b);
-      surflets.gather(first.data() + b, count, batch->p1x, batch->p1y, batch->p1z, batch->n1x, batch->n1y, batch->n1z);
-      surflets.gather(second.data() + b, count, batch->p2x, batch->p2y, batch->p2z, batch->n2x, batch->n2y, batch->n2z);
-      relate_surflet_pairs(*batch, count, *rel);
+      const std::size_t end = std::min(P, b + kBatch);
       Eigen::Index rows = 0;
-      for (std::size_t k = 0; k < count; ++k) {
-        if (!rel->ok[k]) continue;
-        pos(rows, 0) = (rel->alpha[k] + kPi) * alpha_scale;
-        pos(rows, 1) = (rel->cos_phi[k] + 1.0f) * cos_scale;
-        pos(rows, 2) = (rel->cos_theta[k] + 1.0f) * cos_scale;
-        pos(rows, 3) = rel->distance[k] * d_scale;
+      for (std::size_t k = b; k < end; ++k) {
+        if (!rel.ok[k]) continue;
+        pos(rows, 0) = (rel.alpha[k] + kPi) * alpha_scale;
+        pos(rows, 1) = (rel.cos_phi[k] + 1.0f) * cos_scale;
+        pos(rows, 2) = (rel.cos_theta[k] + 1.0f) * cos_scale;
+        pos(rows, 3) = rel.distance[k] * d_scale;
         ++rows;
       }
       if (rows > 0) spreading().accumulate(grid, pos.topRows(rows), Eigen::VectorXf(), h.bins);
@@ -133,6 +122,19 @@ class Sprh : public FeatureNode {
   }
 
  private:
+  // What compute() needs per segment, kept per thread: a segment's arrays are a few hundred KB,
+  // which fresh from the allocator (mmap) would cost more in page faults than the feature.
+  struct Scratch {
+    std::vector<float> surflets, relations;
+    std::vector<std::uint32_t> pairs;
+    std::vector<std::int32_t> ok;
+    SurfletPairBatch batch;
+    static Scratch& for_this_thread() {
+      thread_local Scratch s;
+      return s;
+    }
+  };
+
   long long pairs_ = 10000;
   int angle_bins_ = 5, distance_bins_ = 5;
   std::uint64_t seed_ = 0;

@@ -7,7 +7,8 @@
 #include <memory>
 #include <random>
 
-#include "../../../plugins/features/src/common/surflet_pairs.h"
+#include "../../../plugins/features/src/common/fast_atan2.h"
+#include "../../../plugins/features/src/common/surflet_pairs.cpp"  // the kernel, built into this test
 #include "test_support.h"
 
 using namespace homesight::features;
@@ -41,6 +42,14 @@ bool relate_reference(const Eigen::Vector3f& p1, const Eigen::Vector3f& n1, cons
   return true;
 }
 
+// Room for one batch of relations.
+struct RelationArrays {
+  static constexpr std::size_t n = SurfletPairBatch::kSize;
+  float alpha[n], cos_phi[n], cos_theta[n], distance[n];
+  std::int32_t ok[n];
+  SurfletRelations view() { return {alpha, cos_phi, cos_theta, distance, ok}; }
+};
+
 bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 void put(SurfletPairBatch& b, std::size_t k, const Eigen::Vector3f& p1, const Eigen::Vector3f& n1,
@@ -56,7 +65,7 @@ TEST_CASE("batched relations equal the pair-by-pair definition bit for bit") {
   std::normal_distribution<float> g(0.0f, 1.0f);
   std::uniform_real_distribution<float> pos(-1.5f, 1.5f);
   auto batch = std::make_unique<SurfletPairBatch>();
-  auto rel = std::make_unique<SurfletRelations>();
+  auto rel = std::make_unique<RelationArrays>();
   std::size_t compared = 0, without = 0;
   for (int round = 0; round < 200; ++round) {
     const std::size_t count = round % 7 == 0 ? 1 + std::size_t(round) % SurfletPairBatch::kSize : SurfletPairBatch::kSize;
@@ -75,11 +84,11 @@ TEST_CASE("batched relations equal the pair-by-pair definition bit for bit") {
       }
       put(*batch, k, p1[k], n1[k], p2[k], n2[k]);
     }
-    relate_surflet_pairs(*batch, count, *rel);
+    relate_surflet_pairs(*batch, count, rel->view());
     for (std::size_t k = 0; k < count; ++k) {
       Relation r{};
       const bool ok = relate_reference(p1[k], n1[k], p2[k], n2[k], r);
-      REQUIRE(rel->ok[k] == ok);
+      REQUIRE(bool(rel->ok[k]) == ok);
       if (!ok) {
         ++without;
         continue;
@@ -101,16 +110,16 @@ TEST_CASE("hand-computed: perpendicular normals across the line") {
   // with both normals across it, u = n1 = −z, v = x × −z = y, w = u × v = x, so
   // α = atan2(w·n2, u·n2) = 0, cos φ = 0 and cos θ = v·n2 = 1 for n2 = y.
   auto batch = std::make_unique<SurfletPairBatch>();
-  auto rel = std::make_unique<SurfletRelations>();
+  auto rel = std::make_unique<RelationArrays>();
   put(*batch, 0, {0, 0, 1}, {1, 0, 0}, {0.5f, 0, 1}, {0, 1, 0});
-  relate_surflet_pairs(*batch, 1, *rel);
+  relate_surflet_pairs(*batch, 1, rel->view());
   CHECK_FALSE(rel->ok[0]);
   put(*batch, 0, {0, 0, 1}, {0, 0, -1}, {0.5f, 0, 1}, {1, 0, 0});
-  relate_surflet_pairs(*batch, 1, *rel);
+  relate_surflet_pairs(*batch, 1, rel->view());
   // n2 along the line: the second surflet is the reference, again no frame.
   CHECK_FALSE(rel->ok[0]);
   put(*batch, 0, {0, 0, 1}, {0, 0, -1}, {0.5f, 0, 1}, {0, 1, 0});
-  relate_surflet_pairs(*batch, 1, *rel);
+  relate_surflet_pairs(*batch, 1, rel->view());
   REQUIRE(rel->ok[0]);
   CHECK(rel->distance[0] == doctest::Approx(0.5));
   CHECK(rel->alpha[0] == doctest::Approx(0.0));

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace homesight::features {
 
@@ -86,10 +88,13 @@ SegmentView FeatureNode::view(const FeatureInputs& in, std::size_t segment, std:
   v.points.resize(seg.indices.size());
   const auto& cloud = *in.frame->cloud;
   std::size_t kept = 0;
+  constexpr std::uint32_t kExponent = 0x7f800000u;  // all ones: ±inf or NaN
   for (int i : seg.indices) {
     const auto& p = cloud[static_cast<std::size_t>(i)];
+    std::uint32_t x, y, z;
+    std::memcpy(&x, &p.x, 4), std::memcpy(&y, &p.y, 4), std::memcpy(&z, &p.z, 4);
     v.points[kept] = i;
-    kept += (p.x - p.x == 0.0f) & (p.y - p.y == 0.0f) & (p.z - p.z == 0.0f);  // finite
+    kept += ((x & kExponent) != kExponent) & ((y & kExponent) != kExponent) & ((z & kExponent) != kExponent);
   }
   v.points.resize(kept);
   return v;

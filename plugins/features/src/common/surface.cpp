@@ -16,13 +16,6 @@ void declare_normal_radius(Contract& c) {
       .min(1e-4);
 }
 
-namespace {
-bool usable(const pcl::Normal& n) {
-  return std::isfinite(n.normal_x) && std::isfinite(n.normal_y) && std::isfinite(n.normal_z) &&
-         n.getNormalVector3fMap().squaredNorm() > 0.0f;
-}
-}  // namespace
-
 SurfacePoints surface_points(const SegmentView& s, double normal_radius) {
   SurfacePoints out;
   if (s.normals) {
@@ -30,7 +23,7 @@ SurfacePoints surface_points(const SegmentView& s, double normal_radius) {
     out.normals_ = s.normals->normals.get();
     out.index_.reserve(s.points.size());
     for (int i : s.points)
-      if (usable((*out.normals_)[static_cast<std::size_t>(i)])) out.index_.push_back(i);
+      if (SurfacePoints::usable((*out.normals_)[static_cast<std::size_t>(i)])) out.index_.push_back(i);
     return out;
   }
   if (s.points.size() < 3) return out;
@@ -50,7 +43,7 @@ SurfacePoints surface_points(const SegmentView& s, double normal_radius) {
   out.points_ = out.own_points_.get();
   out.normals_ = out.own_normals_.get();
   for (std::size_t i = 0; i < out.own_normals_->size(); ++i)
-    if (usable((*out.own_normals_)[i])) out.index_.push_back(static_cast<int>(i));
+    if (SurfacePoints::usable((*out.own_normals_)[i])) out.index_.push_back(static_cast<int>(i));
   return out;
 }
 

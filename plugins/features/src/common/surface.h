@@ -20,7 +20,16 @@ class SurfacePoints {
   }
   // Unit length (normals that are not are scaled when read).
   Eigen::Vector3f normal(Eigen::Index i) const {
-    Eigen::Vector3f n = (*normals_)[static_cast<std::size_t>(index_[static_cast<std::size_t>(i)])].getNormalVector3fMap();
+    return unit_normal((*normals_)[static_cast<std::size_t>(index_[static_cast<std::size_t>(i)])]);
+  }
+  // A normal that takes part (finite and not zero) ...
+  static bool usable(const pcl::Normal& n) {
+    return std::isfinite(n.normal_x) && std::isfinite(n.normal_y) && std::isfinite(n.normal_z) &&
+           n.getNormalVector3fMap().squaredNorm() > 0.0f;
+  }
+  // ... and scaled to unit length when it is not already.
+  static Eigen::Vector3f unit_normal(const pcl::Normal& normal) {
+    Eigen::Vector3f n = normal.getNormalVector3fMap();
     const float sq = n.squaredNorm();
     if (sq < 0.999f || sq > 1.001f) n /= std::sqrt(sq);
     return n;
