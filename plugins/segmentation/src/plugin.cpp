@@ -44,6 +44,4 @@ void register_segmentation(homesight::Registry& r) {
 }
 }  // namespace
 
-// 0.2.0: integral-image normals sum each row in blocks of 64 columns (values changed in the last
-// bits), so a cache holds no normals, nor anything computed from them, of 0.1.0.
-HOMESIGHT_PLUGIN("segmentation", "0.2.0", register_segmentation)
+HOMESIGHT_PLUGIN("segmentation", "0.1.0", register_segmentation)

@@ -13,12 +13,11 @@
 // threshold.
 //
 // The window sums are streamed row by row rather than kept as images: running column sums over
-// a ring of difference rows, then running sums along the row, from which a pixel's window is a
+// a ring of difference rows, then prefix sums along the row, from which a pixel's window is one
 // subtraction — segmentation.geometric reads them once, on the floor band, while they are in
-// cache. The running column sums restart every kRestartRows rows and the sums along a row every
-// kRestartColumns columns, so a pixel's sums do not depend on which rows and columns a scan
-// covered: the composite (band rows), segmentation.normals on the candidates' rows and columns,
-// and segmentation.normals on the whole frame get bit-identical normals.
+// cache. The running column sums restart every kRestartRows rows, so a row's sums do not depend
+// on which row a scan began at: the composite (band rows only) and segmentation.normals (every
+// row) get bit-identical normals.
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
@@ -42,56 +41,37 @@ struct NormalWindow {
 inline void add(NormalWindow& a, const NormalWindow& b) { a.h += b.h, a.v += b.v; }
 inline void subtract(NormalWindow& a, const NormalWindow& b) { a.h -= b.h, a.v -= b.v; }
 
-// One row of window sums: the column sums' running sums along the row, restarted every
-// kRestartColumns columns (block b of columns is [b·K, b·K + K)); the window of pixel u covers
-// columns [u − h0, u + h1], clipped to the image (columns outside it are zero).
+// One row of window sums: prefix sums along the row of the column sums, zero-padded so that the
+// window of pixel u is prefix[u + k] − prefix[u].
 class NormalRow {
  public:
-  static constexpr int kBlock = 64;  // IntegralNormals::kRestartColumns
-  NormalRow(const NormalWindow* running, int width, int h0, int h1) : q_(running), w_(width), h0_(h0), h1_(h1) {}
+  NormalRow(const NormalWindow* prefix, int k) : prefix_(prefix), k_(k) {}
   NormalWindow at(int u) const {
-    int lo = u - h0_, hi = u + h1_;
-    lo = lo < 0 ? 0 : lo, hi = hi >= w_ ? w_ - 1 : hi;
-    const int block_lo = lo / kBlock, block_hi = hi / kBlock;
-    if (block_lo == block_hi) {  // within one block: two running sums
-      NormalWindow w = q_[hi];
-      if (lo % kBlock) subtract(w, q_[lo - 1]);
-      return w;
-    }
-    NormalWindow w = q_[block_lo * kBlock + kBlock - 1];  // the rest of lo's block
-    if (lo % kBlock) subtract(w, q_[lo - 1]);
-    for (int b = block_lo + 1; b < block_hi; ++b) add(w, q_[b * kBlock + kBlock - 1]);  // whole blocks between
-    add(w, q_[hi]);
-    return w;
+    const NormalWindow& a = prefix_[u + k_];
+    const NormalWindow& b = prefix_[u];
+    return NormalWindow{a.h - b.h, a.v - b.v};
   }
 
  private:
-  const NormalWindow* q_;
-  int w_, h0_, h1_;
+  const NormalWindow* prefix_;
+  int k_;
 };
 
 class IntegralNormals {
  public:
   static constexpr int kRestartRows = 32;
-  static constexpr int kRestartColumns = NormalRow::kBlock;
 
   // One estimator per thread, its buffers reused from frame to frame.
   static IntegralNormals& for_this_thread();
 
   // Streams the window sums of rows [row_begin, row_end) of the organized `view` (-1: to the
-  // last row), in order: row_fn(v, row) with row.at(u) for u in [col_begin, col_end) (-1: to
-  // the last column; the whole row by default). `usable` (one byte per pixel, or null for
-  // "every finite point") marks the points that take part, e.g. those the distance filter
-  // kept. False (no call) when the view is not organized or smaller than 3×3.
+  // last row), in order: row_fn(v, row) with row.at(u) for u in [0, width). `usable` (one byte
+  // per pixel, or null for "every finite point") marks the points that take part, e.g. those
+  // the distance filter kept. False (no call) when the view is not organized or smaller than 3×3.
   template <class RowFn>
   bool scan(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin, int row_end,
             RowFn&& row_fn) {
-    return scan_rows(view, usable, s, row_begin, row_end, 0, -1, &call<RowFn>, &row_fn);
-  }
-  template <class RowFn>
-  bool scan(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin, int row_end,
-            int col_begin, int col_end, RowFn&& row_fn) {
-    return scan_rows(view, usable, s, row_begin, row_end, col_begin, col_end, &call<RowFn>, &row_fn);
+    return scan_rows(view, usable, s, row_begin, row_end, &call<RowFn>, &row_fn);
   }
 
   // The unit normal of the pixel with these window sums at point p, oriented towards the camera
@@ -123,7 +103,7 @@ class IntegralNormals {
     (*static_cast<std::remove_reference_t<RowFn>*>(fn))(v, row);
   }
   bool scan_rows(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin, int row_end,
-                 int col_begin, int col_end, RowCallback cb, void* fn);
+                 RowCallback cb, void* fn);
   struct GatheredRow {
     int row = -1;
     std::vector<float> x, y, z, usable;  // usable: 1 or 0, a factor in the vectorised loop
@@ -131,13 +111,12 @@ class IntegralNormals {
   const GatheredRow& gathered(const CloudView& view, int q);
   void difference_row(const CloudView& view, int r, NormalWindow* out, NormalWindow* columns, bool leaving);
 
-  const std::uint8_t* usable_mask_ = nullptr;  // the scan's `usable` argument
+  std::vector<std::uint8_t> usable_;   // usable and finite, for the rows a scan reads
   std::vector<NormalWindow> ring_;     // the last k difference rows, row r in slot r mod k
-  std::vector<NormalWindow> columns_;  // column sums of the current row
-  std::vector<NormalWindow> running_;  // their running sums along the row, restarted per block
+  std::vector<NormalWindow> columns_;  // column sums of the current row, with k zero columns of padding
+  std::vector<NormalWindow> prefix_;   // the current row's prefix sums of columns_
   GatheredRow rows_[3];
   float factor_ = 0.02f;
-  int c0_ = 0, c1_ = 0;  // the columns a scan computes: [c0_, c1_), c0_ at a block's start
 };
 
 }  // namespace homesight::seg

@@ -56,21 +56,20 @@ class NormalsNode : public Node {
     const std::uint8_t* in = usable.empty() ? nullptr : usable.data();
     // With segments: their points, and the row spans to scan.
     std::vector<std::uint8_t> wanted;
-    std::vector<Span> spans;
+    std::vector<std::pair<int, int>> spans;
     if (ctx.has("segments")) {
       wanted.assign(view.size, 0);
-      spans = segment_spans(ctx, view, wanted);
+      spans = segment_rows(ctx, view, wanted);
     } else {
-      spans.push_back(Span{0, -1, 0, view.width});
+      spans.emplace_back(0, -1);
     }
     const std::uint8_t* want = wanted.empty() ? nullptr : wanted.data();
     bool organized = true;
-    for (const Span& span : spans)
-      organized = IntegralNormals::for_this_thread().scan(view, in, s_, span.row_begin, span.row_end, span.col_begin,
-                                                          span.col_end, [&](int v, const NormalRow& sums) {
+    for (const auto& [first, last] : spans)
+      organized = IntegralNormals::for_this_thread().scan(view, in, s_, first, last, [&](int v, const NormalRow& sums) {
         const std::size_t row = std::size_t(v) * std::size_t(view.width);
         Eigen::Vector3f n;
-        for (int u = span.col_begin; u < span.col_end; ++u) {
+        for (int u = 0; u < view.width; ++u) {
           const std::size_t i = row + std::size_t(u);
           if ((want && !want[i]) || (in && !in[i]) || !view.valid(i) || !IntegralNormals::normal(sums.at(u), view.points[i], n))
             continue;
@@ -87,21 +86,16 @@ class NormalsNode : public Node {
   Json report() override { return log_.report(); }
 
  private:
-  // Rows [row_begin, row_end) and columns [col_begin, col_end) to scan.
-  struct Span {
-    int row_begin, row_end, col_begin, col_end;
-  };
-
-  // Marks the segments' points in `wanted` and returns the spans to scan: each segment's rows
-  // and columns, merged where the gap between the rows is less than a scan's lead-in (each scan
-  // starts its running sums up to kRestartRows + smoothing rows before its first row); a merged
-  // span covers its segments' columns.
-  std::vector<Span> segment_spans(const ProcessContext& ctx, const CloudView& view, std::vector<std::uint8_t>& wanted) const {
+  // Marks the segments' points in `wanted` and returns the row spans [first, last) to scan:
+  // the segments' rows, merged where the gap between them is less than a scan's lead-in (each
+  // scan starts its running sums up to kRestartRows + smoothing rows before its first row).
+  std::vector<std::pair<int, int>> segment_rows(const ProcessContext& ctx, const CloudView& view,
+                                                std::vector<std::uint8_t>& wanted) const {
     const auto& segments = ctx.in<Segments>("segments");
     const int W = std::max(1, view.width);
-    std::vector<Span> boxes;
+    std::vector<std::pair<int, int>> rows;
     for (std::size_t k = 0; k < segments.size(); ++k) {
-      int lo = view.height, hi = -1, left = W, right = -1;
+      int lo = view.height, hi = -1;
       for (int i : segments[k].indices) {
         if (i < 0 || std::size_t(i) >= view.size)
           throw data_error("segment " + std::to_string(k) + " on port 'segments' holds point " + std::to_string(i) +
@@ -111,22 +105,18 @@ class NormalsNode : public Node {
               .port("segments")
               .sample(ctx.sample().id);
         wanted[std::size_t(i)] = 1;
-        const int v = i / W, u = i - v * W;
-        lo = std::min(lo, v), hi = std::max(hi, v), left = std::min(left, u), right = std::max(right, u);
+        lo = std::min(lo, i / W), hi = std::max(hi, i / W);
       }
-      if (hi >= lo) boxes.push_back(Span{lo, hi + 1, left, right + 1});
+      if (hi >= lo) rows.emplace_back(lo, hi + 1);
     }
-    std::sort(boxes.begin(), boxes.end(), [](const Span& a, const Span& b) { return a.row_begin < b.row_begin; });
-    std::vector<Span> spans;
+    std::sort(rows.begin(), rows.end());
+    std::vector<std::pair<int, int>> spans;
     const int lead_in = IntegralNormals::kRestartRows + int(s_.smoothing);
-    for (const Span& b : boxes) {
-      if (!spans.empty() && b.row_begin <= spans.back().row_end + lead_in) {
-        Span& m = spans.back();
-        m.row_end = std::max(m.row_end, b.row_end);
-        m.col_begin = std::min(m.col_begin, b.col_begin), m.col_end = std::max(m.col_end, b.col_end);
-      } else {
-        spans.push_back(b);
-      }
+    for (const auto& r : rows) {
+      if (!spans.empty() && r.first <= spans.back().second + lead_in)
+        spans.back().second = std::max(spans.back().second, r.second);
+      else
+        spans.push_back(r);
     }
     return spans;
   }
