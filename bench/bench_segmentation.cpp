@@ -121,17 +121,28 @@ int compare() {
   std::vector<std::unique_ptr<NodeHarness>> nodes;
   for (const auto& m : methods) nodes.push_back(std::make_unique<NodeHarness>(registry(), m));
   std::vector<std::vector<double>> ms(nm), ms_sim(nm), ms_real(nm);
+  std::vector<std::vector<std::vector<double>>> per_frame(nm, std::vector<std::vector<double>>(fs.size()));
   for (int r = 0; r < repeats; ++r)
-    for (const BenchFrame& f : fs)
+    for (std::size_t fi = 0; fi < fs.size(); ++fi)
       for (std::size_t m = 0; m < nm; ++m) {
+        const BenchFrame& f = fs[fi];
         nodes[m]->input("frame", f.frame).input("plane", f.plane);
         const auto t0 = std::chrono::steady_clock::now();
         PortValues out = nodes[m]->process();
         const double t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         benchmark::DoNotOptimize(out.get<Segments>("segments").data());
         ms[m].push_back(t);
+        per_frame[m][fi].push_back(t);
         (f.name.rfind("sim/", 0) == 0 ? ms_sim : ms_real)[m].push_back(t);
       }
+  std::printf("\nPer frame (median ms of %d repeats):\n%-28s", repeats, "frame");
+  for (const auto& m : methods) std::printf(" %22s", m.c_str());
+  std::printf("\n");
+  for (std::size_t fi = 0; fi < fs.size(); ++fi) {
+    std::printf("%-28s", fs[fi].name.c_str());
+    for (std::size_t m = 0; m < nm; ++m) std::printf(" %22.2f", median(per_frame[m][fi]));
+    std::printf("\n");
+  }
   std::printf("\nSame-run comparison: %zu frames x %d repeats, one thread (median ms per frame)\n", fs.size(), repeats);
   std::printf("%-28s %10s %10s %10s\n", "method", "all", "simulated", "real");
   std::vector<double> med(nm);
