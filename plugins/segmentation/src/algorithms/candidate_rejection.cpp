@@ -47,9 +47,13 @@ CandidateSet reject_candidates(const CloudView& view, const VoxelSet& voxels, co
     cluster_of[k] = c;
     if (c >= 0) ++count[std::size_t(c)];
   }
-  // Indices, centroid sums, bounding boxes and border distances, in one pass.
+  // Indices, centroid sums, bounding boxes and border distances, in one pass. A cluster's points
+  // come in runs (an object's pixels are side by side in a row): the current run's sums live in
+  // locals and go back to the cluster when the run ends — the same additions in the same order,
+  // without a round trip through memory per point.
   std::vector<Segment> all(nc);
-  for (std::size_t c = 0; c < nc; ++c) all[c].indices.reserve(std::size_t(count[c]));
+  for (std::size_t c = 0; c < nc; ++c) all[c].indices.resize(std::size_t(count[c]));
+  std::vector<std::size_t> filled(nc, 0);
   std::vector<Eigen::Vector3d> sums(nc, Eigen::Vector3d::Zero());
   BoundingBox none;
   none.x0 = none.y0 = 1 << 30;
@@ -59,23 +63,39 @@ CandidateSet reject_candidates(const CloudView& view, const VoxelSet& voxels, co
   const ViewBorder frustum(view.intrinsics, view.width, view.height);
   const int W = std::max(1, view.width);
   int v = 0, row_begin = 0;  // the current point's image row and its first index
+  int run = -1;              // the cluster of the current run
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  BoundingBox box = none;
+  ViewBorder::Nearest near;
+  int* indices = nullptr;
+  std::size_t n = 0;
+  auto end_run = [&] {
+    if (run < 0) return;
+    const std::size_t r = std::size_t(run);
+    sums[r] = sum, boxes[r] = box, nearest[r] = near, filled[r] = n;
+  };
   for (std::size_t k = 0; k < points.size(); ++k) {
     const int c = cluster_of[k];
     if (c < 0) continue;
+    if (c != run) {
+      end_run();
+      run = c;
+      const std::size_t r = std::size_t(c);
+      sum = sums[r], box = boxes[r], near = nearest[r], n = filled[r], indices = all[r].indices.data();
+    }
     const int i = points[k];
-    const std::size_t ci = std::size_t(c);
-    all[ci].indices.push_back(i);
+    indices[n++] = i;
     const auto& p = view.points[i];
-    sums[ci] += Eigen::Vector3d(p.x, p.y, p.z);
+    sum += Eigen::Vector3d(p.x, p.y, p.z);
     if (out.border_checked) {
       if (i >= row_begin + W) v = i / W, row_begin = v * W;  // a division per row, not per point
       const int u = i - row_begin;
-      BoundingBox& b = boxes[ci];
-      b.x0 = std::min(b.x0, u), b.x1 = std::max(b.x1, u);
-      b.y0 = std::min(b.y0, v), b.y1 = std::max(b.y1, v);
-      frustum.add(nearest[ci], p.x, p.y, p.z);
+      box.x0 = std::min(box.x0, u), box.x1 = std::max(box.x1, u);
+      box.y0 = std::min(box.y0, v), box.y1 = std::max(box.y1, v);
+      frustum.add(near, p.x, p.y, p.z);
     }
   }
+  end_run();
   for (std::size_t c = 0; c < nc; ++c) {
     Segment& seg = all[c];
     const bool any = !seg.indices.empty();

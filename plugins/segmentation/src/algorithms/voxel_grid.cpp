@@ -43,14 +43,18 @@ VoxelSet voxelize(const CloudView& view, const PointSet& points, double leaf) {
   const int W = std::max(1, view.width);
   std::vector<std::uint64_t> column_key(std::size_t(W), 0);
   std::vector<int> column_voxel(std::size_t(W), -1);
+  // The current voxel's sum is kept in a local while its points follow one another (the same
+  // additions in the same order, without a round trip through memory per point).
   std::uint64_t last_key = 0;
   int last_voxel = -1, row_begin = 0;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (std::size_t k = 0; k < n; ++k) {
     const int i = points.index[k];
     const std::uint64_t key = keys[k];
     if (i >= row_begin + W) row_begin = i - i % W;  // a division per row, not per point
     const std::size_t u = std::size_t(i - row_begin);
     if (last_voxel < 0 || key != last_key) {
+      if (last_voxel >= 0) sums[std::size_t(last_voxel)] = sum;
       last_key = key;
       if (column_voxel[u] >= 0 && column_key[u] == key) {
         last_voxel = column_voxel[u];
@@ -58,11 +62,13 @@ VoxelSet voxelize(const CloudView& view, const PointSet& points, double leaf) {
         last_voxel = cells.insert(key);
         if (std::size_t(last_voxel) == sums.size()) sums.emplace_back(Eigen::Vector3d::Zero());
       }
+      sum = sums[std::size_t(last_voxel)];
     }
     column_key[u] = key, column_voxel[u] = last_voxel;
     voxel_of[k] = last_voxel;
-    sums[std::size_t(last_voxel)] += Eigen::Vector3d(points.x[k], points.y[k], points.z[k]);
+    sum += Eigen::Vector3d(points.x[k], points.y[k], points.z[k]);
   }
+  if (last_voxel >= 0) sums[std::size_t(last_voxel)] = sum;
   const std::size_t nv = cells.size();
   // Counting sort of the points by voxel (stable, so members stay ascending).
   out.offsets.assign(nv + 1, 0);
