@@ -56,3 +56,21 @@ TEST_CASE("clouds outlive their pool and may be let go on another thread") {
   survivor->points.resize(10);
   survivor.reset();  // the pool is gone; its store lives on in the deleter until now
 }
+
+TEST_CASE("with Points::kept a released cloud comes back with its points, the rest reset") {
+  CloudPool<pcl::Normal> pool(1, CloudPool<pcl::Normal>::Points::kept);
+  {
+    auto c = pool.acquire();
+    c->points.resize(5);
+    c->points[3].normal_x = 7.f;
+    c->width = 5;
+    c->height = 1;
+    c->header.frame_id = "camera";
+  }
+  auto again = pool.acquire();
+  REQUIRE(again->points.size() == 5);
+  CHECK(again->points[3].normal_x == 7.f);
+  CHECK(again->width == 0);
+  CHECK(again->height == 0);
+  CHECK(again->header.frame_id.empty());
+}

@@ -17,17 +17,21 @@ template <class Point>
 class CloudPool {
  public:
   using Cloud = pcl::PointCloud<Point>;
+  // What a recycled cloud holds: no points (an empty cloud), or the points it had when let go
+  // (for a producer that rewrites only what changed since, and knows what that is).
+  enum class Points { cleared, kept };
 
   // Keeps at most `max_kept` idle clouds; more come back only to be freed.
-  explicit CloudPool(std::size_t max_kept) : store_(std::make_shared<Store>()) {
+  explicit CloudPool(std::size_t max_kept, Points recycled = Points::cleared) : store_(std::make_shared<Store>()) {
     store_->max_kept = max_kept;
+    store_->keep_points = recycled == Points::kept;
     store_->idle.reserve(max_kept);  // giving a cloud back never allocates (it runs in a deleter)
   }
   CloudPool(const CloudPool&) = delete;
   CloudPool& operator=(const CloudPool&) = delete;
 
   // An empty cloud with a default header, origin and orientation, and the capacity of an earlier
-  // one when one is idle.
+  // one when one is idle (with Points::kept: that cloud's points, and 0 × 0 width and height).
   std::shared_ptr<Cloud> acquire() {
     std::unique_ptr<Cloud> cloud;
     {
@@ -40,8 +44,9 @@ class CloudPool {
     if (!cloud) cloud = std::make_unique<Cloud>();
     auto give_back = [store = store_](Cloud* c) {
       std::unique_ptr<Cloud> owned(c);
-      // Everything but the points' capacity reset, so a reused cloud equals a new one.
-      owned->points.clear();
+      // Everything but the points' capacity reset, so a reused cloud equals a new one (but for
+      // its points, with Points::kept).
+      if (!store->keep_points) owned->points.clear();
       owned->width = owned->height = 0;
       owned->is_dense = true;
       owned->header = pcl::PCLHeader();
@@ -63,6 +68,7 @@ class CloudPool {
     mutable std::mutex mutex;
     std::vector<std::unique_ptr<Cloud>> idle;
     std::size_t max_kept = 0;
+    bool keep_points = false;
   };
   std::shared_ptr<Store> store_;  // shared with every cloud out
 };

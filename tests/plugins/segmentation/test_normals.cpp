@@ -225,6 +225,41 @@ TEST_CASE("normals of segments only: the segments' points get the whole-frame no
   }
 }
 
+TEST_CASE("recycled output clouds hold nothing of earlier frames: NaN outside this frame's segments") {
+  // The node recycles its 9.8 MB clouds and resets only what the last frame wrote: run it on
+  // changing segments (and once on the whole frame), letting each output go before the next.
+  const Frame f = render(Scene{});
+  const Normals all = normals_of(f);
+  const int W = int(f.cloud->width);
+  auto box = [&](int u0, int u1, int v0, int v1) {
+    Segments out(1);
+    for (int v = v0; v < v1; ++v)
+      for (int u = u0; u < u1; ++u)
+        if (std::isfinite((*f.cloud)[std::size_t(v * W + u)].z)) out[0].indices.push_back(v * W + u);
+    return out;
+  };
+  const std::vector<Segments> frames{test_segments(f), box(10, 200, 300, 420), Segments{}, box(500, 630, 20, 200),
+                                     test_segments(f), box(10, 200, 300, 420)};
+  for (int round = 0; round < 3; ++round)
+    for (const Segments& segs : frames) {
+      const bool whole = segs.empty() && round == 1;  // once, the whole frame (no segments input)
+      const Normals got = whole ? normals_of(f)
+                                : run_node("segmentation.normals", {{"frame", Value::make(f)}, {"segments", Value::make(segs)}})
+                                      .get<Normals>("normals");
+      std::vector<char> in(f.cloud->size(), whole ? 1 : 0);
+      for (const Segment& s : segs)
+        for (int i : s.indices) in[std::size_t(i)] = 1;
+      std::size_t stray = 0, differ = 0;
+      for (std::size_t i = 0; i < f.cloud->size(); ++i) {
+        const auto &a = (*all.normals)[i], &b = (*got.normals)[i];
+        if (!in[i]) stray += std::isfinite(b.normal_x) || std::isfinite(b.curvature);
+        else differ += std::memcmp(a.normal, b.normal, 3 * sizeof(float)) != 0 && std::isfinite(a.normal_x);
+      }
+      CHECK(stray == 0);
+      CHECK(differ == 0);
+    }
+}
+
 TEST_CASE("segments from another frame are refused with a clear message; no segments, no normals") {
   const Frame f = render(Scene{});
   Segments bad(1);

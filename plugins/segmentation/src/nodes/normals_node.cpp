@@ -1,6 +1,9 @@
 // segmentation.normals — integral-image normals, average 3-D gradient (thesis §3.3.4).
 #include <algorithm>
 #include <limits>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -13,6 +16,51 @@
 
 namespace homesight::seg {
 namespace {
+
+// The node's output clouds, recycled with their points: a VGA cloud of pcl::Normal is 9.8 MB,
+// and filling it with NaN every frame cost more than the candidates' normals. A recycled cloud
+// is NaN but for the points its last frame wrote, which this remembers per cloud; only those
+// are reset. (Downstream nodes read their inputs, they do not write them.)
+class RecycledNormals {
+ public:
+  using Cloud = pcl::PointCloud<pcl::Normal>;
+
+  // A cloud of n points, all NaN.
+  std::shared_ptr<Cloud> acquire(std::size_t n) {
+    auto cloud = pool_.acquire();
+    std::vector<int> written;
+    bool known = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const auto it = written_.find(cloud.get());
+      if (it != written_.end()) known = true, written = std::move(it->second), written_.erase(it);
+    }
+    if (known && cloud->points.size() == n) {
+      for (int i : written) cloud->points[std::size_t(i)] = none();
+    } else {
+      cloud->points.assign(n, none());
+    }
+    return cloud;
+  }
+  // What `cloud` (from acquire) holds besides NaN: at most the points `written`; an empty list
+  // for a cloud written everywhere (it is filled afresh next time).
+  void wrote(const Cloud* cloud, std::vector<int> written, bool everywhere) {
+    if (everywhere) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    written_[cloud] = std::move(written);
+  }
+
+ private:
+  static pcl::Normal none() {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    pcl::Normal p;
+    p.normal_x = p.normal_y = p.normal_z = p.curvature = nan;
+    return p;
+  }
+  CloudPool<pcl::Normal> pool_{4, CloudPool<pcl::Normal>::Points::kept};
+  std::mutex mutex_;
+  std::unordered_map<const Cloud*, std::vector<int>> written_;
+};
 
 class NormalsNode : public Node {
  public:
@@ -43,13 +91,10 @@ class NormalsNode : public Node {
       usable.assign(view.size, 0);
       for (int i : checked_indices(ctx, "indices", view)) usable[std::size_t(i)] = 1;
     }
-    // A VGA frame's normals are 4.9 MB: recycled, they cost no fresh pages (~3 ms a frame here).
-    static CloudPool<pcl::Normal> pool(4);
-    const auto cloud = pool.acquire();
-    const float nan = std::numeric_limits<float>::quiet_NaN();
-    pcl::Normal none;
-    none.normal_x = none.normal_y = none.normal_z = none.curvature = nan;
-    cloud->points.assign(view.size, none);
+    // A VGA frame's normals are 9.8 MB: recycled, they cost no fresh pages (~6 ms a frame here)
+    // and, with segments, no fill of the whole frame.
+    static RecycledNormals recycled;
+    const auto cloud = recycled.acquire(view.size);
     cloud->width = std::uint32_t(view.width);
     cloud->height = std::uint32_t(view.height);
     cloud->is_dense = false;
@@ -78,6 +123,10 @@ class NormalsNode : public Node {
         }
       }) && organized;
     if (!organized && view.size > 0) log_.add(ctx.sample().id, "unorganized cloud: no integral-image normals");
+    std::vector<int> written;
+    if (want)
+      for (const Segment& seg : ctx.in<Segments>("segments")) written.insert(written.end(), seg.indices.begin(), seg.indices.end());
+    recycled.wrote(cloud.get(), std::move(written), !want);
     ctx.out<Normals>("normals", Normals{cloud});
     watch.emit(ctx);
   }
