@@ -96,7 +96,8 @@ FloorPlane refine_floor_on_band(const CloudView& view, const std::uint8_t* mark,
 }
 
 // Pass 3 (Algorithm 1 step 3): floor and too-high points labelled, the rest gathered for the
-// wall stage. The classification vectorises; the gathering is a second, light loop.
+// wall stage. Chunk by chunk: the classification vectorises, and the gathering (a second, light
+// loop) reads the chunk's points again while they are still in cache.
 PointSet split_on_floor(const CloudView& view, const std::uint8_t* __restrict mark, std::size_t in_range,
                         const PlaneCoefficients* floor, const FloorSettings& s, std::uint8_t* __restrict labels,
                         GeometricResult& r) {
@@ -107,36 +108,42 @@ PointSet split_on_floor(const CloudView& view, const std::uint8_t* __restrict ma
   const float margin = floor ? float(s.margin) : -std::numeric_limits<float>::infinity();
   const float top = floor ? float(s.max_height) : std::numeric_limits<float>::infinity();
   const pcl::PointXYZRGBA* __restrict P = view.points;
-  thread_local std::vector<std::uint8_t> rest_buffer;
-  rest_buffer.resize(view.size);
-  std::uint8_t* __restrict rest = rest_buffer.data();
+  constexpr std::size_t kChunk = 4096;  // 128 KB of points
+  std::uint8_t rest[kChunk];
+  PointSet out;
+  out.resize(in_range);  // the most that can remain (uninitialised)
+  std::size_t n = 0;
   unsigned on_floor = 0, high = 0;
   const std::size_t size = view.size;  // a local: byte stores may alias the view
-  for (std::size_t i = 0; i < size; ++i) {
-    // split_by_floor's height: signed_distance(), the same arithmetic.
-    const float h = pa * P[i].x + pb * P[i].y + pc * P[i].z + pd;
-    const bool in = mark[i] != kOut;
-    const bool is_floor = in & (h <= margin), is_high = in & !(h <= margin) & (h > top);
-    labels[i] = is_floor ? std::uint8_t(kFloor) : labels[i];
-    rest[i] = in & !is_floor & !is_high;
-    on_floor += is_floor, high += is_high;
+  for (std::size_t c0 = 0; c0 < size; c0 += kChunk) {
+    const std::size_t m = std::min(kChunk, size - c0);
+    const std::uint8_t* __restrict mk = mark + c0;
+    std::uint8_t* __restrict lb = labels + c0;
+    const pcl::PointXYZRGBA* __restrict Q = P + c0;
+    for (std::size_t i = 0; i < m; ++i) {
+      // split_by_floor's height: signed_distance(), the same arithmetic.
+      const float h = pa * Q[i].x + pb * Q[i].y + pc * Q[i].z + pd;
+      const bool in = mk[i] != kOut;
+      const bool is_floor = in & (h <= margin), is_high = in & !(h <= margin) & (h > top);
+      lb[i] = is_floor ? std::uint8_t(kFloor) : lb[i];
+      rest[i] = in & !is_floor & !is_high;
+      on_floor += is_floor, high += is_high;
+    }
+    // Gathered eight flags at a time: the floor and what is out of range come in long runs.
+    auto take = [&](std::size_t i) {
+      if (rest[i]) out.index[n] = int(c0 + i), out.x[n] = Q[i].x, out.y[n] = Q[i].y, out.z[n] = Q[i].z, ++n;
+    };
+    std::size_t i = 0;
+    for (; i + 8 <= m; i += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, rest + i, sizeof word);
+      if (word)
+        for (std::size_t j = i; j < i + 8; ++j) take(j);
+    }
+    for (; i < m; ++i) take(i);
   }
   r.floor_points = on_floor, r.high_points = high;
-  PointSet out;
-  out.resize(in_range - on_floor - high);
-  // Gathered eight flags at a time: the floor and what is out of range come in long runs.
-  std::size_t n = 0;
-  auto take = [&](std::size_t i) {
-    if (rest[i]) out.index[n] = int(i), out.x[n] = P[i].x, out.y[n] = P[i].y, out.z[n] = P[i].z, ++n;
-  };
-  std::size_t i = 0;
-  for (; i + 8 <= size; i += 8) {
-    std::uint64_t word;
-    std::memcpy(&word, rest + i, sizeof word);
-    if (word)
-      for (std::size_t j = i; j < i + 8; ++j) take(j);
-  }
-  for (; i < size; ++i) take(i);
+  out.resize(n);
   return out;
 }
 
