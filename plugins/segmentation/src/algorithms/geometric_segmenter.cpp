@@ -111,7 +111,7 @@ PointSet split_on_floor(const CloudView& view, const std::uint8_t* __restrict ma
   constexpr std::size_t kChunk = 4096;  // 128 KB of points
   std::uint8_t rest[kChunk];
   PointSet out;
-  out.resize(in_range);  // the most that can remain (uninitialised)
+  out.resize(in_range + 1);  // the most that can remain, and a spare slot (uninitialised)
   std::size_t n = 0;
   unsigned on_floor = 0, high = 0;
   const std::size_t size = view.size;  // a local: byte stores may alias the view
@@ -130,8 +130,11 @@ PointSet split_on_floor(const CloudView& view, const std::uint8_t* __restrict ma
       on_floor += is_floor, high += is_high;
     }
     // Gathered eight flags at a time: the floor and what is out of range come in long runs.
+    // Within a word every point is written and kept only if it remains (no branch on the
+    // interleaved walls and objects; out has a spare slot for the last write).
     auto take = [&](std::size_t i) {
-      if (rest[i]) out.index[n] = int(c0 + i), out.x[n] = Q[i].x, out.y[n] = Q[i].y, out.z[n] = Q[i].z, ++n;
+      out.index[n] = int(c0 + i), out.x[n] = Q[i].x, out.y[n] = Q[i].y, out.z[n] = Q[i].z;
+      n += rest[i];
     };
     std::size_t i = 0;
     for (; i + 8 <= m; i += 8) {

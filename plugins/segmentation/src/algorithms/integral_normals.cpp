@@ -27,8 +27,11 @@ const IntegralNormals::GatheredRow& IntegralNormals::gathered(const CloudView& v
   const pcl::PointXYZRGBA* P = view.points + std::size_t(q) * W;
   const std::uint8_t* U = usable_.data() + std::size_t(q) * W;
   for (std::size_t u = 0; u < W; ++u) {
+    // Loaded whatever the mask (a usable point is finite; an unusable one's values are not
+    // kept), so that the selects need no branch.
+    const float x = P[u].x, y = P[u].y, z = P[u].z;
     const bool ok = U[u] != 0;
-    g.x[u + 1] = ok ? P[u].x : 0.f, g.y[u + 1] = ok ? P[u].y : 0.f, g.z[u + 1] = ok ? P[u].z : 0.f;
+    g.x[u + 1] = ok ? x : 0.f, g.y[u + 1] = ok ? y : 0.f, g.z[u + 1] = ok ? z : 0.f;
     g.usable[u + 1] = ok ? 1.f : 0.f;
   }
   return g;
