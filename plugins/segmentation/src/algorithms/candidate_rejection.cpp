@@ -30,7 +30,7 @@ void describe_segment(const CloudView& view, Segment& s) {
 }
 
 CandidateSet reject_candidates(const CloudView& view, const VoxelSet& voxels, const std::vector<std::vector<int>>& clusters,
-                               const RejectSettings& s) {
+                               const RejectSettings& s, const PointSet* coordinates) {
   CandidateSet out;
   out.border_checked = view.organized;
   const std::size_t nc = clusters.size();
@@ -69,6 +69,10 @@ CandidateSet reject_candidates(const CloudView& view, const VoxelSet& voxels, co
   ViewBorder::Nearest near;
   int* indices = nullptr;
   std::size_t n = 0;
+  const bool compact = coordinates && coordinates->size() == points.size();
+  const float* X = compact ? coordinates->x.data() : nullptr;
+  const float* Y = compact ? coordinates->y.data() : nullptr;
+  const float* Z = compact ? coordinates->z.data() : nullptr;
   auto end_run = [&] {
     if (run < 0) return;
     const std::size_t r = std::size_t(run);
@@ -85,14 +89,20 @@ CandidateSet reject_candidates(const CloudView& view, const VoxelSet& voxels, co
     }
     const int i = points[k];
     indices[n++] = i;
-    const auto& p = view.points[i];
-    sum += Eigen::Vector3d(p.x, p.y, p.z);
+    float px, py, pz;
+    if (X) {
+      px = X[k], py = Y[k], pz = Z[k];
+    } else {
+      const auto& p = view.points[i];
+      px = p.x, py = p.y, pz = p.z;
+    }
+    sum += Eigen::Vector3d(px, py, pz);
     if (out.border_checked) {
       if (i >= row_begin + W) v = i / W, row_begin = v * W;  // a division per row, not per point
       const int u = i - row_begin;
       box.x0 = std::min(box.x0, u), box.x1 = std::max(box.x1, u);
       box.y0 = std::min(box.y0, v), box.y1 = std::max(box.y1, v);
-      frustum.add(near, p.x, p.y, p.z);
+      frustum.add(near, px, py, pz);
     }
   }
   end_run();

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/point_set.h"
 #include "algorithms/settings.h"
 #include "algorithms/voxel_grid.h"
 #include "homesight/types/segment.h"
@@ -49,9 +50,11 @@ struct CandidateSet {
 
 // A candidate is kept when it has min_voxels..max_voxels voxels and every one of its points is
 // at least border_margin from the view border (a candidate cut by the border is a partial
-// view). `clusters` hold voxel numbers. Unorganized clouds skip the border rule.
+// view). `clusters` hold voxel numbers. Unorganized clouds skip the border rule. `coordinates`,
+// when given, are voxels.sorted_points with their coordinates (the set the voxels were made
+// of): read from there rather than from the frame, whose 32-byte points lie megabytes apart.
 CandidateSet reject_candidates(const CloudView& view, const VoxelSet& voxels, const std::vector<std::vector<int>>& clusters,
-                               const RejectSettings& s);
+                               const RejectSettings& s, const PointSet* coordinates = nullptr);
 
 // Fill a segment's centroid (mean of its points) and image bounding box from its indices.
 void describe_segment(const CloudView& view, Segment& s);

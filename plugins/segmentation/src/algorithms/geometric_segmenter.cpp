@@ -206,7 +206,7 @@ GeometricResult segment_geometric(const CloudView& view, const Plane& calibrated
   r.voxels = voxels.size();
   const auto projected = project_to_plane(voxels.centroids, r.floor_plane);
   const auto clusters = euclidean_clusters(projected, r.floor_plane, s.cluster.tolerance);
-  r.candidates = reject_candidates(view, voxels, clusters, s.reject);
+  r.candidates = reject_candidates(view, voxels, clusters, s.reject, &walls.remaining);
   if (!r.candidates.border_checked && !clusters.empty()) r.warnings.push_back(warn_unorganized_border());
   // Rejected candidates are labelled so already (in range, claimed by no earlier stage).
   for (const Segment& c : r.candidates.kept)

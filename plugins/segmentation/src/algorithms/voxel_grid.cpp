@@ -11,7 +11,7 @@ VoxelSet voxelize(const CloudView& view, const std::vector<int>& points, double 
   return voxelize(view, gather(view, points), leaf);
 }
 
-VoxelSet voxelize(const CloudView& view, const PointSet& points, double leaf) {
+VoxelSet voxelize(const CloudView& /*view*/, const PointSet& points, double leaf) {
   VoxelSet out;
   const std::size_t n = points.size();
   if (n == 0) {
@@ -35,40 +35,17 @@ VoxelSet voxelize(const CloudView& view, const PointSet& points, double leaf) {
     for (std::size_t k = 0; k < n; ++k)
       keys[k] = FlatIdMap::cell_key(cell(points.x[k] * inv), cell(points.y[k] * inv), cell(points.z[k] * inv));
   }
-  // Neighbouring pixels mostly fall in the same voxel: the cell of the previous point, then the
-  // cell last seen in the same image column (the row above, for an organized cloud), are tried
-  // before the hash map. The centroid sums are taken in the same pass.
+  // Every point's cell from the hash map, then the centroid sums in the points' order. (Trying
+  // the previous point's and the pixel above's cell first saved hash probes but not time: voxel
+  // runs along a row are a few pixels long, and the branches were mispredicted.)
   std::vector<Eigen::Vector3d> sums;
   sums.reserve(n / 8 + 16);
-  const int W = std::max(1, view.width);
-  std::vector<std::uint64_t> column_key(std::size_t(W), 0);
-  std::vector<int> column_voxel(std::size_t(W), -1);
-  // The current voxel's sum is kept in a local while its points follow one another (the same
-  // additions in the same order, without a round trip through memory per point).
-  std::uint64_t last_key = 0;
-  int last_voxel = -1, row_begin = 0;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (std::size_t k = 0; k < n; ++k) {
-    const int i = points.index[k];
-    const std::uint64_t key = keys[k];
-    if (i >= row_begin + W) row_begin = i - i % W;  // a division per row, not per point
-    const std::size_t u = std::size_t(i - row_begin);
-    if (last_voxel < 0 || key != last_key) {
-      if (last_voxel >= 0) sums[std::size_t(last_voxel)] = sum;
-      last_key = key;
-      if (column_voxel[u] >= 0 && column_key[u] == key) {
-        last_voxel = column_voxel[u];
-      } else {
-        last_voxel = cells.insert(key);
-        if (std::size_t(last_voxel) == sums.size()) sums.emplace_back(Eigen::Vector3d::Zero());
-      }
-      sum = sums[std::size_t(last_voxel)];
-    }
-    column_key[u] = key, column_voxel[u] = last_voxel;
-    voxel_of[k] = last_voxel;
-    sum += Eigen::Vector3d(points.x[k], points.y[k], points.z[k]);
+    const int voxel = cells.insert(keys[k]);
+    if (std::size_t(voxel) == sums.size()) sums.emplace_back(Eigen::Vector3d::Zero());
+    voxel_of[k] = voxel;
   }
-  if (last_voxel >= 0) sums[std::size_t(last_voxel)] = sum;
+  for (std::size_t k = 0; k < n; ++k) sums[std::size_t(voxel_of[k])] += Eigen::Vector3d(points.x[k], points.y[k], points.z[k]);
   const std::size_t nv = cells.size();
   // Counting sort of the points by voxel (stable, so members stay ascending).
   out.offsets.assign(nv + 1, 0);
