@@ -50,7 +50,10 @@ struct Scratch {
   std::vector<Candidate> cands;
 };
 
-Scratch& scratch() {
+// Not inlined: with the thread_local's address in hand GCC rematerialised it in the pixel
+// loops, a __tls_get_addr call each time (1.5% of a pipeline run); through a call it is a plain
+// reference.
+__attribute__((noinline)) Scratch& scratch() {
   thread_local Scratch s;
   return s;
 }
