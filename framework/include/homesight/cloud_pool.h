@@ -1,5 +1,5 @@
 #pragma once
-// Recycled point clouds for per-frame outputs. A VGA cloud is megabytes (9.8 MB of XYZRGBA, 4.9 MB
+// Recycled point clouds for per-frame outputs. A VGA cloud is megabytes (9.8 MB of XYZRGBA, as much
 // of normals); allocated afresh for every frame it comes from the kernel as new pages, and on the
 // development VM mapping and zeroing them costs ~0.7 ms per MB — more than filling them. A cloud
 // taken from a pool goes back to it (capacity kept, pages mapped) when its last holder lets go,
