@@ -34,18 +34,13 @@ std::array<std::size_t, kMaxDims> strides_of(const BinGrid& grid, Eigen::Index c
   return stride;
 }
 
-// The bin a coordinate falls in; the upper end of the range counts in the last bin. (Truncation
-// equals floor for x > 0, and is much cheaper than floorf without SSE4.1.)
+// The bin a coordinate falls in; the upper end of the range counts in the last bin, NaN and
+// what lies below the range in the first. Clamped with selects, not branches (the per-point loops
+// below), then truncated: truncation equals floor for x ≥ 0, and is much cheaper than floorf
+// without SSE4.1.
 inline int bin_of(float x, int n) {
-  if (!(x > 0.0f)) return 0;
-  if (x >= static_cast<float>(n)) return n - 1;
-  return static_cast<int>(x);
-}
-
-// bin_of without branches, for the fixed-dimension loop below: the same bin for every finite x.
-inline int bin_of_select(float x, int n) {
   const float top = static_cast<float>(n - 1);
-  x = x > 0.0f ? x : 0.0f;  // also NaN → 0: a valid index for a row that is then skipped
+  x = x > 0.0f ? x : 0.0f;  // NaN → 0 too: a valid index for a row that is then skipped
   x = x < top ? x : top;
   return static_cast<int>(x);
 }
@@ -96,7 +91,7 @@ class NoSpreading : public HistogramSpreading {
       bool finite = true;
       for (int d = 0; d < Dims; ++d) {
         finite &= finite_select(row[d]);
-        idx += bin_of_select(row[d], n[d]) * step[d];
+        idx += bin_of(row[d], n[d]) * step[d];
       }
       if (finite) out[idx] += weight ? weight[i] : 1.0f;
     }

@@ -42,11 +42,13 @@ class RecycledNormals {
     }
     return cloud;
   }
-  // What `cloud` (from acquire) holds besides NaN: at most the points `written`; an empty list
-  // for a cloud written everywhere (it is filled afresh next time).
+  // What `cloud` (from acquire) holds besides NaN: at most the points `written`, or anything
+  // (`everywhere`: it is filled afresh next time). Clouds the pool frees instead of keeping
+  // leave stale entries; past a few, the list is dropped (a cloud it does not know is filled).
   void wrote(const Cloud* cloud, std::vector<int> written, bool everywhere) {
     if (everywhere) return;
     std::lock_guard<std::mutex> lock(mutex_);
+    if (written_.size() >= kTracked) written_.clear();
     written_[cloud] = std::move(written);
   }
 
@@ -57,7 +59,8 @@ class RecycledNormals {
     p.normal_x = p.normal_y = p.normal_z = p.curvature = nan;
     return p;
   }
-  CloudPool<pcl::Normal> pool_{4, CloudPool<pcl::Normal>::Points::kept};
+  static constexpr std::size_t kKept = 4, kTracked = 4 * kKept;
+  CloudPool<pcl::Normal> pool_{kKept, CloudPool<pcl::Normal>::Points::kept};
   std::mutex mutex_;
   std::unordered_map<const Cloud*, std::vector<int>> written_;
 };
