@@ -102,3 +102,10 @@ TEST_CASE("fuzz: a binary PCD whose body starts with a header keyword decodes fr
     CHECK((*cloud)[i].r == 0);  // "rgb[" is not a colour field
   }
 }
+
+TEST_CASE("fuzz: an empty binary_compressed block is refused") {
+  // CI's fuzz_pcd_reader (crash-aa5cfb37, SEGV in pcl::lzfDecompress): PCL's unpacker reads a
+  // control byte before it checks the input length, so an empty block dereferenced a null buffer.
+  CHECK(pcd_error(header(1, "binary_compressed") + u32(0) + u32(12)).find("compressed block is empty") != std::string::npos);
+  CHECK(pcd_error(header(0, "binary_compressed") + u32(0) + u32(0)).find("holds no points") != std::string::npos);
+}

@@ -170,6 +170,8 @@ Header read_header(const std::string& path) {
     if (body < 8 || !is.read(reinterpret_cast<char*>(sizes), 8)) corrupt(path, "the file is truncated (no compressed block)");
     if (sizes[1] != raw)
       corrupt(path, "the compressed block unpacks to " + std::to_string(sizes[1]) + " bytes but the header needs " + std::to_string(raw));
+    // PCL's lzfDecompress reads its first control byte before it looks at the input length.
+    if (sizes[0] == 0 && raw > 0) corrupt(path, "the compressed block is empty but must unpack to " + std::to_string(raw) + " bytes");
     // The unpacked buffer is allocated before unpacking: refuse a size no LZF block this short can
     // reach (an LZF back-reference of 3 bytes yields at most 264), so a tiny file cannot ask for GBs.
     if (std::uint64_t(sizes[1]) > (std::uint64_t(sizes[0]) / 3 + 1) * 264)
