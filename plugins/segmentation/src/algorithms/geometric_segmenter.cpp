@@ -77,18 +77,27 @@ FloorPlane refine_floor_on_band(const CloudView& view, const std::uint8_t* mark,
   PlaneAccumulator acc;
   const pcl::PointXYZRGBA* points = view.points;
   const int W = view.width;
+  // Per row: the band's pixels listed, their normals computed four at a time, then the
+  // agreeing ones summed in index order.
+  std::vector<float> row_buffer(3 * static_cast<std::size_t>(W));
+  std::vector<int> column_buffer(static_cast<std::size_t>(W) + 1);  // a spare slot for the branch-free listing
+  std::vector<std::uint8_t> ok_buffer(static_cast<std::size_t>(W));
+  float *nx = row_buffer.data(), *ny = nx + W, *nz = ny + W;
+  int* cols = column_buffer.data();
+  std::uint8_t* ok = ok_buffer.data();
   IntegralNormals::for_this_thread().scan(
-      view, mark, s.normals, range.band_rows_begin, range.band_rows_end, [&acc, nf, min_dot, mark, points, W](int v, const NormalRow& sums) {
+      view, mark, s.normals, range.band_rows_begin, range.band_rows_end,
+      [&acc, nf, min_dot, mark, points, W, nx, ny, nz, cols, ok](int v, const NormalRow& sums) {
         const std::size_t row = std::size_t(v) * std::size_t(W);
         const std::uint8_t* m = mark + row;
         const pcl::PointXYZRGBA* P = points + row;
+        int n = 0;
+        for (int u = 0; u < W; ++u) cols[n] = u, n += m[u] == kInBand;
+        IntegralNormals::row_normals(sums, P, n, cols, nx, ny, nz, ok);
         PlaneAccumulator a = acc;  // a local copy the compiler keeps in registers, written back per row
-        for (int u = 0; u < W; ++u) {
-          if (m[u] != kInBand) continue;
-          float nx, ny, nz;
-          bool ok;
-          IntegralNormals::normal_of(sums.at(u), P[u], nx, ny, nz, ok);
-          a.add_if(ok & floor_like(nx, ny, nz, nf, min_dot), P[u].x, P[u].y, P[u].z);
+        for (int j = 0; j < n; ++j) {
+          const pcl::PointXYZRGBA& p = P[cols[j]];
+          a.add_if(ok[j] & floor_like(nx[j], ny[j], nz[j], nf, min_dot), p.x, p.y, p.z);
         }
         acc = a;
       });

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 namespace homesight::seg {
 
@@ -59,7 +61,61 @@ void masked_differences(std::size_t W, float edge, float vertical_mask, const fl
   }
 }
 
+typedef std::int32_t Int4 __attribute__((vector_size(16)));
+
+// Lane i of the results is element i of a, b, c and d (a 4 × 4 transpose).
+inline void transpose(const Float4& a, const Float4& b, const Float4& c, const Float4& d, Float4& x, Float4& y, Float4& z,
+                      Float4& w) {
+  x = Float4{a[0], b[0], c[0], d[0]}, y = Float4{a[1], b[1], c[1], d[1]};
+  z = Float4{a[2], b[2], c[2], d[2]}, w = Float4{a[3], b[3], c[3], d[3]};
+}
+inline Float4 select(Int4 mask, Float4 yes, Float4 no) { return Float4((Int4(yes) & mask) | (Int4(no) & ~mask)); }
+
+// IntegralNormals::normal_of for the pixels `cols` of a row, four at a time (the tail one by one): the windows are
+// transposed into one vector per component, then every operation is the scalar one, lane by lane.
+void normals_of_row(int n, const int* cols, int k, const NormalWindow* prefix, const pcl::PointXYZRGBA* points, float* nx,
+                    float* ny, float* nz, std::uint8_t* ok) {
+  const Float4 one = {1.f, 1.f, 1.f, 1.f}, half = {0.5f, 0.5f, 0.5f, 0.5f}, zero = {0.f, 0.f, 0.f, 0.f};
+  const float big = std::numeric_limits<float>::max();
+  const Float4 max = {big, big, big, big};
+  int u = 0;
+  for (; u + 4 <= n; u += 4) {
+    Float4 h[4], v[4], p[4];
+    for (int j = 0; j < 4; ++j) {
+      const int c = cols[u + j];
+      h[j] = prefix[c + k].h - prefix[c].h, v[j] = prefix[c + k].v - prefix[c].v;
+      std::memcpy(&p[j], &points[c].x, sizeof(Float4));  // x, y, z and the padding
+    }
+    Float4 hx, hy, hz, hn, vx, vy, vz, vn, px, py, pz, pw;
+    transpose(h[0], h[1], h[2], h[3], hx, hy, hz, hn);
+    transpose(v[0], v[1], v[2], v[3], vx, vy, vz, vn);
+    transpose(p[0], p[1], p[2], p[3], px, py, pz, pw);
+    const Float4 cx = vy * hz - vz * hy, cy = vz * hx - vx * hz, cz = vx * hy - vy * hx;  // v × h
+    const Float4 squares = cx * cx + cy * cy + cz * cz;
+    Float4 len;
+    for (int j = 0; j < 4; ++j) len[j] = std::sqrt(squares[j]);
+    const Int4 good = (hn >= half) & (vn >= half) & (len > zero) & (len <= max);
+    const Float4 inv = one / select(good, len, one);
+    const Float4 x = cx * inv, y = cy * inv, z = cz * inv;
+    const Float4 towards = select(x * px + y * py + z * pz > zero, -one, one);
+    const Float4 ox = x * towards, oy = y * towards, oz = z * towards;
+    std::memcpy(nx + u, &ox, sizeof ox), std::memcpy(ny + u, &oy, sizeof oy), std::memcpy(nz + u, &oz, sizeof oz);
+    for (int j = 0; j < 4; ++j) ok[u + j] = std::uint8_t(good[j] & 1);
+  }
+  const NormalRow row(prefix, k);
+  for (; u < n; ++u) {
+    bool good;
+    IntegralNormals::normal_of(row.at(cols[u]), points[cols[u]], nx[u], ny[u], nz[u], good);
+    ok[u] = good;
+  }
+}
+
 }  // namespace
+
+void IntegralNormals::row_normals(const NormalRow& row, const pcl::PointXYZRGBA* points, int n, const int* columns, float* nx,
+                                  float* ny, float* nz, std::uint8_t* ok) {
+  normals_of_row(n, columns, row.k(), row.prefix(), points, nx, ny, nz, ok);
+}
 
 // Row r's neighbour differences: horizontal between u − 1 and u + 1, vertical between r − 1 and
 // r + 1, each (Δx, Δy, Δz, 1) where both neighbours are usable and no depth edge lies between

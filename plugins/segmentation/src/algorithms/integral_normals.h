@@ -51,6 +51,8 @@ class NormalRow {
     const NormalWindow& b = prefix_[u];
     return NormalWindow{a.h - b.h, a.v - b.v};
   }
+  const NormalWindow* prefix() const { return prefix_; }
+  int k() const { return k_; }
 
  private:
   const NormalWindow* prefix_;
@@ -88,6 +90,11 @@ class IntegralNormals {
     const float towards = nx * p.x + ny * p.y + nz * p.z > 0.f ? -1.f : 1.f;  // the viewpoint is the origin
     nx *= towards, ny *= towards, nz *= towards;
   }
+  // normal_of for the pixels `columns[0 .. n)` of a row (`points`: the row's), into one array
+  // per component and a 0/1 `ok`, entry j for pixel columns[j]: the same arithmetic, four
+  // pixels at a time (a square root and a division a pixel are most of the floor band's cost).
+  static void row_normals(const NormalRow& row, const pcl::PointXYZRGBA* points, int n, const int* columns, float* nx,
+                          float* ny, float* nz, std::uint8_t* ok);
   // The same, as a vector: false (and NaN) without a normal.
   static bool normal(const NormalWindow& w, const pcl::PointXYZRGBA& p, Eigen::Vector3f& n) {
     bool ok;

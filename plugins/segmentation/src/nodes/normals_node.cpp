@@ -113,16 +113,26 @@ class NormalsNode : public Node {
     }
     const std::uint8_t* want = wanted.empty() ? nullptr : wanted.data();
     bool organized = true;
+    // Per row: the pixels that get a normal listed, their normals computed four at a time.
+    const std::size_t W = std::size_t(std::max(0, view.width));
+    std::vector<float> row_buffer(3 * W);
+    std::vector<int> columns(W + 1);  // a spare slot for the branch-free listing
+    std::vector<std::uint8_t> ok(W);
+    float *nx = row_buffer.data(), *ny = nx + W, *nz = ny + W;
     for (const auto& [first, last] : spans)
       organized = IntegralNormals::for_this_thread().scan(view, in, s_, first, last, [&](int v, const NormalRow& sums) {
-        const std::size_t row = std::size_t(v) * std::size_t(view.width);
-        Eigen::Vector3f n;
-        for (int u = 0; u < view.width; ++u) {
-          const std::size_t i = row + std::size_t(u);
-          if ((want && !want[i]) || (in && !in[i]) || !view.valid(i) || !IntegralNormals::normal(sums.at(u), view.points[i], n))
-            continue;
-          auto& o = (*cloud)[i];
-          o.normal_x = n[0], o.normal_y = n[1], o.normal_z = n[2];
+        const std::size_t row = std::size_t(v) * W;
+        int n = 0;
+        for (std::size_t u = 0; u < W; ++u) {
+          const std::size_t i = row + u;
+          columns[std::size_t(n)] = int(u);
+          n += (!want || want[i]) && (!in || in[i]) && view.valid(i);
+        }
+        IntegralNormals::row_normals(sums, view.points + row, n, columns.data(), nx, ny, nz, ok.data());
+        for (std::size_t j = 0; j < std::size_t(n); ++j) {
+          if (!ok[j]) continue;
+          auto& o = (*cloud)[row + std::size_t(columns[j])];
+          o.normal_x = nx[j], o.normal_y = ny[j], o.normal_z = nz[j];
         }
       }) && organized;
     if (!organized && view.size > 0) log_.add(ctx.sample().id, "unorganized cloud: no integral-image normals");
