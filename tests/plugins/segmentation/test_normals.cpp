@@ -3,6 +3,7 @@
 #include <pcl/features/integral_image_normal.h>
 
 #include <cstring>
+#include <random>
 
 #include "seg_fixtures.h"
 
@@ -223,6 +224,49 @@ TEST_CASE("normals of segments only: the segments' points get the whole-frame no
     CHECK(same == wanted);
     CHECK(stray == 0);
   }
+}
+
+TEST_CASE("normals of small segments anywhere (image edges, block edges, any smoothing) are the whole-frame ones bit for bit") {
+  // A scan of a segment computes only the columns its windows reach, its prefix sums restarting
+  // on fixed column blocks: boxes at the image's sides and across block boundaries, with
+  // windows smaller and larger than a block.
+  std::vector<Frame> frames{render(Scene{})};
+  if (auto f = load_real("milk_cartoon_all_small_clorox.pcd")) frames.push_back(*f);
+  std::mt19937 rng(7);
+  for (const Frame& f : frames)
+    for (const char* smoothing : {"normal_smoothing: 10", "normal_smoothing: 3", "normal_smoothing: 33", "normal_smoothing: 70"}) {
+      CAPTURE(smoothing);
+      const int W = int(f.cloud->width), H = int(f.cloud->height);
+      Segments segs;
+      auto box = [&](int u0, int u1, int v0, int v1) {
+        Segment s;
+        for (int v = v0; v < v1; ++v)
+          for (int u = u0; u < u1; ++u)
+            if (std::isfinite((*f.cloud)[std::size_t(v * W + u)].z)) s.indices.push_back(v * W + u);
+        if (!s.indices.empty()) segs.push_back(s);
+      };
+      box(0, 3, 0, 40), box(W - 2, W, H - 30, H), box(31, 33, 100, 104), box(63, 65, 300, 302);
+      for (int k = 0; k < 6; ++k) {
+        const int u0 = int(rng() % unsigned(W - 1)), v0 = int(rng() % unsigned(H - 1));
+        box(u0, std::min(W, u0 + 1 + int(rng() % 40)), v0, std::min(H, v0 + 1 + int(rng() % 20)));
+      }
+      const Normals all = run_node("segmentation.normals", {{"frame", Value::make(f)}}, smoothing).get<Normals>("normals");
+      const Normals some =
+          run_node("segmentation.normals", {{"frame", Value::make(f)}, {"segments", Value::make(segs)}}, smoothing)
+              .get<Normals>("normals");
+      std::size_t same = 0, wanted = 0, with_normal = 0;
+      for (const Segment& s : segs)
+        for (int i : s.indices) {
+          const auto &a = (*all.normals)[std::size_t(i)], &b = (*some.normals)[std::size_t(i)];
+          ++wanted;
+          with_normal += std::isfinite(a.normal_x);
+          same += std::memcmp(a.normal, b.normal, 3 * sizeof(float)) == 0 ||
+                  (!std::isfinite(a.normal_x) && !std::isfinite(b.normal_x));
+        }
+      REQUIRE(wanted > 100);
+      CHECK(with_normal > wanted / 2);
+      CHECK(same == wanted);
+    }
 }
 
 TEST_CASE("recycled output clouds hold nothing of earlier frames: NaN outside this frame's segments") {

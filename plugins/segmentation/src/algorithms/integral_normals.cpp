@@ -13,7 +13,8 @@ IntegralNormals& IntegralNormals::for_this_thread() {
   return n;
 }
 
-// Row q's points as separate arrays, padded by one unusable point on each side, in slot q mod 3:
+// Row q's points as separate arrays, padded by one unusable point on each side, in slot q mod 3
+// (only the columns the scan reads, [g_lo_, g_hi_); the others are not read):
 // a difference row reads rows r − 1, r and r + 1, and each row is gathered once for the three
 // (within one scan: scan_rows empties the slots first). An unusable point is gathered as 0 with
 // a usable factor of 0, so its masked differences stay finite.
@@ -24,11 +25,11 @@ const IntegralNormals::GatheredRow& IntegralNormals::gathered(const CloudView& v
   g.row = q;
   for (std::vector<float>* a : {&g.x, &g.y, &g.z, &g.usable}) {
     a->resize(W + 2);
-    a->front() = a->back() = 0.f;  // the padding; the pixels are all written below
+    a->front() = a->back() = 0.f;  // the padding; the scan's pixels are written below
   }
   const pcl::PointXYZRGBA* P = view.points + std::size_t(q) * W;
   const std::uint8_t* U = usable_.data() + std::size_t(q) * W;
-  for (std::size_t u = 0; u < W; ++u) {
+  for (std::size_t u = std::size_t(g_lo_); u < std::size_t(g_hi_); ++u) {
     // Loaded whatever the mask (a usable point is finite; an unusable one's values are not
     // kept), so that the selects need no branch.
     const float x = P[u].x, y = P[u].y, z = P[u].z;
@@ -73,8 +74,10 @@ inline Float4 select(Int4 mask, Float4 yes, Float4 no) { return Float4((Int4(yes
 
 // IntegralNormals::normal_of for the pixels `cols` of a row, four at a time (the tail one by one): the windows are
 // transposed into one vector per component, then every operation is the scalar one, lane by lane.
-void normals_of_row(int n, const int* cols, int k, const NormalWindow* prefix, const pcl::PointXYZRGBA* points, float* nx,
-                    float* ny, float* nz, std::uint8_t* ok) {
+void normals_of_row(int n, const int* cols, const NormalRow& row, const pcl::PointXYZRGBA* points, float* nx, float* ny,
+                    float* nz, std::uint8_t* ok) {
+  const NormalWindow *prefix = row.prefix(), *carry = row.carry();
+  const int k = row.k();
   const Float4 one = {1.f, 1.f, 1.f, 1.f}, half = {0.5f, 0.5f, 0.5f, 0.5f}, zero = {0.f, 0.f, 0.f, 0.f};
   const float big = std::numeric_limits<float>::max();
   const Float4 max = {big, big, big, big};
@@ -83,7 +86,7 @@ void normals_of_row(int n, const int* cols, int k, const NormalWindow* prefix, c
     Float4 h[4], v[4], p[4];
     for (int j = 0; j < 4; ++j) {
       const int c = cols[u + j];
-      h[j] = prefix[c + k].h - prefix[c].h, v[j] = prefix[c + k].v - prefix[c].v;
+      h[j] = (carry[c].h - prefix[c].h) + prefix[c + k].h, v[j] = (carry[c].v - prefix[c].v) + prefix[c + k].v;
       std::memcpy(&p[j], &points[c].x, sizeof(Float4));  // x, y, z and the padding
     }
     Float4 hx, hy, hz, hn, vx, vy, vz, vn, px, py, pz, pw;
@@ -102,7 +105,6 @@ void normals_of_row(int n, const int* cols, int k, const NormalWindow* prefix, c
     std::memcpy(nx + u, &ox, sizeof ox), std::memcpy(ny + u, &oy, sizeof oy), std::memcpy(nz + u, &oz, sizeof oz);
     for (int j = 0; j < 4; ++j) ok[u + j] = std::uint8_t(good[j] & 1);
   }
-  const NormalRow row(prefix, k);
   for (; u < n; ++u) {
     bool good;
     IntegralNormals::normal_of(row.at(cols[u]), points[cols[u]], nx[u], ny[u], nz[u], good);
@@ -114,7 +116,7 @@ void normals_of_row(int n, const int* cols, int k, const NormalWindow* prefix, c
 
 void IntegralNormals::row_normals(const NormalRow& row, const pcl::PointXYZRGBA* points, int n, const int* columns, float* nx,
                                   float* ny, float* nz, std::uint8_t* ok) {
-  normals_of_row(n, columns, row.k(), row.prefix(), points, nx, ny, nz, ok);
+  normals_of_row(n, columns, row, points, nx, ny, nz, ok);
 }
 
 // Row r's neighbour differences: horizontal between u − 1 and u + 1, vertical between r − 1 and
@@ -124,43 +126,75 @@ void IntegralNormals::row_normals(const NormalRow& row, const pcl::PointXYZRGBA*
 // over the gathered rows, so the loop vectorises.
 void IntegralNormals::difference_row(const CloudView& view, int r, NormalWindow* out, NormalWindow* columns,
                                      bool leaving) {
-  const std::size_t W = std::size_t(view.width);
   const bool vertical = r >= 1 && r + 1 < view.height;
   const GatheredRow& c = gathered(view, r);
   const GatheredRow& a = vertical ? gathered(view, r - 1) : c;  // above and below
   const GatheredRow& b = vertical ? gathered(view, r + 1) : c;
+  const int lo = c_lo_, hi = c_hi_;  // the scan's columns
   if (columns && leaving)
-    for (std::size_t u = 0; u < W; ++u) subtract(columns[u], out[u]);
+    for (int u = lo; u < hi; ++u) subtract(columns[u], out[u]);
   // The depth-change threshold, PCL's: |Δz| > 2 · factor · (z + 1) per pixel step, over two steps.
-  masked_differences(W, 2.f * factor_, vertical ? 1.f : 0.f, c.x.data(), c.y.data(), c.z.data(), c.usable.data(), a.x.data(),
-                     a.y.data(), a.z.data(), a.usable.data(), b.x.data(), b.y.data(), b.z.data(), b.usable.data(),
-                     reinterpret_cast<float*>(out));  // eight floats a pixel: h (Δx, Δy, Δz, n), v (likewise)
+  masked_differences(std::size_t(hi - lo), 2.f * factor_, vertical ? 1.f : 0.f, c.x.data() + lo, c.y.data() + lo,
+                     c.z.data() + lo, c.usable.data() + lo, a.x.data() + lo, a.y.data() + lo, a.z.data() + lo,
+                     a.usable.data() + lo, b.x.data() + lo, b.y.data() + lo, b.z.data() + lo, b.usable.data() + lo,
+                     reinterpret_cast<float*>(out + lo));  // eight floats a pixel: h (Δx, Δy, Δz, n), v (likewise)
   if (columns)
-    for (std::size_t u = 0; u < W; ++u) add(columns[u], out[u]);
+    for (int u = lo; u < hi; ++u) add(columns[u], out[u]);
+}
+
+// The current row's prefix sums over padded columns [j_begin, j_end) (block-aligned), restarting
+// at every block of 2^shift, and the carries: a block's total at the k positions whose window
+// ends in the next block (the other carries stay zero).
+void IntegralNormals::window_sums(int j_begin, int j_end, int k, int shift) {
+  const int B = 1 << shift;
+  for (int bs = j_begin; bs < j_end; bs += B) {
+    const int be = std::min(bs + B, j_end);
+    NormalWindow w{};
+    for (int j = bs; j < be; ++j) {
+      prefix_[std::size_t(j)] = w;
+      add(w, columns_[std::size_t(j)]);
+    }
+    if (be == bs + B)
+      for (int j = std::max(bs, be - k); j < be; ++j) carry_[std::size_t(j)] = w;
+  }
+  prefix_[std::size_t(j_end)] = NormalWindow{};  // the start of the next block (j_end is a boundary or W + k)
 }
 
 bool IntegralNormals::scan_rows(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin,
-                                int row_end, RowCallback cb, void* fn) {
+                                int row_end, int col_begin, int col_end, RowCallback cb, void* fn) {
   if (!view.organized || view.width < 3 || view.height < 3) return false;
   const int W = view.width, H = view.height;
   const int k = std::max(1, int(s.smoothing));
   const int h0 = k / 2, h1 = k - 1 - h0;  // window [x − h0, x + h1], as cv::boxFilter's centred anchor
   const int out_begin = std::clamp(row_begin, 0, H);
   const int out_end = row_end < 0 ? H : std::clamp(row_end, out_begin, H);
-  if (out_begin == out_end) return true;
+  const int c_begin = std::clamp(col_begin, 0, W);
+  const int c_end = col_end < 0 ? W : std::clamp(col_end, c_begin, W);
+  if (out_begin == out_end || c_begin == c_end) return true;
   factor_ = float(s.depth_change_factor);
+  // Blocks of the prefix sums: at least 32 padded columns, and at least a window.
+  int shift = 5;
+  while ((1 << shift) < k) ++shift;
+  // Padded columns the windows of [c_begin, c_end) span, widened to whole blocks; the image columns
+  // whose column sums they hold, and the points those read.
+  const int j_begin = (c_begin >> shift) << shift;
+  const int j_end = std::min(W + k, (((c_end + k - 1) >> shift) + 1) << shift);
+  c_lo_ = std::max(0, j_begin - h0), c_hi_ = std::min(W, j_end - h0);
+  g_lo_ = std::max(0, c_lo_ - 1), g_hi_ = std::min(W, c_hi_ + 1);
   // Running sums start at the restart row at or before the first output row.
   const int first = out_begin - out_begin % kRestartRows;
   const int rlo = std::max(0, first - h0), rhi = std::min(H, out_end + h1);  // difference rows read
   const int ulo = std::max(0, rlo - 1), uhi = std::min(H, rhi + 1);           // and the points they read
   usable_.resize(view.size);
   for (GatheredRow& g : rows_) g.row = -1;
-  for (std::size_t i = std::size_t(ulo) * W, end = std::size_t(uhi) * W; i < end; ++i)
-    usable_[i] = (usable ? usable[i] != 0 : true) && view.valid(i);
+  for (int q = ulo; q < uhi; ++q)
+    for (std::size_t i = std::size_t(q) * W + g_lo_, end = std::size_t(q) * W + g_hi_; i < end; ++i)
+      usable_[i] = (usable ? usable[i] != 0 : true) && view.valid(i);
 
   ring_.resize(std::size_t(k) * W);
   columns_.assign(std::size_t(W + k), NormalWindow{});
-  prefix_.resize(std::size_t(W + k));
+  prefix_.resize(std::size_t(W + k + 1));
+  carry_.assign(std::size_t(W + k), NormalWindow{});
   NormalWindow* col = columns_.data() + h0;  // col[c] for c in [−h0, W + h1): zero outside the image
   auto slot = [&](int r) { return ring_.data() + std::size_t(r % k) * W; };
 
@@ -173,7 +207,7 @@ bool IntegralNormals::scan_rows(const CloudView& view, const std::uint8_t* usabl
       std::fill(columns_.begin(), columns_.end(), NormalWindow{});
       for (int r = std::max(0, v - h0); r <= std::min(H - 1, r_new); ++r) {
         const NormalWindow* d = slot(r);
-        for (int u = 0; u < W; ++u) add(col[u], d[u]);
+        for (int u = c_lo_; u < c_hi_; ++u) add(col[u], d[u]);
       }
     } else {
       const int r_old = v - 1 - h0;  // leaves the window; r_new (same slot) enters
@@ -181,18 +215,13 @@ bool IntegralNormals::scan_rows(const CloudView& view, const std::uint8_t* usabl
         difference_row(view, r_new, slot(r_new), col, r_old >= 0);
       } else if (r_old >= 0) {
         const NormalWindow* d = slot(r_old);
-        for (int u = 0; u < W; ++u) subtract(col[u], d[u]);
+        for (int u = c_lo_; u < c_hi_; ++u) subtract(col[u], d[u]);
       }
     }
     if (v < out_begin) continue;
-    // Prefix sums along the padded row: prefix[j] = Σ columns_[0 .. j).
-    NormalWindow w{};
-    prefix_[0] = w;
-    for (int j = 0; j + 1 < W + k; ++j) {
-      add(w, columns_[std::size_t(j)]);
-      prefix_[std::size_t(j) + 1] = w;
-    }
-    cb(fn, v, NormalRow(prefix_.data(), k));
+    window_sums(j_begin, j_end, k, shift);
+    // Every pixel whose window lies in [j_begin, j_end).
+    cb(fn, v, NormalRow(prefix_.data(), carry_.data(), k, j_begin, std::min(W, j_end - k + 1)));
   }
   return true;
 }

@@ -41,22 +41,32 @@ struct NormalWindow {
 inline void add(NormalWindow& a, const NormalWindow& b) { a.h += b.h, a.v += b.v; }
 inline void subtract(NormalWindow& a, const NormalWindow& b) { a.h -= b.h, a.v -= b.v; }
 
-// One row of window sums: prefix sums along the row of the column sums, zero-padded so that the
-// window of pixel u is prefix[u + k] − prefix[u].
+// One row of window sums, from prefix sums along the row of the column sums (zero-padded: the
+// window of pixel u spans padded columns [u, u + k)). The prefix sums restart at every block of
+// 2^shift padded columns, so that a pixel's window does not depend on which columns a scan
+// covers: window(u) = (carry[u] − prefix[u]) + prefix[u + k], where prefix[j] sums j's block up
+// to j, and carry[u] is the total of u's block when the window leaves it (else zero).
 class NormalRow {
  public:
-  NormalRow(const NormalWindow* prefix, int k) : prefix_(prefix), k_(k) {}
+  NormalRow(const NormalWindow* prefix, const NormalWindow* carry, int k, int begin, int end)
+      : prefix_(prefix), carry_(carry), k_(k), begin_(begin), end_(end) {}
   NormalWindow at(int u) const {
     const NormalWindow& a = prefix_[u + k_];
     const NormalWindow& b = prefix_[u];
-    return NormalWindow{a.h - b.h, a.v - b.v};
+    const NormalWindow& c = carry_[u];
+    return NormalWindow{(c.h - b.h) + a.h, (c.v - b.v) + a.v};
   }
   const NormalWindow* prefix() const { return prefix_; }
+  const NormalWindow* carry() const { return carry_; }
   int k() const { return k_; }
+  // The pixels whose windows this row holds: [begin, end).
+  int begin() const { return begin_; }
+  int end() const { return end_; }
 
  private:
   const NormalWindow* prefix_;
-  int k_;
+  const NormalWindow* carry_;
+  int k_, begin_, end_;
 };
 
 class IntegralNormals {
@@ -73,7 +83,15 @@ class IntegralNormals {
   template <class RowFn>
   bool scan(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin, int row_end,
             RowFn&& row_fn) {
-    return scan_rows(view, usable, s, row_begin, row_end, &call<RowFn>, &row_fn);
+    return scan_rows(view, usable, s, row_begin, row_end, 0, -1, &call<RowFn>, &row_fn);
+  }
+  // The same for the pixels of columns [col_begin, col_end) only (-1: to the last column):
+  // row.at(u) for u in [row.begin(), row.end()) ⊇ those columns, the values a whole-row scan
+  // gives, bit for bit; only the columns their windows reach are computed.
+  template <class RowFn>
+  bool scan(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin, int row_end,
+            int col_begin, int col_end, RowFn&& row_fn) {
+    return scan_rows(view, usable, s, row_begin, row_end, col_begin, col_end, &call<RowFn>, &row_fn);
   }
 
   // The unit normal of the pixel with these window sums at point p, oriented towards the camera
@@ -110,18 +128,22 @@ class IntegralNormals {
     (*static_cast<std::remove_reference_t<RowFn>*>(fn))(v, row);
   }
   bool scan_rows(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin, int row_end,
-                 RowCallback cb, void* fn);
+                 int col_begin, int col_end, RowCallback cb, void* fn);
   struct GatheredRow {
     int row = -1;
     std::vector<float> x, y, z, usable;  // usable: 1 or 0, a factor in the vectorised loop
   };
   const GatheredRow& gathered(const CloudView& view, int q);
   void difference_row(const CloudView& view, int r, NormalWindow* out, NormalWindow* columns, bool leaving);
+  void window_sums(int j_begin, int j_end, int k, int shift);
 
   std::vector<std::uint8_t> usable_;   // usable and finite, for the rows a scan reads
   std::vector<NormalWindow> ring_;     // the last k difference rows, row r in slot r mod k
   std::vector<NormalWindow> columns_;  // column sums of the current row, with k zero columns of padding
-  std::vector<NormalWindow> prefix_;   // the current row's prefix sums of columns_
+  std::vector<NormalWindow> prefix_;   // the current row's prefix sums of columns_, per block
+  std::vector<NormalWindow> carry_;    // block totals where a window leaves its block, else zero
+  int c_lo_ = 0, c_hi_ = 0;            // the image columns whose column sums a scan keeps
+  int g_lo_ = 0, g_hi_ = 0;            // and the columns of points they read
   GatheredRow rows_[3];
   float factor_ = 0.02f;
 };

@@ -77,8 +77,8 @@ class NormalsNode : public Node {
         .optional();
     c.input<Segments>("segments",
                       "only these segments' points get normals (e.g. the candidates a shape feature describes): the "
-                      "rows they span are scanned, the rest of the frame is not; the normals are those of a "
-                      "whole-frame scan, bit for bit. The whole frame when unconnected")
+                      "rows and columns they span are scanned, the rest of the frame is not; the normals are those "
+                      "of a whole-frame scan, bit for bit. The whole frame when unconnected")
         .optional();
     c.output<Normals>("normals", "one normal per point of the frame, NaN where there is none");
     declare_timing_output(c);
@@ -104,12 +104,12 @@ class NormalsNode : public Node {
     const std::uint8_t* in = usable.empty() ? nullptr : usable.data();
     // With segments: their points, and the row spans to scan.
     std::vector<std::uint8_t> wanted;
-    std::vector<std::pair<int, int>> spans;
+    std::vector<Span> spans;
     if (ctx.has("segments")) {
       wanted.assign(view.size, 0);
-      spans = segment_rows(ctx, view, wanted);
+      spans = segment_spans(ctx, view, wanted);
     } else {
-      spans.emplace_back(0, -1);
+      spans.push_back(Span{0, -1, 0, -1});
     }
     const std::uint8_t* want = wanted.empty() ? nullptr : wanted.data();
     bool organized = true;
@@ -119,13 +119,14 @@ class NormalsNode : public Node {
     std::vector<int> columns(W + 1);  // a spare slot for the branch-free listing
     std::vector<std::uint8_t> ok(W);
     float *nx = row_buffer.data(), *ny = nx + W, *nz = ny + W;
-    for (const auto& [first, last] : spans)
-      organized = IntegralNormals::for_this_thread().scan(view, in, s_, first, last, [&](int v, const NormalRow& sums) {
+    for (const Span& span : spans)
+      organized = IntegralNormals::for_this_thread().scan(view, in, s_, span.row_begin, span.row_end, span.col_begin, span.col_end,
+                                                          [&](int v, const NormalRow& sums) {
         const std::size_t row = std::size_t(v) * W;
         int n = 0;
-        for (std::size_t u = 0; u < W; ++u) {
-          const std::size_t i = row + u;
-          columns[std::size_t(n)] = int(u);
+        for (int u = sums.begin(); u < sums.end(); ++u) {
+          const std::size_t i = row + std::size_t(u);
+          columns[std::size_t(n)] = u;
           n += (!want || want[i]) && (!in || in[i]) && view.valid(i);
         }
         IntegralNormals::row_normals(sums, view.points + row, n, columns.data(), nx, ny, nz, ok.data());
@@ -148,16 +149,22 @@ class NormalsNode : public Node {
   Json report() override { return log_.report(); }
 
  private:
-  // Marks the segments' points in `wanted` and returns the row spans [first, last) to scan:
-  // the segments' rows, merged where the gap between them is less than a scan's lead-in (each
-  // scan starts its running sums up to kRestartRows + smoothing rows before its first row).
-  std::vector<std::pair<int, int>> segment_rows(const ProcessContext& ctx, const CloudView& view,
-                                                std::vector<std::uint8_t>& wanted) const {
+  // The rows [row_begin, row_end) and columns [col_begin, col_end) a scan covers (-1: to the end).
+  struct Span {
+    int row_begin, row_end, col_begin, col_end;
+  };
+
+  // Marks the segments' points in `wanted` and returns the spans to scan: each segment's rows
+  // and columns, merged with the next span where the gap between their rows is less than a
+  // scan's lead-in (each scan starts its running sums up to kRestartRows + smoothing rows before
+  // its first row). A scan computes only the columns its windows reach, so the normals of
+  // narrow candidates cost a fraction of their rows.
+  std::vector<Span> segment_spans(const ProcessContext& ctx, const CloudView& view, std::vector<std::uint8_t>& wanted) const {
     const auto& segments = ctx.in<Segments>("segments");
     const int W = std::max(1, view.width);
-    std::vector<std::pair<int, int>> rows;
+    std::vector<Span> boxes;
     for (std::size_t k = 0; k < segments.size(); ++k) {
-      int lo = view.height, hi = -1;
+      int lo = view.height, hi = -1, left = view.width, right = -1;
       for (int i : segments[k].indices) {
         if (i < 0 || std::size_t(i) >= view.size)
           throw data_error("segment " + std::to_string(k) + " on port 'segments' holds point " + std::to_string(i) +
@@ -167,18 +174,22 @@ class NormalsNode : public Node {
               .port("segments")
               .sample(ctx.sample().id);
         wanted[std::size_t(i)] = 1;
-        lo = std::min(lo, i / W), hi = std::max(hi, i / W);
+        const int v = i / W, u = i - v * W;
+        lo = std::min(lo, v), hi = std::max(hi, v), left = std::min(left, u), right = std::max(right, u);
       }
-      if (hi >= lo) rows.emplace_back(lo, hi + 1);
+      if (hi >= lo) boxes.push_back(Span{lo, hi + 1, left, right + 1});
     }
-    std::sort(rows.begin(), rows.end());
-    std::vector<std::pair<int, int>> spans;
+    std::sort(boxes.begin(), boxes.end(), [](const Span& a, const Span& b) { return a.row_begin < b.row_begin; });
+    std::vector<Span> spans;
     const int lead_in = IntegralNormals::kRestartRows + int(s_.smoothing);
-    for (const auto& r : rows) {
-      if (!spans.empty() && r.first <= spans.back().second + lead_in)
-        spans.back().second = std::max(spans.back().second, r.second);
-      else
-        spans.push_back(r);
+    for (const Span& b : boxes) {
+      if (!spans.empty() && b.row_begin <= spans.back().row_end + lead_in) {
+        Span& s = spans.back();
+        s.row_end = std::max(s.row_end, b.row_end);
+        s.col_begin = std::min(s.col_begin, b.col_begin), s.col_end = std::max(s.col_end, b.col_end);
+      } else {
+        spans.push_back(b);
+      }
     }
     return spans;
   }
