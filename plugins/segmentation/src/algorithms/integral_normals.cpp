@@ -43,9 +43,9 @@ const IntegralNormals::GatheredRow& IntegralNormals::gathered(const CloudView& v
 namespace {
 
 // The masked differences of one row over gathered (padded) rows c (this row), a (above) and b
-// (below): eight floats a pixel into o. A function of its own, with restrict parameters, so
-// that GCC vectorises it.
-void masked_differences(std::size_t W, float edge, float vertical_mask, const float* __restrict cx,
+// (below): eight floats a pixel into o. A function of its own, never inlined, with restrict
+// parameters, so that GCC vectorises it (inlined, it loses the restrict and does not).
+__attribute__((noinline)) void masked_differences(std::size_t W, float edge, float vertical_mask, const float* __restrict cx,
                         const float* __restrict cy, const float* __restrict cz, const float* __restrict cu,
                         const float* __restrict ax, const float* __restrict ay, const float* __restrict az,
                         const float* __restrict au, const float* __restrict bx, const float* __restrict by,

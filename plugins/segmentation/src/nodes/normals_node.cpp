@@ -20,13 +20,16 @@ namespace {
 // The node's output clouds, recycled with their points: a VGA cloud of pcl::Normal is 9.8 MB,
 // and filling it with NaN every frame cost more than the candidates' normals. A recycled cloud
 // is NaN but for the points its last frame wrote, which this remembers per cloud; only those
-// are reset. (Downstream nodes read their inputs, they do not write them.)
+// are reset, and of those only the ones this frame does not write anyway (consecutive frames'
+// candidates overlap, and each reset is a cache miss). (Downstream nodes read their inputs,
+// they do not write them.)
 class RecycledNormals {
  public:
   using Cloud = pcl::PointCloud<pcl::Normal>;
 
-  // A cloud of n points, all NaN.
-  std::shared_ptr<Cloud> acquire(std::size_t n) {
+  // A cloud of n points, all NaN but (when `rewritten` is given) maybe the points it marks,
+  // which the caller writes.
+  std::shared_ptr<Cloud> acquire(std::size_t n, const std::uint8_t* rewritten) {
     auto cloud = pool_.acquire();
     std::vector<int> written;
     bool known = false;
@@ -36,12 +39,14 @@ class RecycledNormals {
       if (it != written_.end()) known = true, written = std::move(it->second), written_.erase(it);
     }
     if (known && cloud->points.size() == n) {
-      for (int i : written) cloud->points[std::size_t(i)] = none();
+      for (int i : written)
+        if (!rewritten || !rewritten[i]) cloud->points[std::size_t(i)] = none();
     } else {
       cloud->points.assign(n, none());
     }
     return cloud;
   }
+
   // What `cloud` (from acquire) holds besides NaN: at most the points `written`, or anything
   // (`everywhere`: it is filled afresh next time). Clouds the pool frees instead of keeping
   // leave stale entries; past a few, the list is dropped (a cloud it does not know is filled).
@@ -52,13 +57,15 @@ class RecycledNormals {
     written_[cloud] = std::move(written);
   }
 
- private:
+  // No normal.
   static pcl::Normal none() {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     pcl::Normal p;
     p.normal_x = p.normal_y = p.normal_z = p.curvature = nan;
     return p;
   }
+
+ private:
   static constexpr std::size_t kKept = 4, kTracked = 4 * kKept;
   CloudPool<pcl::Normal> pool_{kKept, CloudPool<pcl::Normal>::Points::kept};
   std::mutex mutex_;
@@ -94,15 +101,8 @@ class NormalsNode : public Node {
       usable.assign(view.size, 0);
       for (int i : checked_indices(ctx, "indices", view)) usable[std::size_t(i)] = 1;
     }
-    // A VGA frame's normals are 9.8 MB: recycled, they cost no fresh pages (~6 ms a frame here)
-    // and, with segments, no fill of the whole frame.
-    static RecycledNormals recycled;
-    const auto cloud = recycled.acquire(view.size);
-    cloud->width = std::uint32_t(view.width);
-    cloud->height = std::uint32_t(view.height);
-    cloud->is_dense = false;
     const std::uint8_t* in = usable.empty() ? nullptr : usable.data();
-    // With segments: their points, and the row spans to scan.
+    // With segments: their points, and the spans to scan.
     std::vector<std::uint8_t> wanted;
     std::vector<Span> spans;
     if (ctx.has("segments")) {
@@ -112,6 +112,15 @@ class NormalsNode : public Node {
       spans.push_back(Span{0, -1, 0, -1});
     }
     const std::uint8_t* want = wanted.empty() ? nullptr : wanted.data();
+    const bool scanned = view.organized && view.width >= 3 && view.height >= 3;  // IntegralNormals::scan's condition
+    // A VGA frame's normals are 9.8 MB: recycled, they cost no fresh pages (~6 ms a frame here)
+    // and, with segments, no fill of the whole frame. Every wanted point is written below
+    // (a normal or NaN), so the recycled cloud need not reset those.
+    static RecycledNormals recycled;
+    const auto cloud = recycled.acquire(view.size, scanned ? want : nullptr);
+    cloud->width = std::uint32_t(view.width);
+    cloud->height = std::uint32_t(view.height);
+    cloud->is_dense = false;
     bool organized = true;
     // Per row: the pixels that get a normal listed, their normals computed four at a time.
     const std::size_t W = std::size_t(std::max(0, view.width));
@@ -124,16 +133,23 @@ class NormalsNode : public Node {
                                                           [&](int v, const NormalRow& sums) {
         const std::size_t row = std::size_t(v) * W;
         int n = 0;
-        for (int u = sums.begin(); u < sums.end(); ++u) {
-          const std::size_t i = row + std::size_t(u);
-          columns[std::size_t(n)] = u;
-          n += (!want || want[i]) && (!in || in[i]) && view.valid(i);
+        if (want) {
+          for (int u = sums.begin(); u < sums.end(); ++u) columns[std::size_t(n)] = u, n += want[row + std::size_t(u)];
+        } else {
+          for (int u = sums.begin(); u < sums.end(); ++u) {
+            const std::size_t i = row + std::size_t(u);
+            columns[std::size_t(n)] = u;
+            n += (!in || in[i]) && view.valid(i);
+          }
         }
         IntegralNormals::row_normals(sums, view.points + row, n, columns.data(), nx, ny, nz, ok.data());
         for (std::size_t j = 0; j < std::size_t(n); ++j) {
-          if (!ok[j]) continue;
-          auto& o = (*cloud)[row + std::size_t(columns[j])];
-          o.normal_x = nx[j], o.normal_y = ny[j], o.normal_z = nz[j];
+          const std::size_t i = row + std::size_t(columns[j]);
+          auto& o = (*cloud)[i];
+          if (ok[j] && (!want || ((!in || in[i]) && view.valid(i))))
+            o.normal_x = nx[j], o.normal_y = ny[j], o.normal_z = nz[j];
+          else if (want)
+            o = RecycledNormals::none();  // it may hold an earlier frame's normal
         }
       }) && organized;
     if (!organized && view.size > 0) log_.add(ctx.sample().id, "unorganized cloud: no integral-image normals");
@@ -154,17 +170,21 @@ class NormalsNode : public Node {
     int row_begin, row_end, col_begin, col_end;
   };
 
-  // Marks the segments' points in `wanted` and returns the spans to scan: each segment's rows
-  // and columns, merged with the next span where the gap between their rows is less than a
-  // scan's lead-in (each scan starts its running sums up to kRestartRows + smoothing rows before
-  // its first row). A scan computes only the columns its windows reach, so the normals of
-  // narrow candidates cost a fraction of their rows.
+  // Marks the segments' points in `wanted` and returns the spans to scan: the image is cut into
+  // tiles of kRestartRows rows by kTileColumns columns, and the tiles holding a wanted point are
+  // scanned, neighbouring tiles of a row of tiles together, and a run of tiles with the one
+  // below it when both cover the same columns. Candidates are often sparse in their bounding
+  // boxes (a cable, the rim of a chair), so boxes would scan mostly empty pixels. A scan's
+  // values do not depend on its extent (IntegralNormals::scan), so this is the whole-frame
+  // result, bit for bit.
   std::vector<Span> segment_spans(const ProcessContext& ctx, const CloudView& view, std::vector<std::uint8_t>& wanted) const {
     const auto& segments = ctx.in<Segments>("segments");
-    const int W = std::max(1, view.width);
-    std::vector<Span> boxes;
+    const int W = std::max(1, view.width), H = std::max(1, view.height);
+    constexpr int kTileRows = IntegralNormals::kRestartRows, kTileColumns = 32;
+    const int bands = (H + kTileRows - 1) / kTileRows, tiles = (W + kTileColumns - 1) / kTileColumns;
+    std::vector<std::uint8_t> occupied(std::size_t(bands) * std::size_t(tiles), 0);
     for (std::size_t k = 0; k < segments.size(); ++k) {
-      int lo = view.height, hi = -1, left = view.width, right = -1;
+      int v = 0, row_start = 0;  // the row of the last index: segments list their points in order
       for (int i : segments[k].indices) {
         if (i < 0 || std::size_t(i) >= view.size)
           throw data_error("segment " + std::to_string(k) + " on port 'segments' holds point " + std::to_string(i) +
@@ -174,22 +194,35 @@ class NormalsNode : public Node {
               .port("segments")
               .sample(ctx.sample().id);
         wanted[std::size_t(i)] = 1;
-        const int v = i / W, u = i - v * W;
-        lo = std::min(lo, v), hi = std::max(hi, v), left = std::min(left, u), right = std::max(right, u);
+        if (i < row_start || i >= row_start + W) v = i / W, row_start = v * W;
+        occupied[std::size_t(v / kTileRows) * std::size_t(tiles) + std::size_t((i - row_start) / kTileColumns)] = 1;
       }
-      if (hi >= lo) boxes.push_back(Span{lo, hi + 1, left, right + 1});
     }
-    std::sort(boxes.begin(), boxes.end(), [](const Span& a, const Span& b) { return a.row_begin < b.row_begin; });
     std::vector<Span> spans;
-    const int lead_in = IntegralNormals::kRestartRows + int(s_.smoothing);
-    for (const Span& b : boxes) {
-      if (!spans.empty() && b.row_begin <= spans.back().row_end + lead_in) {
-        Span& s = spans.back();
-        s.row_end = std::max(s.row_end, b.row_end);
-        s.col_begin = std::min(s.col_begin, b.col_begin), s.col_end = std::max(s.col_end, b.col_end);
-      } else {
-        spans.push_back(b);
+    std::vector<std::size_t> open, next;  // the spans the last band's runs joined, and this band's
+    for (int b = 0; b < bands; ++b) {
+      next.clear();
+      const std::uint8_t* row = occupied.data() + std::size_t(b) * std::size_t(tiles);
+      for (int t = 0; t < tiles;) {
+        if (!row[t]) {
+          ++t;
+          continue;
+        }
+        int e = t;
+        while (e < tiles && row[e]) ++e;
+        const Span run{b * kTileRows, std::min(H, (b + 1) * kTileRows), t * kTileColumns, std::min(W, e * kTileColumns)};
+        std::size_t joined = spans.size();
+        for (std::size_t o : open)
+          if (spans[o].col_begin == run.col_begin && spans[o].col_end == run.col_end && spans[o].row_end == run.row_begin)
+            joined = o;
+        if (joined < spans.size())
+          spans[joined].row_end = run.row_end;
+        else
+          spans.push_back(run);
+        next.push_back(joined);
+        t = e;
       }
+      open.swap(next);
     }
     return spans;
   }
