@@ -28,12 +28,13 @@ const IntegralNormals::GatheredRow& IntegralNormals::gathered(const CloudView& v
     a->front() = a->back() = 0.f;  // the padding; the scan's pixels are written below
   }
   const pcl::PointXYZRGBA* P = view.points + std::size_t(q) * W;
-  const std::uint8_t* U = usable_.data() + std::size_t(q) * W;
+  const std::uint8_t* U = usable_ ? usable_ + std::size_t(q) * W : nullptr;
   for (std::size_t u = std::size_t(g_lo_); u < std::size_t(g_hi_); ++u) {
-    // Loaded whatever the mask (a usable point is finite; an unusable one's values are not
-    // kept), so that the selects need no branch.
+    // Loaded whatever the mask (an unusable point's values are not kept), so that the selects
+    // need no branch. Finite without a branch or a library call: x·0 is 0 for a finite x, NaN
+    // for an infinite or NaN one.
     const float x = P[u].x, y = P[u].y, z = P[u].z;
-    const bool ok = U[u] != 0;
+    const bool ok = (!U || U[u] != 0) & (x * 0.f == 0.f) & (y * 0.f == 0.f) & (z * 0.f == 0.f);
     g.x[u + 1] = ok ? x : 0.f, g.y[u + 1] = ok ? y : 0.f, g.z[u + 1] = ok ? z : 0.f;
     g.usable[u + 1] = ok ? 1.f : 0.f;
   }
@@ -183,13 +184,8 @@ bool IntegralNormals::scan_rows(const CloudView& view, const std::uint8_t* usabl
   g_lo_ = std::max(0, c_lo_ - 1), g_hi_ = std::min(W, c_hi_ + 1);
   // Running sums start at the restart row at or before the first output row.
   const int first = out_begin - out_begin % kRestartRows;
-  const int rlo = std::max(0, first - h0), rhi = std::min(H, out_end + h1);  // difference rows read
-  const int ulo = std::max(0, rlo - 1), uhi = std::min(H, rhi + 1);           // and the points they read
-  usable_.resize(view.size);
+  usable_ = usable;  // with finiteness, checked as rows are gathered
   for (GatheredRow& g : rows_) g.row = -1;
-  for (int q = ulo; q < uhi; ++q)
-    for (std::size_t i = std::size_t(q) * W + g_lo_, end = std::size_t(q) * W + g_hi_; i < end; ++i)
-      usable_[i] = (usable ? usable[i] != 0 : true) && view.valid(i);
 
   ring_.resize(std::size_t(k) * W);
   columns_.assign(std::size_t(W + k), NormalWindow{});

@@ -137,7 +137,7 @@ class IntegralNormals {
   void difference_row(const CloudView& view, int r, NormalWindow* out, NormalWindow* columns, bool leaving);
   void window_sums(int j_begin, int j_end, int k, int shift);
 
-  std::vector<std::uint8_t> usable_;   // usable and finite, for the rows a scan reads
+  const std::uint8_t* usable_ = nullptr;  // the scan's `usable` (null: every finite point)
   std::vector<NormalWindow> ring_;     // the last k difference rows, row r in slot r mod k
   std::vector<NormalWindow> columns_;  // column sums of the current row, with k zero columns of padding
   std::vector<NormalWindow> prefix_;   // the current row's prefix sums of columns_, per block
