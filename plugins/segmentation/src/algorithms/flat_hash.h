@@ -1,7 +1,8 @@
 #pragma once
 // A small open-addressing map from 64-bit keys to dense ids (0, 1, 2, ... in first-insertion
 // order). The voxel grid and the clustering grid look up hundreds of thousands of cells per
-// frame; std::unordered_map's node allocations alone would cost milliseconds.
+// frame; std::unordered_map's node allocations alone would cost milliseconds. A slot holds its
+// key and id together, so a probe touches one cache line.
 #include <cstdint>
 #include <vector>
 
@@ -14,20 +15,20 @@ class FlatIdMap {
   void reserve(std::size_t expected) {
     std::size_t cap = 16;
     while (cap < expected * 2) cap <<= 1;
-    keys_.assign(cap, kEmpty);
-    ids_.assign(cap, -1);
+    slots_.assign(cap, Slot{kEmpty, -1});
     mask_ = cap - 1;
     size_ = 0;
   }
   // The id of `key`, inserting it (with the next id) when new.
   int insert(std::uint64_t key) {
-    if ((size_ + 1) * 2 > keys_.size()) grow();
+    if ((size_ + 1) * 2 > slots_.size()) grow();
     std::size_t slot = hash(key) & mask_;
     while (true) {
-      if (keys_[slot] == key) return ids_[slot];
-      if (keys_[slot] == kEmpty) {
-        keys_[slot] = key;
-        ids_[slot] = int(size_);
+      Slot& s = slots_[slot];
+      if (s.key == key) return s.id;
+      if (s.key == kEmpty) {
+        s.key = key;
+        s.id = int(size_);
         return int(size_++);
       }
       slot = (slot + 1) & mask_;
@@ -37,8 +38,9 @@ class FlatIdMap {
   int find(std::uint64_t key) const {
     std::size_t slot = hash(key) & mask_;
     while (true) {
-      if (keys_[slot] == key) return ids_[slot];
-      if (keys_[slot] == kEmpty) return -1;
+      const Slot& s = slots_[slot];
+      if (s.key == key) return s.id;
+      if (s.key == kEmpty) return -1;
       slot = (slot + 1) & mask_;
     }
   }
@@ -58,24 +60,25 @@ class FlatIdMap {
     k ^= k >> 33;
     return std::size_t(k);
   }
+  struct Slot {
+    std::uint64_t key;
+    int id;
+  };
   void grow() {
-    std::vector<std::uint64_t> keys = std::move(keys_);
-    std::vector<int> ids = std::move(ids_);
+    std::vector<Slot> old = std::move(slots_);
     const std::size_t n = size_;
-    reserve(keys.size());  // doubles: reserve() sizes for 2x the expected count
-    for (std::size_t i = 0; i < keys.size(); ++i)
-      if (keys[i] != kEmpty) place(keys[i], ids[i]);
+    reserve(old.size());  // doubles: reserve() sizes for 2x the expected count
+    for (const Slot& s : old)
+      if (s.key != kEmpty) place(s.key, s.id);
     size_ = n;
   }
   void place(std::uint64_t key, int id) {
     std::size_t slot = hash(key) & mask_;
-    while (keys_[slot] != kEmpty) slot = (slot + 1) & mask_;
-    keys_[slot] = key;
-    ids_[slot] = id;
+    while (slots_[slot].key != kEmpty) slot = (slot + 1) & mask_;
+    slots_[slot] = Slot{key, id};
   }
 
-  std::vector<std::uint64_t> keys_;
-  std::vector<int> ids_;
+  std::vector<Slot> slots_;
   std::size_t mask_ = 0, size_ = 0;
 };
 

@@ -7,6 +7,28 @@
 
 namespace homesight::seg {
 
+namespace {
+
+// Each point's cell floor(p / leaf), the coordinates clamped to the ±2^20 cells a key holds and
+// offset by 2^20 (FlatIdMap::cell_key's packing, as unsigned): floor by truncation and
+// correction, so that GCC vectorises the loop. A function of its own, never inlined, with
+// restrict parameters (inlined, GCC drops the restrict).
+__attribute__((noinline)) void cells_of(std::size_t n, float inv, const float* __restrict x, const float* __restrict y,
+                                        const float* __restrict z, std::uint32_t* __restrict cx, std::uint32_t* __restrict cy,
+                                        std::uint32_t* __restrict cz) {
+  constexpr std::int32_t kOffset = 1 << 20;
+  const float lim = float(kOffset) - 1.f;
+  auto cell = [lim](float v) {
+    v = v < -lim ? -lim : v;
+    v = v > lim ? lim : v;
+    const std::int32_t t = std::int32_t(v);
+    return std::uint32_t(t - std::int32_t(v < float(t)) + kOffset);
+  };
+  for (std::size_t k = 0; k < n; ++k) cx[k] = cell(x[k] * inv), cy[k] = cell(y[k] * inv), cz[k] = cell(z[k] * inv);
+}
+
+}  // namespace
+
 VoxelSet voxelize(const CloudView& view, const std::vector<int>& points, double leaf) {
   return voxelize(view, gather(view, points), leaf);
 }
@@ -19,29 +41,23 @@ VoxelSet voxelize(const CloudView& /*view*/, const PointSet& points, double leaf
     return out;
   }
   // `points` ascending (callers' contract) keeps `out.sorted_points` ascending.
-  const float inv = float(1.0 / leaf);
   FlatIdMap cells(n / 16 + 64);  // a 2 cm voxel holds tens of Kinect points; the map grows if not
   std::vector<int> voxel_of(n);
-  // The cells first, in one loop over the coordinate arrays that vectorises (floor by truncation
-  // and correction; coordinates clamped to the ±2^20 cells a key holds).
-  Buffer<std::uint64_t> keys(n);
-  {
-    const float lim = float(1 << 20) - 1.f;
-    auto cell = [lim](float v) {
-      v = std::min(std::max(v, -lim), lim);
-      const int t = int(v);
-      return std::int64_t(t - (v < float(t)));
-    };
-    for (std::size_t k = 0; k < n; ++k)
-      keys[k] = FlatIdMap::cell_key(cell(points.x[k] * inv), cell(points.y[k] * inv), cell(points.z[k] * inv));
-  }
+  // The cells first, in one loop over the coordinate arrays that vectorises. The arrays are
+  // kept per thread: fresh, their megabytes are page faults every frame under glibc's default
+  // allocator policy.
+  thread_local Buffer<std::uint32_t> cell_buffer;
+  cell_buffer.resize(3 * n);
+  std::uint32_t *cells_x = cell_buffer.data(), *cells_y = cells_x + n, *cells_z = cells_y + n;
+  cells_of(n, float(1.0 / leaf), points.x.data(), points.y.data(), points.z.data(), cells_x, cells_y, cells_z);
   // Every point's cell from the hash map, then the centroid sums in the points' order. (Trying
   // the previous point's and the pixel above's cell first saved hash probes but not time: voxel
   // runs along a row are a few pixels long, and the branches were mispredicted.)
   std::vector<Eigen::Vector3d> sums;
   sums.reserve(n / 8 + 16);
   for (std::size_t k = 0; k < n; ++k) {
-    const int voxel = cells.insert(keys[k]);
+    const int voxel =
+        cells.insert((std::uint64_t(cells_x[k]) << 42) | (std::uint64_t(cells_y[k]) << 21) | std::uint64_t(cells_z[k]));
     if (std::size_t(voxel) == sums.size()) sums.emplace_back(Eigen::Vector3d::Zero());
     voxel_of[k] = voxel;
   }
