@@ -26,7 +26,7 @@ enum Mark : std::uint8_t { kOut = 0, kInRange = 1, kInBand = 2 };
 
 struct RangePass {
   std::size_t in_range = 0, band = 0;
-  int band_rows_begin = 0, band_rows_end = 0;  // rows holding band points
+  std::size_t first_band = 0;  // the first band pixel's index, when band > 0
 };
 
 // Finite without a branch or a library call, so that the pixel loops vectorise: x·0 is 0 for a
@@ -36,16 +36,16 @@ inline bool finite(float x) { return x * 0.f == 0.f; }
 // Pass 1 (§4.3.2 and Algorithm 1 step 1): the distance filter and the band around the
 // calibrated floor as one mark per pixel; labels start as invalid, too far, or rejected (what no
 // later stage claims). Written without branches, the loop vectorises (four points at a time).
-RangePass mark_range(const CloudView& view, double max_distance, const PlaneCoefficients* calibrated, double band,
-                     std::uint8_t* __restrict mark, std::uint8_t* __restrict labels) {
-  RangePass r;
+// Pixels [begin, end), added to r.
+void mark_range(const CloudView& view, std::size_t begin, std::size_t end, double max_distance,
+                const PlaneCoefficients* calibrated, double band, std::uint8_t* __restrict mark,
+                std::uint8_t* __restrict labels, RangePass& r) {
   const float zmax = float(max_distance), b = calibrated ? float(band) : 0.f;  // no plane: an empty band
   const PlaneCoefficients plane = calibrated ? *calibrated : PlaneCoefficients(0, 0, 0, 0);
   const float pa = plane[0], pb = plane[1], pc = plane[2], pd = plane[3];
   const pcl::PointXYZRGBA* __restrict P = view.points;
   unsigned in_range = 0, in_band = 0;
-  const std::size_t size = view.size;  // a local: byte stores may alias the view
-  for (std::size_t i = 0; i < size; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     const float x = P[i].x, y = P[i].y, z = P[i].z;
     const bool fx = finite(x), fy = finite(y), fz = finite(z);
     // The distance filter's test (points_in_range): x and y are NaN together with z in Kinect
@@ -58,49 +58,64 @@ RangePass mark_range(const CloudView& view, double max_distance, const PlaneCoef
   }
   static_assert(kOut == 0 && kInRange == 1 && kInBand == 2 && kInvalid == 0 && kTooFar == 5 && kRejected == 4,
                 "mark_range computes the codes");
-  r.in_range = in_range, r.band = in_band;
-  if (in_band > 0) {
-    const int W = std::max(1, view.width);
-    const auto* first = static_cast<const std::uint8_t*>(std::memchr(mark, kInBand, view.size));
-    const auto* last = static_cast<const std::uint8_t*>(memrchr(mark, kInBand, view.size));
-    r.band_rows_begin = int((first - mark) / W), r.band_rows_end = int((last - mark) / W) + 1;
-  }
-  return r;
+  if (r.band == 0 && in_band > 0)
+    r.first_band = std::size_t(static_cast<const std::uint8_t*>(std::memchr(mark + begin, kInBand, end - begin)) - mark);
+  r.in_range += in_range, r.band += in_band;
 }
 
-// Pass 2 (Algorithm 1 step 2): the normals streamed over the band's rows, the agreeing band
-// points summed for PCA in index order, as refine_floor sums them.
-FloorPlane refine_floor_on_band(const CloudView& view, const std::uint8_t* mark, const RangePass& range,
-                                const PlaneCoefficients& calibrated, const GeometricSettings& s) {
-  const Eigen::Vector3f nf = calibrated.head<3>();
-  const float min_dot = float(s.floor.normal_dot);
+// Passes 1 and 2 (Algorithm 1 steps 1 and 2) in one sweep down the frame: the rows are marked a
+// few at a time just ahead of the band's normals scan, which so reads their points from cache;
+// the agreeing band points are summed for PCA in index order, as refine_floor sums them. The
+// scan runs from the first band row to the bottom (rows without band points add nothing).
+// `refined` is false when the band holds no more than min_points (the sums are then unused).
+FloorPlane mark_and_refine(const CloudView& view, const PlaneCoefficients& calibrated, const GeometricSettings& s,
+                           std::uint8_t* mark, std::uint8_t* labels, RangePass& range) {
+  const std::size_t W = std::size_t(view.width), size = view.size;
+  const std::size_t chunk = 8 * W;  // rows marked at a time: 160 KB of VGA points, in L2
+  std::size_t marked = 0;
+  auto mark_to = [&](std::size_t end) {
+    end = std::min(size, std::max(end, marked + chunk));
+    if (end > marked) mark_range(view, marked, end, s.distance.max_distance, &calibrated, s.floor.band, mark, labels, range);
+    marked = std::max(marked, end);
+  };
+  while (marked < size && range.band == 0) mark_to(marked + chunk);
   PlaneAccumulator acc;
-  const pcl::PointXYZRGBA* points = view.points;
-  const int W = view.width;
-  // Per row: the band's pixels listed, their normals computed four at a time, then the
-  // agreeing ones summed in index order.
-  std::vector<float> row_buffer(3 * static_cast<std::size_t>(W));
-  std::vector<int> column_buffer(static_cast<std::size_t>(W) + 1);  // a spare slot for the branch-free listing
-  std::vector<std::uint8_t> ok_buffer(static_cast<std::size_t>(W));
-  float *nx = row_buffer.data(), *ny = nx + W, *nz = ny + W;
-  int* cols = column_buffer.data();
-  std::uint8_t* ok = ok_buffer.data();
-  IntegralNormals::for_this_thread().scan(
-      view, mark, s.normals, range.band_rows_begin, range.band_rows_end,
-      [&acc, nf, min_dot, mark, points, W, nx, ny, nz, cols, ok](int v, const NormalRow& sums) {
-        const std::size_t row = std::size_t(v) * std::size_t(W);
-        const std::uint8_t* m = mark + row;
-        const pcl::PointXYZRGBA* P = points + row;
-        int n = 0;
-        for (int u = 0; u < W; ++u) cols[n] = u, n += m[u] == kInBand;
-        IntegralNormals::row_normals(sums, P, n, cols, nx, ny, nz, ok);
-        PlaneAccumulator a = acc;  // a local copy the compiler keeps in registers, written back per row
-        for (int j = 0; j < n; ++j) {
-          const pcl::PointXYZRGBA& p = P[cols[j]];
-          a.add_if(ok[j] & floor_like(nx[j], ny[j], nz[j], nf, min_dot), p.x, p.y, p.z);
-        }
-        acc = a;
-      });
+  if (range.band > 0) {
+    const Eigen::Vector3f nf = calibrated.head<3>();
+    const float min_dot = float(s.floor.normal_dot);
+    const pcl::PointXYZRGBA* points = view.points;
+    const int width = view.width;
+    // Per row: the band's pixels listed, their normals computed four at a time, then the
+    // agreeing ones summed in index order.
+    std::vector<float> row_buffer(3 * W);
+    std::vector<int> column_buffer(W + 1);  // a spare slot for the branch-free listing
+    std::vector<std::uint8_t> ok_buffer(W);
+    float *nx = row_buffer.data(), *ny = nx + W, *nz = ny + W;
+    int* cols = column_buffer.data();
+    std::uint8_t* ok = ok_buffer.data();
+    IntegralNormals::for_this_thread().scan_prepared(
+        view, mark, s.normals, int(range.first_band / W), -1,
+        [&](int rows) {
+          mark_to(std::size_t(rows) * W);
+          return int(marked / W);
+        },
+        [&acc, nf, min_dot, mark, points, width, nx, ny, nz, cols, ok](int v, const NormalRow& sums) {
+          const std::size_t row = std::size_t(v) * std::size_t(width);
+          const std::uint8_t* m = mark + row;
+          const pcl::PointXYZRGBA* P = points + row;
+          int n = 0;
+          for (int u = 0; u < width; ++u) cols[n] = u, n += m[u] == kInBand;
+          IntegralNormals::row_normals(sums, P, n, cols, nx, ny, nz, ok);
+          PlaneAccumulator a = acc;  // a local copy the compiler keeps in registers, written back per row
+          for (int j = 0; j < n; ++j) {
+            const pcl::PointXYZRGBA& p = P[cols[j]];
+            a.add_if(ok[j] & floor_like(nx[j], ny[j], nz[j], nf, min_dot), p.x, p.y, p.z);
+          }
+          acc = a;
+        });
+  }
+  mark_to(size);
+  if (range.band <= std::size_t(std::max<long long>(0, s.floor.min_points))) return FloorPlane{calibrated, false, 0};
   return floor_from_support(acc, calibrated, s.floor);
 }
 
@@ -183,23 +198,27 @@ GeometricResult segment_geometric(const CloudView& view, const Plane& calibrated
   std::uint8_t* mark = mark_buffer.data();  // not through the thread_local in the loops: a TLS lookup per point
 
   // Distance filter and floor removal (Algorithm 1).
-  const RangePass range = mark_range(view, s.distance.max_distance, calibrated.valid ? &calibrated.coefficients : nullptr,
-                                     s.floor.band, mark, labels);
-  r.in_range = range.in_range;
+  RangePass range;
   PointSet remaining;
   if (calibrated.valid) {
     r.floor_valid = true;
     FloorPlane fp{calibrated.coefficients, false, 0};
-    if (range.band > std::size_t(std::max<long long>(0, s.floor.min_points))) {
-      if (!view.organized) r.warnings.push_back(warn_unorganized_normals());
-      else fp = refine_floor_on_band(view, mark, range, calibrated.coefficients, s);
+    if (view.organized && view.width >= 3 && view.height >= 3) {
+      fp = mark_and_refine(view, calibrated.coefficients, s, mark, labels, range);
+    } else {
+      mark_range(view, 0, view.size, s.distance.max_distance, &calibrated.coefficients, s.floor.band, mark, labels, range);
+      if (!view.organized && range.band > std::size_t(std::max<long long>(0, s.floor.min_points)))
+        r.warnings.push_back(warn_unorganized_normals());
     }
+    r.in_range = range.in_range;
     if (!fp.refined) r.warnings.push_back(warn_floor_kept(fp.support, s.floor.min_points));
     r.floor_plane = fp.plane;
     r.floor_refined = fp.refined;
     r.floor_support = fp.support;
     remaining = split_on_floor(view, mark, range.in_range, &fp.plane, s.floor, labels, r);
   } else {
+    mark_range(view, 0, view.size, s.distance.max_distance, nullptr, s.floor.band, mark, labels, range);
+    r.in_range = range.in_range;
     r.warnings.push_back(warn_no_floor());
     r.floor_plane = usable_plane(calibrated.coefficients);
     remaining = split_on_floor(view, mark, range.in_range, nullptr, s.floor, labels, r);

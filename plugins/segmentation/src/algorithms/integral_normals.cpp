@@ -27,6 +27,7 @@ const IntegralNormals::GatheredRow& IntegralNormals::gathered(const CloudView& v
     a->resize(W + 2);
     a->front() = a->back() = 0.f;  // the padding; the scan's pixels are written below
   }
+  if (prepare_ && q >= ready_rows_) ready_rows_ = prepare_(prepare_fn_, q + 1);
   const pcl::PointXYZRGBA* P = view.points + std::size_t(q) * W;
   const std::uint8_t* U = usable_ ? usable_ + std::size_t(q) * W : nullptr;
   for (std::size_t u = std::size_t(g_lo_); u < std::size_t(g_hi_); ++u) {
@@ -162,7 +163,8 @@ void IntegralNormals::window_sums(int j_begin, int j_end, int k, int shift) {
 }
 
 bool IntegralNormals::scan_rows(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin,
-                                int row_end, int col_begin, int col_end, RowCallback cb, void* fn) {
+                                int row_end, int col_begin, int col_end, RowCallback cb, void* fn,
+                                PrepareCallback prepare, void* prepare_fn) {
   if (!view.organized || view.width < 3 || view.height < 3) return false;
   const int W = view.width, H = view.height;
   const int k = std::max(1, int(s.smoothing));
@@ -185,6 +187,7 @@ bool IntegralNormals::scan_rows(const CloudView& view, const std::uint8_t* usabl
   // Running sums start at the restart row at or before the first output row.
   const int first = out_begin - out_begin % kRestartRows;
   usable_ = usable;  // with finiteness, checked as rows are gathered
+  prepare_ = prepare, prepare_fn_ = prepare_fn, ready_rows_ = 0;
   for (GatheredRow& g : rows_) g.row = -1;
 
   ring_.resize(std::size_t(k) * W);
@@ -219,6 +222,7 @@ bool IntegralNormals::scan_rows(const CloudView& view, const std::uint8_t* usabl
     // Every pixel whose window lies in [j_begin, j_end).
     cb(fn, v, NormalRow(prefix_.data(), carry_.data(), k, j_begin, std::min(W, j_end - k + 1)));
   }
+  prepare_ = nullptr;  // the producer lives no longer than the scan
   return true;
 }
 

@@ -83,7 +83,17 @@ class IntegralNormals {
   template <class RowFn>
   bool scan(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin, int row_end,
             RowFn&& row_fn) {
-    return scan_rows(view, usable, s, row_begin, row_end, 0, -1, &call<RowFn>, &row_fn);
+    return scan_rows(view, usable, s, row_begin, row_end, 0, -1, &call<RowFn>, &row_fn, nullptr, nullptr);
+  }
+  // The same, with `usable` written while the scan runs: prepare(n) is called before the scan
+  // first reads a point of row n − 1 (rows in ascending order), must make `usable` valid for
+  // rows [0, n) at least, and returns how many rows are valid. A producer that computes the
+  // mask row by row (segmentation.geometric's distance filter) thus runs just ahead of the scan,
+  // which reads the points while they are still in cache.
+  template <class PrepareFn, class RowFn>
+  bool scan_prepared(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin, int row_end,
+                     PrepareFn&& prepare, RowFn&& row_fn) {
+    return scan_rows(view, usable, s, row_begin, row_end, 0, -1, &call<RowFn>, &row_fn, &call_prepare<PrepareFn>, &prepare);
   }
   // The same for the pixels of columns [col_begin, col_end) only (-1: to the last column):
   // row.at(u) for u in [row.begin(), row.end()) ⊇ those columns, the values a whole-row scan
@@ -91,7 +101,7 @@ class IntegralNormals {
   template <class RowFn>
   bool scan(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin, int row_end,
             int col_begin, int col_end, RowFn&& row_fn) {
-    return scan_rows(view, usable, s, row_begin, row_end, col_begin, col_end, &call<RowFn>, &row_fn);
+    return scan_rows(view, usable, s, row_begin, row_end, col_begin, col_end, &call<RowFn>, &row_fn, nullptr, nullptr);
   }
 
   // The unit normal of the pixel with these window sums at point p, oriented towards the camera
@@ -127,8 +137,13 @@ class IntegralNormals {
   static void call(void* fn, int v, const NormalRow& row) {
     (*static_cast<std::remove_reference_t<RowFn>*>(fn))(v, row);
   }
+  using PrepareCallback = int (*)(void* fn, int rows);
+  template <class PrepareFn>
+  static int call_prepare(void* fn, int rows) {
+    return (*static_cast<std::remove_reference_t<PrepareFn>*>(fn))(rows);
+  }
   bool scan_rows(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin, int row_end,
-                 int col_begin, int col_end, RowCallback cb, void* fn);
+                 int col_begin, int col_end, RowCallback cb, void* fn, PrepareCallback prepare, void* prepare_fn);
   struct GatheredRow {
     int row = -1;
     std::vector<float> x, y, z, usable;  // usable: 1 or 0, a factor in the vectorised loop
@@ -138,6 +153,9 @@ class IntegralNormals {
   void window_sums(int j_begin, int j_end, int k, int shift);
 
   const std::uint8_t* usable_ = nullptr;  // the scan's `usable` (null: every finite point)
+  PrepareCallback prepare_ = nullptr;      // scan_prepared's producer of `usable`
+  void* prepare_fn_ = nullptr;
+  int ready_rows_ = 0;                     // rows of `usable` valid so far
   std::vector<NormalWindow> ring_;     // the last k difference rows, row r in slot r mod k
   std::vector<NormalWindow> columns_;  // column sums of the current row, with k zero columns of padding
   std::vector<NormalWindow> prefix_;   // the current row's prefix sums of columns_, per block
