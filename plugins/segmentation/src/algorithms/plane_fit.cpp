@@ -66,7 +66,8 @@ std::size_t count_inliers(const PointSet& pts, const PlaneCoefficients& pl, floa
   return n;
 }
 
-// Splits the candidates by `pl` (without a branch per point: walls and objects interleave).
+}  // namespace
+
 void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers, PointSet& in,
                     PointSet& out) {
   const std::size_t n = pts.size();
@@ -84,7 +85,22 @@ void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float thre
   in.resize(na), out.resize(nb);
 }
 
-}  // namespace
+void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers,
+                    std::vector<int>& in_index, PointSet& out) {
+  const std::size_t n = pts.size();
+  in_index.resize(inliers + 1), out.resize(n - inliers + 1);  // one spare slot each: both are written
+  const float a = pl[0], b = pl[1], c = pl[2], d = pl[3];
+  std::size_t na = 0, nb = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const float x = pts.x[k], y = pts.y[k], z = pts.z[k];
+    const int i = pts.index[k];
+    const bool t = inlier(a, b, c, d, x, y, z, threshold);
+    in_index[na] = i;
+    out.index[nb] = i, out.x[nb] = x, out.y[nb] = y, out.z[nb] = z;
+    na += t, nb += !t;
+  }
+  in_index.resize(na), out.resize(nb);
+}
 
 RansacPlane ransac_plane(const PointSet& candidates, const RansacSettings& s, std::mt19937_64& rng) {
   RansacPlane result;
@@ -144,7 +160,7 @@ RansacPlane ransac_plane(const PointSet& candidates, const RansacSettings& s, st
   }
   result.found = result.count >= 3;
   result.plane = best;
-  if (result.count > s.min_inliers) split_by_plane(candidates, best, thr, result.count, result.inliers, result.outliers);
+  if (s.lists && result.count > s.min_inliers) split_by_plane(candidates, best, thr, result.count, result.inliers, result.outliers);
   return result;
 }
 

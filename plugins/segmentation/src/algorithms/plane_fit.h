@@ -62,6 +62,9 @@ struct RansacSettings {
   // A plane with at most this many inliers is reported (found, plane, count) without its inlier
   // and outlier lists: the caller discards it, and the lists are a pass that costs.
   std::size_t min_inliers = 0;
+  // False: no lists at all (the caller splits, e.g. with split_by_plane once it knows what the
+  // plane is for).
+  bool lists = true;
 };
 
 struct RansacPlane {
@@ -79,5 +82,13 @@ struct RansacPlane {
 // splits the candidates into inliers and outliers at once (callers iterate on the outliers
 // without a set difference) — only for a plane of more than min_inliers.
 RansacPlane ransac_plane(const PointSet& candidates, const RansacSettings& s, std::mt19937_64& rng);
+
+// Splits `pts` by their distance to `pl` (at most `threshold`: in), keeping their order;
+// `inliers` is how many are in (ransac_plane's count). Without a branch per point: walls and
+// objects interleave. With `in` null, only the inliers' indices are kept (`in_index`).
+void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers, PointSet& in,
+                    PointSet& out);
+void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers,
+                    std::vector<int>& in_index, PointSet& out);
 
 }  // namespace homesight::seg

@@ -44,6 +44,7 @@ WallRemoval remove_walls(const CloudView& view, const PointSet& points, const Pl
   rs.score_sample = s.score_sample;
   const std::size_t min_points = std::size_t(std::max<long long>(0, s.min_points));
   rs.min_inliers = min_points;
+  rs.lists = false;  // split below: a wall keeps only its inliers' indices
   std::vector<int> walls;
   PointSet kept;  // the inliers of planes that are not walls: they stay
   for (int k = 0; k < s.max_planes && current->size() >= std::max<std::size_t>(min_points, 3); ++k) {
@@ -52,15 +53,20 @@ WallRemoval remove_walls(const CloudView& view, const PointSet& points, const Pl
     WallPlane wp{pl.plane, pl.count, false, 0};
     wp.wall = is_wall(view, pl.plane, pl.count, floor, s, &wp.behind);
     out.planes.push_back(wp);
+    const float thr = float(s.threshold);
+    PointSet outliers;
     if (wp.wall) {
-      std::vector<int> merged;
-      merged.reserve(walls.size() + pl.inliers.size());
-      std::merge(walls.begin(), walls.end(), pl.inliers.index.begin(), pl.inliers.index.end(), std::back_inserter(merged));
+      std::vector<int> inliers, merged;
+      split_by_plane(*current, pl.plane, thr, pl.count, inliers, outliers);
+      merged.reserve(walls.size() + inliers.size());
+      std::merge(walls.begin(), walls.end(), inliers.begin(), inliers.end(), std::back_inserter(merged));
       walls = std::move(merged);
     } else {
-      kept = merge(kept, pl.inliers);
+      PointSet inliers;
+      split_by_plane(*current, pl.plane, thr, pl.count, inliers, outliers);
+      kept = merge(kept, inliers);
     }
-    temp = std::move(pl.outliers);
+    temp = std::move(outliers);
     current = &temp;
   }
   // What the planes left, and the planes that are not walls.
