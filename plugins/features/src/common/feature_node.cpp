@@ -89,7 +89,14 @@ SegmentView FeatureNode::view(const FeatureInputs& in, std::size_t segment, std:
   const auto& cloud = *in.frame->cloud;
   std::size_t kept = 0;
   constexpr std::uint32_t kExponent = 0x7f800000u;  // all ones: ±inf or NaN
-  for (int i : seg.indices) {
+  // The first feature node to read a candidate's points takes their cache misses: the loads
+  // are asked for a few points ahead (sparse candidates defeat the hardware prefetcher).
+  const int* idx = seg.indices.data();
+  const std::size_t n = seg.indices.size();
+  constexpr std::size_t kAhead = 16;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k + kAhead < n) __builtin_prefetch(&cloud[static_cast<std::size_t>(idx[k + kAhead])]);
+    const int i = idx[k];
     const auto& p = cloud[static_cast<std::size_t>(i)];
     std::uint32_t x, y, z;
     std::memcpy(&x, &p.x, 4), std::memcpy(&y, &p.y, 4), std::memcpy(&z, &p.z, 4);
