@@ -8,7 +8,8 @@
 // Environment: HOMESIGHT_BENCH_SCENES (simulated scenes, default 10), HOMESIGHT_BENCH_REPEATS
 // (timings per frame and method in the comparison, default 5), HOMESIGHT_BENCH_METHODS (a
 // comma-separated subset of the three methods for the comparison, e.g. to profile one; the
-// speed-ups and targets need all three).
+// speed-ups and targets need all three), HOMESIGHT_MALLOC=default (glibc's allocator policy, not
+// the one `homesight run` sets).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "homesight/harness.h"
+#include "homesight/runtime/allocator.h"
 #include "homesight/runtime/plugin_loader.h"
 #include "homesight/types/frame.h"
 #include "homesight/types/geometry.h"
@@ -164,6 +166,12 @@ int compare() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The allocator policy `homesight run` sets (framework/src/allocator.cpp): freed megabyte
+  // buffers stay with the process. Under glibc's adaptive policy every method's times depended
+  // on what the others allocated and freed (mmap threshold), e.g. pcl_organized 50 or 140 ms
+  // with the same code, depending on the geometric node's temporaries. HOMESIGHT_MALLOC=default
+  // measures under glibc's own policy.
+  keep_freed_memory();
   for (const char* m : kMethods) benchmark::RegisterBenchmark(m, [m](benchmark::State& s) { run_method(s, m); })->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

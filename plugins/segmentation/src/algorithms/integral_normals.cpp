@@ -8,6 +8,50 @@
 namespace homesight::seg {
 
 
+namespace {
+
+typedef std::int32_t Int4 __attribute__((vector_size(16)));
+
+// Lane i of the results is element i of a, b, c and d (a 4 × 4 transpose).
+inline void transpose(const Float4& a, const Float4& b, const Float4& c, const Float4& d, Float4& x, Float4& y, Float4& z,
+                      Float4& w) {
+  x = Float4{a[0], b[0], c[0], d[0]}, y = Float4{a[1], b[1], c[1], d[1]};
+  z = Float4{a[2], b[2], c[2], d[2]}, w = Float4{a[3], b[3], c[3], d[3]};
+}
+inline Float4 select(Int4 mask, Float4 yes, Float4 no) { return Float4((Int4(yes) & mask) | (Int4(no) & ~mask)); }
+
+// A row's points [0, n) gathered (gathered() below): four at a time, transposed into one
+// vector per coordinate, the mask's bytes widened to lanes; the scalar selects, lane by lane.
+template <bool kMask>
+__attribute__((noinline)) void gather_points(std::size_t n, const pcl::PointXYZRGBA* points, const std::uint8_t* usable,
+                                             float* __restrict gx, float* __restrict gy, float* __restrict gz,
+                                             float* __restrict gu) {
+  const Float4 zero = {0.f, 0.f, 0.f, 0.f}, one = {1.f, 1.f, 1.f, 1.f};
+  std::size_t u = 0;
+  for (; u + 4 <= n; u += 4) {
+    Float4 p[4];
+    for (int j = 0; j < 4; ++j) std::memcpy(&p[j], &points[u + std::size_t(j)].x, sizeof(Float4));
+    Float4 x, y, z, w;
+    transpose(p[0], p[1], p[2], p[3], x, y, z, w);
+    Int4 ok = (x * zero == zero) & (y * zero == zero) & (z * zero == zero);
+    if (kMask) {
+      const Int4 bytes = {usable[u], usable[u + 1], usable[u + 2], usable[u + 3]};
+      ok &= bytes != Int4{0, 0, 0, 0};
+    }
+    const Float4 ox = select(ok, x, zero), oy = select(ok, y, zero), oz = select(ok, z, zero), ou = select(ok, one, zero);
+    std::memcpy(gx + u, &ox, sizeof ox), std::memcpy(gy + u, &oy, sizeof oy), std::memcpy(gz + u, &oz, sizeof oz);
+    std::memcpy(gu + u, &ou, sizeof ou);
+  }
+  for (; u < n; ++u) {
+    const float x = points[u].x, y = points[u].y, z = points[u].z;
+    const bool ok = (!kMask || usable[u] != 0) & (x * 0.f == 0.f) & (y * 0.f == 0.f) & (z * 0.f == 0.f);
+    gx[u] = ok ? x : 0.f, gy[u] = ok ? y : 0.f, gz[u] = ok ? z : 0.f;
+    gu[u] = ok ? 1.f : 0.f;
+  }
+}
+
+}  // namespace
+
 IntegralNormals& IntegralNormals::for_this_thread() {
   thread_local IntegralNormals n;
   return n;
@@ -30,15 +74,13 @@ const IntegralNormals::GatheredRow& IntegralNormals::gathered(const CloudView& v
   if (prepare_ && q >= ready_rows_) ready_rows_ = prepare_(prepare_fn_, q + 1);
   const pcl::PointXYZRGBA* P = view.points + std::size_t(q) * W;
   const std::uint8_t* U = usable_ ? usable_ + std::size_t(q) * W : nullptr;
-  for (std::size_t u = std::size_t(g_lo_); u < std::size_t(g_hi_); ++u) {
-    // Loaded whatever the mask (an unusable point's values are not kept), so that the selects
-    // need no branch. Finite without a branch or a library call: x·0 is 0 for a finite x, NaN
-    // for an infinite or NaN one.
-    const float x = P[u].x, y = P[u].y, z = P[u].z;
-    const bool ok = (!U || U[u] != 0) & (x * 0.f == 0.f) & (y * 0.f == 0.f) & (z * 0.f == 0.f);
-    g.x[u + 1] = ok ? x : 0.f, g.y[u + 1] = ok ? y : 0.f, g.z[u + 1] = ok ? z : 0.f;
-    g.usable[u + 1] = ok ? 1.f : 0.f;
-  }
+  // Loaded whatever the mask (an unusable point's values are not kept), so that the selects
+  // need no branch. Finite without a branch or a library call: x·0 is 0 for a finite x, NaN for
+  // an infinite or NaN one.
+  const std::size_t lo = std::size_t(g_lo_), n = std::size_t(g_hi_ - g_lo_);
+  float *gx = g.x.data() + lo + 1, *gy = g.y.data() + lo + 1, *gz = g.z.data() + lo + 1, *gu = g.usable.data() + lo + 1;
+  if (U) gather_points<true>(n, P + lo, U + lo, gx, gy, gz, gu);
+  else gather_points<false>(n, P + lo, nullptr, gx, gy, gz, gu);
   return g;
 }
 
@@ -63,16 +105,6 @@ __attribute__((noinline)) void masked_differences(std::size_t W, float edge, flo
     d[4] = (bx[u + 1] - ax[u + 1]) * mv, d[5] = (by[u + 1] - ay[u + 1]) * mv, d[6] = (zb - za) * mv, d[7] = mv;
   }
 }
-
-typedef std::int32_t Int4 __attribute__((vector_size(16)));
-
-// Lane i of the results is element i of a, b, c and d (a 4 × 4 transpose).
-inline void transpose(const Float4& a, const Float4& b, const Float4& c, const Float4& d, Float4& x, Float4& y, Float4& z,
-                      Float4& w) {
-  x = Float4{a[0], b[0], c[0], d[0]}, y = Float4{a[1], b[1], c[1], d[1]};
-  z = Float4{a[2], b[2], c[2], d[2]}, w = Float4{a[3], b[3], c[3], d[3]};
-}
-inline Float4 select(Int4 mask, Float4 yes, Float4 no) { return Float4((Int4(yes) & mask) | (Int4(no) & ~mask)); }
 
 // IntegralNormals::normal_of for the pixels `cols` of a row, four at a time (the tail one by one): the windows are
 // transposed into one vector per component, then every operation is the scalar one, lane by lane.
