@@ -36,9 +36,9 @@ nodes:
     params: {max_distance: 4.5, border_margin: 0.0, max_voxels: 100000}
     inputs: {frame: source.frame, plane: floor.plane}
 
-  # §3.3.4: integral-image normals for the shape feature, on the candidates' rows only (the
-  # whole-frame normals there, bit for bit; estimating them on each candidate instead costs
-  # ~100 ms per candidate, BENCHMARKS.md).
+  # §3.3.4: integral-image normals for the shape feature, only on the tiles holding the
+  # candidates' points (the whole-frame normals there, bit for bit; estimating them on each
+  # candidate instead costs ~100 ms per candidate, BENCHMARKS.md).
   normals:
     type: segmentation.normals
     inputs: {frame: source.frame, segments: segment.segments}

@@ -58,8 +58,8 @@ nodes:
     type: segmentation.geometric
     cache: true
     inputs: {frame: source.frame, plane: floor.plane}
-  # §3.3.4: integral-image normals for SPRH, on the candidates' rows only (the whole-frame
-  # normals there, bit for bit).
+  # §3.3.4: integral-image normals for SPRH, only on the tiles holding the candidates' points
+  # (the whole-frame normals there, bit for bit).
   normals:
     type: segmentation.normals
     inputs: {frame: source.frame, segments: segment.segments}

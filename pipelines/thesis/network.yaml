@@ -45,7 +45,7 @@ nodes:
     type: segmentation.geometric
     cache: true
     inputs: {frame: source.frame, plane: floor.plane}
-  # §3.3.4: integral-image normals for SPRH, on the candidates' rows only.
+  # §3.3.4: integral-image normals for SPRH, on the tiles holding the candidates' points only.
   normals:
     type: segmentation.normals
     inputs: {frame: source.frame, segments: segment.segments}
