@@ -13,11 +13,12 @@
 // threshold.
 //
 // The window sums are streamed row by row rather than kept as images: running column sums over
-// a ring of difference rows, then prefix sums along the row, from which a pixel's window is one
-// subtraction — segmentation.geometric reads them once, on the floor band, while they are in
-// cache. The running column sums restart every kRestartRows rows, so a row's sums do not depend
-// on which row a scan began at: the composite (band rows only) and segmentation.normals (every
-// row) get bit-identical normals.
+// a ring of difference rows, then prefix sums along the row, from which a pixel's window is a
+// subtraction and an addition (NormalRow) — segmentation.geometric reads them once, on the floor
+// band, while they are in cache. The running column sums restart every kRestartRows rows and the
+// prefix sums every 32 (padded) columns, so a pixel's sums do not depend on which rows and
+// columns a scan covers: the composite (the band's rows), segmentation.normals on a frame and
+// on the tiles of its candidates all get bit-identical normals.
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
