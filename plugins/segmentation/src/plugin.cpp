@@ -44,4 +44,7 @@ void register_segmentation(homesight::Registry& r) {
 }
 }  // namespace
 
-HOMESIGHT_PLUGIN("segmentation", "0.1.0", register_segmentation)
+// 0.3.0: integral-image normals restart their prefix sums along a row every 32 columns (values
+// changed in the last bits), so a cache holds no normals, nor anything computed from them, of
+// 0.1.0 (nor of 0.2.0, whose 64-column blocks were reverted).
+HOMESIGHT_PLUGIN("segmentation", "0.3.0", register_segmentation)
