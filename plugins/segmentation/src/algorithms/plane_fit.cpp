@@ -66,40 +66,41 @@ std::size_t count_inliers(const PointSet& pts, const PlaneCoefficients& pl, floa
   return n;
 }
 
+// The loop both splits share: every point is written to both sides and kept on the one it
+// belongs to (no branch per point: walls and objects interleave; each side has a spare slot for
+// the last write). write_in(j, k) puts point k at position j of the inliers.
+template <class WriteIn>
+std::size_t split_points(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers, PointSet& out,
+                         WriteIn write_in) {
+  const std::size_t n = pts.size();
+  out.resize(n - inliers + 1);
+  const float a = pl[0], b = pl[1], c = pl[2], d = pl[3];
+  std::size_t na = 0, nb = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const float x = pts.x[k], y = pts.y[k], z = pts.z[k];
+    const bool t = inlier(a, b, c, d, x, y, z, threshold);
+    write_in(na, k);
+    out.index[nb] = pts.index[k], out.x[nb] = x, out.y[nb] = y, out.z[nb] = z;
+    na += t, nb += !t;
+  }
+  out.resize(nb);
+  return na;
+}
+
 }  // namespace
 
 void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers, PointSet& in,
                     PointSet& out) {
-  const std::size_t n = pts.size();
-  in.resize(inliers + 1), out.resize(n - inliers + 1);  // one spare slot each: both are written
-  const float a = pl[0], b = pl[1], c = pl[2], d = pl[3];
-  std::size_t na = 0, nb = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const float x = pts.x[k], y = pts.y[k], z = pts.z[k];
-    const int i = pts.index[k];
-    const bool t = inlier(a, b, c, d, x, y, z, threshold);
-    in.index[na] = i, in.x[na] = x, in.y[na] = y, in.z[na] = z;
-    out.index[nb] = i, out.x[nb] = x, out.y[nb] = y, out.z[nb] = z;
-    na += t, nb += !t;
-  }
-  in.resize(na), out.resize(nb);
+  in.resize(inliers + 1);
+  in.resize(split_points(pts, pl, threshold, inliers, out, [&](std::size_t j, std::size_t k) {
+    in.index[j] = pts.index[k], in.x[j] = pts.x[k], in.y[j] = pts.y[k], in.z[j] = pts.z[k];
+  }));
 }
 
 void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers,
                     std::vector<int>& in_index, PointSet& out) {
-  const std::size_t n = pts.size();
-  in_index.resize(inliers + 1), out.resize(n - inliers + 1);  // one spare slot each: both are written
-  const float a = pl[0], b = pl[1], c = pl[2], d = pl[3];
-  std::size_t na = 0, nb = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const float x = pts.x[k], y = pts.y[k], z = pts.z[k];
-    const int i = pts.index[k];
-    const bool t = inlier(a, b, c, d, x, y, z, threshold);
-    in_index[na] = i;
-    out.index[nb] = i, out.x[nb] = x, out.y[nb] = y, out.z[nb] = z;
-    na += t, nb += !t;
-  }
-  in_index.resize(na), out.resize(nb);
+  in_index.resize(inliers + 1);
+  in_index.resize(split_points(pts, pl, threshold, inliers, out, [&](std::size_t j, std::size_t k) { in_index[j] = pts.index[k]; }));
 }
 
 RansacPlane ransac_plane(const PointSet& candidates, const RansacSettings& s, std::mt19937_64& rng) {

@@ -85,7 +85,7 @@ RansacPlane ransac_plane(const PointSet& candidates, const RansacSettings& s, st
 
 // Splits `pts` by their distance to `pl` (at most `threshold`: in), keeping their order;
 // `inliers` is how many are in (ransac_plane's count). Without a branch per point: walls and
-// objects interleave. With `in` null, only the inliers' indices are kept (`in_index`).
+// objects interleave. The second form keeps only the inliers' indices.
 void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers, PointSet& in,
                     PointSet& out);
 void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers,
