@@ -87,29 +87,23 @@ FloorPlane mark_and_refine(const CloudView& view, const PlaneCoefficients& calib
     const int width = view.width;
     // Per row: the band's pixels listed, their normals computed four at a time, then the
     // agreeing ones summed in index order.
-    std::vector<float> row_buffer(3 * W);
-    std::vector<int> column_buffer(W + 1);  // a spare slot for the branch-free listing
-    std::vector<std::uint8_t> ok_buffer(W);
-    float *nx = row_buffer.data(), *ny = nx + W, *nz = ny + W;
-    int* cols = column_buffer.data();
-    std::uint8_t* ok = ok_buffer.data();
+    RowNormals normals(width);
     IntegralNormals::for_this_thread().scan_prepared(
         view, mark, s.normals, int(range.first_band / W), -1,
         [&](int rows) {
           mark_to(std::size_t(rows) * W);
           return int(marked / W);
         },
-        [&acc, nf, min_dot, mark, points, width, nx, ny, nz, cols, ok](int v, const NormalRow& sums) {
+        [&acc, &normals, nf, min_dot, mark, points, width](int v, const NormalRow& sums) {
           const std::size_t row = std::size_t(v) * std::size_t(width);
           const std::uint8_t* m = mark + row;
           const pcl::PointXYZRGBA* P = points + row;
-          int n = 0;
-          for (int u = 0; u < width; ++u) cols[n] = u, n += m[u] == kInBand;
-          IntegralNormals::row_normals(sums, P, n, cols, nx, ny, nz, ok);
+          normals.list(0, width, [m](int u) { return m[u] == kInBand; });
+          normals.compute(sums, P);
           PlaneAccumulator a = acc;  // a local copy the compiler keeps in registers, written back per row
-          for (int j = 0; j < n; ++j) {
-            const pcl::PointXYZRGBA& p = P[cols[j]];
-            a.add_if(ok[j] & floor_like(nx[j], ny[j], nz[j], nf, min_dot), p.x, p.y, p.z);
+          for (int j = 0; j < normals.size(); ++j) {
+            const pcl::PointXYZRGBA& p = P[normals.column(j)];
+            a.add_if(normals.ok(j) & floor_like(normals.nx(j), normals.ny(j), normals.nz(j), nf, min_dot), p.x, p.y, p.z);
           }
           acc = a;
         });
@@ -203,7 +197,7 @@ GeometricResult segment_geometric(const CloudView& view, const Plane& calibrated
   if (calibrated.valid) {
     r.floor_valid = true;
     FloorPlane fp{calibrated.coefficients, false, 0};
-    if (view.organized && view.width >= 3 && view.height >= 3) {
+    if (IntegralNormals::can_scan(view)) {
       fp = mark_and_refine(view, calibrated.coefficients, s, mark, labels, range);
     } else {
       mark_range(view, 0, view.size, s.distance.max_distance, &calibrated.coefficients, s.floor.band, mark, labels, range);

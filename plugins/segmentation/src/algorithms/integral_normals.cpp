@@ -106,10 +106,12 @@ __attribute__((noinline)) void masked_differences(std::size_t W, float edge, flo
   }
 }
 
-// IntegralNormals::normal_of for the pixels `cols` of a row, four at a time (the tail one by one): the windows are
-// transposed into one vector per component, then every operation is the scalar one, lane by lane.
-void normals_of_row(int n, const int* cols, const NormalRow& row, const pcl::PointXYZRGBA* points, float* nx, float* ny,
-                    float* nz, std::uint8_t* ok) {
+}  // namespace
+
+// normal_of four pixels at a time (the tail one by one): the windows are transposed into one
+// vector per component, then every operation is the scalar one, lane by lane.
+void IntegralNormals::row_normals(const NormalRow& row, const pcl::PointXYZRGBA* points, int n, const int* cols, float* nx,
+                                  float* ny, float* nz, std::uint8_t* ok) {
   const NormalWindow *prefix = row.prefix(), *carry = row.carry();
   const int k = row.k();
   const Float4 one = {1.f, 1.f, 1.f, 1.f}, half = {0.5f, 0.5f, 0.5f, 0.5f}, zero = {0.f, 0.f, 0.f, 0.f};
@@ -141,16 +143,9 @@ void normals_of_row(int n, const int* cols, const NormalRow& row, const pcl::Poi
   }
   for (; u < n; ++u) {
     bool good;
-    IntegralNormals::normal_of(row.at(cols[u]), points[cols[u]], nx[u], ny[u], nz[u], good);
+    normal_of(row.at(cols[u]), points[cols[u]], nx[u], ny[u], nz[u], good);
     ok[u] = good;
   }
-}
-
-}  // namespace
-
-void IntegralNormals::row_normals(const NormalRow& row, const pcl::PointXYZRGBA* points, int n, const int* columns, float* nx,
-                                  float* ny, float* nz, std::uint8_t* ok) {
-  normals_of_row(n, columns, row, points, nx, ny, nz, ok);
 }
 
 // Row r's neighbour differences: horizontal between u − 1 and u + 1, vertical between r − 1 and
@@ -197,7 +192,7 @@ void IntegralNormals::window_sums(int j_begin, int j_end, int k, int shift) {
 bool IntegralNormals::scan_rows(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin,
                                 int row_end, int col_begin, int col_end, RowCallback cb, void* fn,
                                 PrepareCallback prepare, void* prepare_fn) {
-  if (!view.organized || view.width < 3 || view.height < 3) return false;
+  if (!can_scan(view)) return false;
   const int W = view.width, H = view.height;
   const int k = std::max(1, int(s.smoothing));
   const int h0 = k / 2, h1 = k - 1 - h0;  // window [x − h0, x + h1], as cv::boxFilter's centred anchor

@@ -20,6 +20,7 @@
 // columns a scan covers: the composite (the band's rows), segmentation.normals on a frame and
 // on the tiles of its candidates all get bit-identical normals.
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -76,6 +77,9 @@ class IntegralNormals {
 
   // One estimator per thread, its buffers reused from frame to frame.
   static IntegralNormals& for_this_thread();
+
+  // Whether a scan computes anything for `view`: an organized cloud of at least 3 × 3 points.
+  static bool can_scan(const CloudView& view) { return view.organized && view.width >= 3 && view.height >= 3; }
 
   // Streams the window sums of rows [row_begin, row_end) of the organized `view` (-1: to the
   // last row), in order: row_fn(v, row) with row.at(u) for u in [0, width). `usable` (one byte
@@ -165,6 +169,41 @@ class IntegralNormals {
   int g_lo_ = 0, g_hi_ = 0;            // and the columns of points they read
   GatheredRow rows_[3];
   float factor_ = 0.02f;
+};
+
+// One row's listed pixels and their normals (IntegralNormals::row_normals), with buffers for a
+// row of `width` kept across the rows of a scan.
+class RowNormals {
+ public:
+  explicit RowNormals(int width)
+      : columns_(std::size_t(std::max(0, width)) + 1), nx_(columns_.size()), ny_(columns_.size()), nz_(columns_.size()),
+        ok_(columns_.size()) {}
+  // Lists the pixels u in [begin, end) for which keep(u), without a branch per pixel (every u is
+  // written, the next one over it unless kept: the spare slot takes the last).
+  template <class Keep>
+  int list(int begin, int end, Keep keep) {
+    int n = 0;
+    int* c = columns_.data();
+    for (int u = begin; u < end; ++u) c[n] = u, n += bool(keep(u));
+    return size_ = n;
+  }
+  // The listed pixels' normals; `points` is the row's.
+  void compute(const NormalRow& row, const pcl::PointXYZRGBA* points) {
+    IntegralNormals::row_normals(row, points, size_, columns_.data(), nx_.data(), ny_.data(), nz_.data(), ok_.data());
+  }
+  int size() const { return size_; }
+  // Entry j: pixel column(j) of the row, its normal when ok(j).
+  int column(int j) const { return columns_[std::size_t(j)]; }
+  bool ok(int j) const { return ok_[std::size_t(j)] != 0; }
+  float nx(int j) const { return nx_[std::size_t(j)]; }
+  float ny(int j) const { return ny_[std::size_t(j)]; }
+  float nz(int j) const { return nz_[std::size_t(j)]; }
+
+ private:
+  std::vector<int> columns_;
+  std::vector<float> nx_, ny_, nz_;
+  std::vector<std::uint8_t> ok_;
+  int size_ = 0;
 };
 
 }  // namespace homesight::seg

@@ -84,8 +84,8 @@ class NormalsNode : public Node {
         .optional();
     c.input<Segments>("segments",
                       "only these segments' points get normals (e.g. the candidates a shape feature describes): the "
-                      "rows and columns they span are scanned, the rest of the frame is not; the normals are those "
-                      "of a whole-frame scan, bit for bit. The whole frame when unconnected")
+                      "32 x 32 tiles holding their points are scanned, the rest of the frame is not; the normals are "
+                      "those of a whole-frame scan, bit for bit. The whole frame when unconnected")
         .optional();
     c.output<Normals>("normals", "one normal per point of the frame, NaN where there is none");
     declare_timing_output(c);
@@ -112,7 +112,7 @@ class NormalsNode : public Node {
       spans.push_back(Span{0, -1, 0, -1});
     }
     const std::uint8_t* want = wanted.empty() ? nullptr : wanted.data();
-    const bool scanned = view.organized && view.width >= 3 && view.height >= 3;  // IntegralNormals::scan's condition
+    const bool scanned = IntegralNormals::can_scan(view);
     // A VGA frame's normals are 9.8 MB: recycled, they cost no fresh pages (~6 ms a frame here)
     // and, with segments, no fill of the whole frame. Every wanted point is written below
     // (a normal or NaN), so the recycled cloud need not reset those.
@@ -124,30 +124,20 @@ class NormalsNode : public Node {
     bool organized = true;
     // Per row: the pixels that get a normal listed, their normals computed four at a time.
     const std::size_t W = std::size_t(std::max(0, view.width));
-    std::vector<float> row_buffer(3 * W);
-    std::vector<int> columns(W + 1);  // a spare slot for the branch-free listing
-    std::vector<std::uint8_t> ok(W);
-    float *nx = row_buffer.data(), *ny = nx + W, *nz = ny + W;
+    RowNormals normals(view.width);
     for (const Span& span : spans)
       organized = IntegralNormals::for_this_thread().scan(view, in, s_, span.row_begin, span.row_end, span.col_begin, span.col_end,
                                                           [&](int v, const NormalRow& sums) {
         const std::size_t row = std::size_t(v) * W;
-        int n = 0;
-        if (want) {
-          for (int u = sums.begin(); u < sums.end(); ++u) columns[std::size_t(n)] = u, n += want[row + std::size_t(u)];
-        } else {
-          for (int u = sums.begin(); u < sums.end(); ++u) {
-            const std::size_t i = row + std::size_t(u);
-            columns[std::size_t(n)] = u;
-            n += (!in || in[i]) && view.valid(i);
-          }
-        }
-        IntegralNormals::row_normals(sums, view.points + row, n, columns.data(), nx, ny, nz, ok.data());
-        for (std::size_t j = 0; j < std::size_t(n); ++j) {
-          const std::size_t i = row + std::size_t(columns[j]);
+        auto usable = [&](std::size_t i) { return (!in || in[i]) && view.valid(i); };
+        if (want) normals.list(sums.begin(), sums.end(), [&](int u) { return want[row + std::size_t(u)]; });
+        else normals.list(sums.begin(), sums.end(), [&](int u) { return usable(row + std::size_t(u)); });
+        normals.compute(sums, view.points + row);
+        for (int j = 0; j < normals.size(); ++j) {
+          const std::size_t i = row + std::size_t(normals.column(j));
           auto& o = (*cloud)[i];
-          if (ok[j] && (!want || ((!in || in[i]) && view.valid(i))))
-            o.normal_x = nx[j], o.normal_y = ny[j], o.normal_z = nz[j];
+          if (normals.ok(j) && (!want || usable(i)))
+            o.normal_x = normals.nx(j), o.normal_y = normals.ny(j), o.normal_z = normals.nz(j);
           else if (want)
             o = RecycledNormals::none();  // it may hold an earlier frame's normal
         }
