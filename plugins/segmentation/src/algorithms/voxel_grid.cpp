@@ -10,13 +10,13 @@ namespace homesight::seg {
 namespace {
 
 // Each point's cell floor(p / leaf), the coordinates clamped to the ±2^20 cells a key holds and
-// offset by 2^20 (FlatIdMap::cell_key's packing, as unsigned): floor by truncation and
-// correction, so that GCC vectorises the loop. A function of its own, never inlined, with
+// offset by FlatIdMap::kCellOffset (as unsigned: FlatIdMap::offset_cell_key packs them): floor by
+// truncation and correction, so that GCC vectorises the loop. A function of its own, never inlined, with
 // restrict parameters (inlined, GCC drops the restrict).
 __attribute__((noinline)) void cells_of(std::size_t n, float inv, const float* __restrict x, const float* __restrict y,
                                         const float* __restrict z, std::uint32_t* __restrict cx, std::uint32_t* __restrict cy,
                                         std::uint32_t* __restrict cz) {
-  constexpr std::int32_t kOffset = 1 << 20;
+  constexpr std::int32_t kOffset = FlatIdMap::kCellOffset;
   const float lim = float(kOffset) - 1.f;
   auto cell = [lim](float v) {
     v = v < -lim ? -lim : v;
@@ -56,8 +56,7 @@ VoxelSet voxelize(const CloudView& /*view*/, const PointSet& points, double leaf
   std::vector<Eigen::Vector3d> sums;
   sums.reserve(n / 8 + 16);
   for (std::size_t k = 0; k < n; ++k) {
-    const int voxel =
-        cells.insert((std::uint64_t(cells_x[k]) << 42) | (std::uint64_t(cells_y[k]) << 21) | std::uint64_t(cells_z[k]));
+    const int voxel = cells.insert(FlatIdMap::offset_cell_key(cells_x[k], cells_y[k], cells_z[k]));
     if (std::size_t(voxel) == sums.size()) sums.emplace_back(Eigen::Vector3d::Zero());
     voxel_of[k] = voxel;
   }
