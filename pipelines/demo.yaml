@@ -6,10 +6,11 @@
 #   scripts/demo.sh                                            # builds, runs this, writes out/demo/
 #   build/bin/homesight run pipelines/demo.yaml --out out/demo --threads 2
 #
-# Recognition: SPRH 5x5 (§5.3.4) and a nearest-neighbour classifier over every training view that
-# answers only when the nearest object is clearly nearer than the next (`scoring: ratio`); where
-# shape cannot decide (objects of one shape in several colours), opponent colour picks among
-# shape's 3 nearest objects (figure 6-3's argument). Then the views of each object are fused by
+# Recognition: SPRH 5x5 (§5.3.4) and a nearest-neighbour classifier over every training view (and
+# copies of it cut by the image border, as the tour sees near objects) that answers only when
+# the nearest object is clearly nearer than the next (`scoring: ratio`); where shape cannot
+# decide (objects of one shape in several colours), opponent colour picks among shape's 3
+# nearest objects (figure 6-3's argument). Then the views of each object are fused by
 # sector around it (§6.3.4, figure 6-5). Not the thesis' majority of three features: measured on
 # this home (docs/recognition-quality.md), colour's own nearest neighbours are wrong on most tour
 # views (the tour's warm, dim, back-lit light moves them) and outvote shape; the thesis' online
@@ -53,17 +54,26 @@ nodes:
     type: map.walls
     inputs: {frame: source.frame, segments: segment.segments, plane: floor.plane}
 
+  # While training only: each training view is followed by copies of it cut as the image's left
+  # and right border would cut it (half and 0.7 of its width kept), so cut tour views of big or
+  # near objects have near training views (docs/recognition-quality.md). Shape learns them;
+  # colour does not need them (a cut view's colour histogram is its whole view's). The run's
+  # candidates pass unchanged.
+  parts:
+    type: segmentation.partial_views
+    inputs: {frame: source.frame, segments: walls.segments}
+
   # §3.3.4: integral-image normals for the shape feature, only on the tiles holding the
   # candidates' points (the whole-frame normals there, bit for bit; estimating them on each
   # candidate instead costs ~100 ms per candidate, BENCHMARKS.md).
   normals:
     type: segmentation.normals
-    inputs: {frame: source.frame, segments: walls.segments}
+    inputs: {frame: source.frame, segments: parts.segments}
   # §5.3.4: the surflet-pair-relation histogram, 5 angle and 5 distance bins (Table 6.3).
   sprh:
     type: features.sprh
     params: {angle_bins: 5, distance_bins: 5}
-    inputs: {frame: source.frame, segments: walls.segments, normals: normals.normals}
+    inputs: {frame: source.frame, segments: parts.segments, normals: normals.normals}
 
   # §6.2: nearest neighbour over every training view (squared chord); the answer is the nearest
   # view's object when the nearest view of any other object is at least 1/0.8 times farther
@@ -71,7 +81,7 @@ nodes:
   knn_sprh:
     type: classifiers.knn
     params: {metric: squared_chord, selection: all, scoring: ratio, ratio: 0.8}
-    inputs: {histograms: sprh.histograms, frame: source.frame, segments: walls.segments}
+    inputs: {histograms: sprh.histograms, frame: source.frame, segments: parts.segments}
 
   # Figure 6-3's argument: shape tells a chair from a sofa, colour a red chair from a blue one.
   # Shape's 3 nearest objects are the candidates; colour picks the nearest of them (opponent
@@ -79,7 +89,7 @@ nodes:
   knn_sprh_candidates:
     type: classifiers.knn
     params: {metric: squared_chord, selection: all, scoring: nearest_labels, nearest_labels: 3}
-    inputs: {histograms: sprh.histograms, frame: source.frame, segments: walls.segments}
+    inputs: {histograms: sprh.histograms, frame: source.frame, segments: parts.segments}
   opponent_color:
     type: features.opponent_color
     params: {bins: 16}

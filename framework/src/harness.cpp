@@ -36,7 +36,7 @@ NodeHarness& NodeHarness::sample(SampleInfo info) {
 PortValues NodeHarness::process() {
   PortValues out(&contract_->outputs());
   const std::string name = contract_->type();
-  ProcessContext ctx(sample_, inputs_, out, name, artifact_dir_);
+  ProcessContext ctx(sample_, inputs_, out, name, artifact_dir_, fitting_);
   // Inputs are for one sample: clear them whether process() returns or throws, so a test can
   // feed the next sample after an expected error.
   struct ClearInputs {

@@ -264,3 +264,28 @@ nodes:
     else CHECK(calls(tmp / "run", "train") < 3 + 10);
   }
 }
+
+TEST_CASE("a phase-aware node sees the fit pass, and the cache never gives the run what a fit pass made") {
+  // The same source fits and runs, so every sample key is shared by both passes; `shifted` adds
+  // 1000 only while fitting, and `scaled` below it is cached too.
+  const char* yaml = R"(
+pipeline: phases
+sources:
+  data: {type: test.counter, params: {count: 4}}
+nodes:
+  shifted: {type: test.fit_offset, inputs: {x: source.value}}
+  scaled: {type: test.scale, inputs: {x: shifted.y}, params: {factor: 1}}
+  model: {type: test.mean_model, inputs: {x: scaled.y}}
+  collect: {type: test.collect, inputs: {x: scaled.y}}
+  centred: {type: test.collect, inputs: {x: model.y}}
+settings: {fit_source: data, run_source: data}
+)";
+  TempDir tmp("homesight-exec-fit-phase");
+  for (const char* name : {"cold", "warm"}) {
+    const RunSummary s = run(pipeline(yaml), test_registry(), quiet_options(tmp / name, tmp / "cache"));
+    const Json& nodes = s.results["nodes"];
+    CHECK(nodes["model"]["mean"].get<double>() == doctest::Approx(1001.5));  // mean of 1000..1003
+    CHECK(nodes["collect"]["sum"].get<double>() == doctest::Approx(6.0));    // the run: 0..3
+    CHECK(nodes["centred"]["sum"].get<double>() == doctest::Approx(6.0 - 4 * 1001.5));
+  }
+}

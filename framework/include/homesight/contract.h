@@ -98,6 +98,9 @@ class Contract {
   // Outputs may be cached on disk keyed by parameters and inputs (worth it for costly nodes;
   // every output type must be serializable).
   Contract& cacheable() { cacheable_ = true; return *this; }
+  // process() reads ProcessContext::fitting(): its outputs, and everything downstream, are keyed
+  // by the pass (fit or run), so a run never reads what a fit pass made.
+  Contract& phase_aware() { phase_aware_ = true; return *this; }
 
   // --- read side
   const std::string& type() const { return type_; }
@@ -108,6 +111,7 @@ class Contract {
   bool is_trainable() const { return trainable_; }
   bool is_cacheable() const { return cacheable_; }
   bool is_source() const { return source_; }
+  bool is_phase_aware() const { return phase_aware_; }
   Concurrency concurrency() const { return concurrency_; }
   const PortSpec* find_input(const std::string& n) const;
   const PortSpec* find_output(const std::string& n) const;
@@ -126,7 +130,7 @@ class Contract {
   std::string type_, doc_;
   std::vector<PortSpec> inputs_, outputs_;
   std::vector<ParamSpec> params_;
-  bool trainable_ = false, cacheable_ = false, source_ = false;
+  bool trainable_ = false, cacheable_ = false, source_ = false, phase_aware_ = false;
   Concurrency concurrency_ = Concurrency::Reentrant;
 };
 

@@ -23,6 +23,8 @@ class NodeHarness {
   NodeHarness& input(const std::string& port, Value v);  // appends (call twice for `multiple`)
   NodeHarness& sample(SampleInfo info);
   PortValues process();  // runs one sample; inputs are cleared afterwards
+  // What ProcessContext::fitting() says in process() (false, as in a run, until set).
+  NodeHarness& fitting(bool on) { fitting_ = on; return *this; }
   void fit(const std::vector<TrainingSample>& samples);
   std::vector<TrainingSample>& training() { return training_; }
   // Make a TrainingSample with this node's input ports, for fit().
@@ -38,6 +40,7 @@ class NodeHarness {
   Params params_;
   PortValues inputs_;
   SampleInfo sample_;
+  bool fitting_ = false;
   std::vector<TrainingSample> training_;
   std::string artifact_dir_;
 };

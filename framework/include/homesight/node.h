@@ -53,8 +53,8 @@ class PortValues {
 class ProcessContext {
  public:
   ProcessContext(const SampleInfo& sample, const PortValues& in, PortValues& out, const std::string& node,
-                 const std::string& artifact_dir)
-      : sample_(sample), in_(in), out_(out), node_(node), artifact_dir_(artifact_dir) {}
+                 const std::string& artifact_dir, bool fitting = false)
+      : sample_(sample), in_(in), out_(out), node_(node), artifact_dir_(artifact_dir), fitting_(fitting) {}
 
   const SampleInfo& sample() const { return sample_; }
   bool has(const std::string& port) const { return in_.has(port); }
@@ -70,6 +70,9 @@ class ProcessContext {
     out_.set(port, Value::make<T>(std::move(v)));
   }
   const std::string& node() const { return node_; }
+  // True while a fit pass collects training samples, false in the run. Only nodes whose contract
+  // is `phase_aware()` may read it (training-only augmentation); the cache keys them by phase.
+  bool fitting() const { return fitting_; }
   // A directory in the run directory where this node may write artifacts (created on demand).
   std::string artifact_dir() const;
 
@@ -79,6 +82,7 @@ class ProcessContext {
   PortValues& out_;
   const std::string& node_;
   const std::string& artifact_dir_;
+  bool fitting_ = false;
 };
 
 // One training sample as a trainable node sees it in fit().

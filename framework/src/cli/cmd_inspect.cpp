@@ -30,6 +30,7 @@ Json node_json(const NodeType& t) {
   j["source"] = c.is_source();
   j["trainable"] = c.is_trainable();
   j["cacheable"] = c.is_cacheable();
+  j["phase_aware"] = c.is_phase_aware();
   j["concurrency"] = c.concurrency() == Concurrency::Ordered ? "ordered" : "reentrant";
   j["inputs"] = Json::array();
   for (const auto& p : c.inputs()) j["inputs"].push_back(port_json(p));
@@ -57,6 +58,7 @@ void print_node(std::ostream& os, const NodeType& t) {
   if (c.is_source()) flags.push_back("source");
   if (c.is_trainable()) flags.push_back("trainable");
   if (c.is_cacheable()) flags.push_back("cacheable");
+  if (c.is_phase_aware()) flags.push_back("phase-aware");
   flags.push_back(c.concurrency() == Concurrency::Ordered ? "ordered" : "reentrant");
   os << "  (";
   for (std::size_t i = 0; i < flags.size(); ++i) os << (i ? ", " : "") << flags[i];

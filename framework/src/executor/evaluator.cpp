@@ -156,7 +156,7 @@ bool SampleEvaluator::run_unit(std::size_t unit) {
   if (slot_) isolation::copy_text(slot_->node, sizeof slot_->node, inst.name);
   bool ok = false;
   try {
-    ProcessContext ctx(*sample_, inputs_[unit], out, inst.name, inst.artifact_dir);
+    ProcessContext ctx(*sample_, inputs_[unit], out, inst.name, inst.artifact_dir, plan_.is_fit());
     {
       CallTimer timer(stats_[inst.id], unit == 0 ? nullptr : &result_->node_ms);
       inst.node->process(ctx);

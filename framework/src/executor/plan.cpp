@@ -15,7 +15,9 @@ Hash128 base_key(const std::string& type, const NodeType& nt, const Json& params
   std::string version;
   for (const auto& p : plugins)
     if (p.name == nt.plugin) version = p.version;
-  return Hasher().add("instance").add(type).add(nt.plugin).add(version).add(canonical_json(params)).done();
+  // The format tag changes when a shared type's binary layout does (Segment gained part_of), so
+  // old cache entries are never read as new ones.
+  return Hasher().add("instance").add("format 2").add(type).add(nt.plugin).add(version).add(canonical_json(params)).done();
 }
 
 void describe_outputs(Instance& inst, const Registry& registry, int cache_setting) {
@@ -135,6 +137,7 @@ PhasePlan build_plan(const Graph& graph, std::vector<Instance>& nodes, Instance&
     u.needed = needed[k];
     Hasher h;
     h.add("node").add(u.inst->base_key);
+    if (u.inst->contract->is_phase_aware()) h.add(plan.is_fit() ? "fit pass" : "run pass");
     if (u.inst->contract->is_trainable()) {
       if (u.inst->trained)
         h.add("state").add(u.inst->state_key);

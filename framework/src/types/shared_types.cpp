@@ -94,6 +94,7 @@ void write_segment(const Segment& s, std::ostream& os) {
   bin::write_vector(os, s.indices);
   bin::write(os, s.centroid.x()), bin::write(os, s.centroid.y()), bin::write(os, s.centroid.z());
   bin::write(os, s.bbox);
+  bin::write(os, std::int32_t(s.part_of));
 }
 Segment read_segment(std::istream& is) {
   Segment s;
@@ -101,6 +102,7 @@ Segment read_segment(std::istream& is) {
   float x = bin::read<float>(is), y = bin::read<float>(is), z = bin::read<float>(is);
   s.centroid = Eigen::Vector3f(x, y, z);
   s.bbox = bin::read<BoundingBox>(is);
+  s.part_of = bin::read<std::int32_t>(is);
   return s;
 }
 
@@ -236,6 +238,7 @@ std::vector<std::string> Scores::best() const {
 Json to_json(const Segment& s) {
   Json j{{"points", s.point_count()}, {"centroid", vec_json(s.centroid)}};
   if (!s.bbox.empty()) j["bbox"] = {s.bbox.x0, s.bbox.y0, s.bbox.x1, s.bbox.y1};
+  if (s.part_of >= 0) j["part_of"] = s.part_of;
   return j;
 }
 

@@ -157,22 +157,24 @@ class KnnNode : public Node {
     ++fit_seen_;
     ModelStore& store = fit_store_;
     const auto& hists = s.inputs.get<Histograms>("histograms");
-    const auto view = training_view(s.info, optional_input<Frame>(s.inputs, "frame"),
-                                    optional_input<Segments>(s.inputs, "segments"), hists.size(), label_, name_);
-    if (!view) {
+    const auto views = training_views(s.info, optional_input<Frame>(s.inputs, "frame"),
+                                      optional_input<Segments>(s.inputs, "segments"), hists.size(), label_, name_);
+    if (views.empty()) {
       ++skipped_;
       return true;
     }
-    const Histogram& h = hists[view->segment];
-    if (store.layout.empty() && store.objects.empty()) {
-      store.feature = h.feature;
-      store.layout = h.layout.empty() ? std::vector<int>{static_cast<int>(h.bins.size())} : h.layout;
+    for (const TrainingView& view : views) {
+      const Histogram& h = hists[view.segment];
+      if (store.layout.empty() && store.objects.empty()) {
+        store.feature = h.feature;
+        store.layout = h.layout.empty() ? std::vector<int>{static_cast<int>(h.bins.size())} : h.layout;
+      }
+      check_histogram(h, store, s.info.id);
+      auto& o = fit_views_[view.label];
+      o.rows.push_back(h.bins);
+      o.facts.push_back({angle_index(view.viewing_angle, store.viewing_angles), view.distance, view.variant});
+      o.samples.push_back(view.variant == 0 ? s.info.id : s.info.id + "/part " + std::to_string(view.segment));
     }
-    check_histogram(h, store, s.info.id);
-    auto& o = fit_views_[view->label];
-    o.rows.push_back(h.bins);
-    o.facts.push_back({angle_index(view->viewing_angle, store.viewing_angles), view->distance});
-    o.samples.push_back(s.info.id);
     return true;
   }
 

@@ -122,29 +122,31 @@ class MlpNode : public Node {
     skipped_ = 0;
   }
 
-  // One view per sample.
+  // One view per sample, and one per part of it (segmentation.partial_views).
   bool fit_sample(const TrainingSample& s) override {
     ++fit_seen_;
     const auto lists = feature_lists(s.inputs.all("histograms"), s.info.id);
     if (lists.empty()) throw config_error("no histograms connected").node(name_).port("histograms");
-    const auto view = training_view(s.info, optional_input<Frame>(s.inputs, "frame"),
-                                    optional_input<Segments>(s.inputs, "segments"), lists.front()->size(), label_, name_);
-    if (!view) {
+    const auto views = training_views(s.info, optional_input<Frame>(s.inputs, "frame"),
+                                      optional_input<Segments>(s.inputs, "segments"), lists.front()->size(), label_, name_);
+    if (views.empty()) {
       ++skipped_;
       return true;
     }
-    const auto b = blocks_of(lists, view->segment);
-    if (fit_blocks_.empty()) fit_blocks_ = b;
-    else if (!same_layout(b, fit_blocks_))
-      throw data_error("this sample's histograms are " + blocks_text(b) + ", earlier samples' " + blocks_text(fit_blocks_))
-          .node(name_)
-          .sample(s.info.id);
-    int total = 0;
-    for (const auto& x : b) total += x.bins;
-    Eigen::VectorXf x(total);
-    concatenate(lists, view->segment, x);
-    fit_rows_.push_back(std::move(x));
-    fit_labels_.push_back(view->label);
+    for (const TrainingView& view : views) {
+      const auto b = blocks_of(lists, view.segment);
+      if (fit_blocks_.empty()) fit_blocks_ = b;
+      else if (!same_layout(b, fit_blocks_))
+        throw data_error("this sample's histograms are " + blocks_text(b) + ", earlier samples' " + blocks_text(fit_blocks_))
+            .node(name_)
+            .sample(s.info.id);
+      int total = 0;
+      for (const auto& x : b) total += x.bins;
+      Eigen::VectorXf x(total);
+      concatenate(lists, view.segment, x);
+      fit_rows_.push_back(std::move(x));
+      fit_labels_.push_back(view.label);
+    }
     return true;
   }
 

@@ -30,10 +30,11 @@ Neighbourhoods neighbourhoods(const RowMatrix& d, const std::vector<ExampleFacts
   nb.neighbours.assign(n, {});
   nb.variance.assign(n, 0.0f);
   for (std::size_t i = 0; i < n; ++i) {
-    // eq. 6.2: the largest feature distance to a physical neighbour (same angle, |Δd| ≤ threshold).
+    // eq. 6.2: the largest feature distance to a physical neighbour (same angle, |Δd| ≤ threshold;
+    // parts of views are neighbours only of parts cut alike).
     float t = 0.0f;
     for (std::size_t j = 0; j < n; ++j) {
-      if (j == i || facts[j].angle != facts[i].angle) continue;
+      if (j == i || facts[j].angle != facts[i].angle || facts[j].variant != facts[i].variant) continue;
       // Written so that an unknown (NaN) distance is nobody's physical neighbour.
       if (!(std::abs(facts[j].distance - facts[i].distance) <= physical_threshold)) continue;
       t = std::max(t, d(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(i)));

@@ -23,6 +23,7 @@ namespace homesight::classifiers {
 struct ExampleFacts {
   int angle = -1;         // viewing-angle index
   double distance = 0.0;  // camera to object, metres
+  int variant = 0;        // 0: a whole view; else how a part was cut (TrainingView::variant)
 };
 
 struct Neighbourhoods {

@@ -29,6 +29,7 @@ std::optional<std::size_t> object_segment(const Frame* frame, const Segments* se
     const auto wanted = static_cast<std::uint16_t>(frame->object_id + 1);
     std::size_t best = 0, best_hits = 0;
     for (std::size_t k = 0; k < segments->size(); ++k) {
+      if ((*segments)[k].part_of >= 0) continue;
       std::size_t hits = 0;
       for (int i : (*segments)[k].indices)
         if (i >= 0 && static_cast<std::size_t>(i) < frame->instance_labels.size() &&
@@ -40,9 +41,9 @@ std::optional<std::size_t> object_segment(const Frame* frame, const Segments* se
     return best;
   }
   // Rule 2: the largest segment (the first of equals).
-  std::size_t best = 0;
-  for (std::size_t k = 1; k < segments->size(); ++k)
-    if ((*segments)[k].point_count() > (*segments)[best].point_count()) best = k;
+  std::optional<std::size_t> best;
+  for (std::size_t k = 0; k < segments->size(); ++k)
+    if ((*segments)[k].part_of < 0 && (!best || (*segments)[k].point_count() > (*segments)[*best].point_count())) best = k;
   return best;
 }
 
@@ -75,6 +76,45 @@ std::optional<TrainingView> training_view(const SampleInfo& sample, const Frame*
   if (segments) v.distance = static_cast<double>((*segments)[v.segment].centroid.norm());
   else v.distance = frame ? frame->distance : meta_number(sample, "distance");
   return v;
+}
+
+namespace {
+
+// Which border cut the part and how much of the whole it kept, as one small integer: parts
+// cut alike from neighbouring views are alike, parts cut otherwise are not neighbours.
+int cut_code(const Segment& whole, const Segment& part) {
+  const BoundingBox &w = whole.bbox, &p = part.bbox;
+  if (w.empty() || p.empty()) return 1;
+  const double width = double(w.x1 - w.x0 + 1), height = double(w.y1 - w.y0 + 1);
+  const double kept_x = double(p.x1 - p.x0 + 1) / width, kept_y = double(p.y1 - p.y0 + 1) / height;
+  int side = 0;
+  double kept = 1.0;
+  if (kept_x <= kept_y) side = p.x0 > w.x0 ? 1 : 2, kept = kept_x;  // left border cut / right
+  else side = p.y0 > w.y0 ? 3 : 4, kept = kept_y;                    // top / bottom
+  return side * 100 + int(std::lround(kept * 20.0));
+}
+
+}  // namespace
+
+std::vector<TrainingView> training_views(const SampleInfo& sample, const Frame* frame, const Segments* segments,
+                                         std::size_t histogram_count, const std::string& label_override,
+                                         const std::string& node) {
+  std::vector<TrainingView> views;
+  const auto whole = training_view(sample, frame, segments, histogram_count, label_override, node);
+  if (!whole) return views;
+  views.push_back(*whole);
+  if (!segments) return views;
+  const Segment& object = (*segments)[whole->segment];
+  for (std::size_t k = 0; k < segments->size(); ++k) {
+    const Segment& s = (*segments)[k];
+    if (s.part_of != int(whole->segment)) continue;
+    TrainingView v = *whole;
+    v.segment = k;
+    v.distance = static_cast<double>(s.centroid.norm());
+    v.variant = cut_code(object, s);
+    views.push_back(v);
+  }
+  return views;
 }
 
 int angle_index(double angle, int count) {

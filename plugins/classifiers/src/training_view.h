@@ -3,6 +3,8 @@
 // the ground truth of that view (label, viewing angle, camera-to-object distance).
 //
 // The segment rule (docs/classifiers.md): in the offline set every sample shows one object.
+// Parts of segments (Segment::part_of >= 0, made by segmentation.partial_views) are never the
+// object's segment; the object segment's own parts are further views of the same object.
 //  1. When the frame carries a per-pixel instance image and an object id, the segment with the
 //     most pixels of that object is the object (no such pixel in any segment: the segmentation
 //     missed it, and the sample teaches nothing).
@@ -12,6 +14,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "homesight/node.h"
 #include "homesight/types/frame.h"
@@ -25,6 +28,9 @@ struct TrainingView {
   double viewing_angle = std::numeric_limits<double>::quiet_NaN();  // radians
   // Camera to the segment's centroid (metres) when segments are known, else the frame's distance.
   double distance = std::numeric_limits<double>::quiet_NaN();
+  // 0 for the object's segment; for one of its parts, a code of the cut (which side, how much
+  // kept) so that only views cut alike are physical neighbours (eq. 6.2).
+  int variant = 0;
 };
 
 // The view a training sample teaches, or nothing when it has no usable segment or label.
@@ -35,6 +41,12 @@ struct TrainingView {
 std::optional<TrainingView> training_view(const SampleInfo& sample, const Frame* frame, const Segments* segments,
                                           std::size_t histogram_count, const std::string& label_override,
                                           const std::string& node);
+
+// That view, then one per part of its segment (same label and angle; the part's own distance).
+// Empty when the sample teaches nothing.
+std::vector<TrainingView> training_views(const SampleInfo& sample, const Frame* frame, const Segments* segments,
+                                         std::size_t histogram_count, const std::string& label_override,
+                                         const std::string& node);
 
 // The segment a sample's ground truth points at (rules 1–3 above), for measuring a classifier on
 // labelled run samples; nullopt when there is none.

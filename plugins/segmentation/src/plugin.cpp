@@ -40,6 +40,7 @@ void register_segmentation(homesight::Registry& r) {
   register_reject(r);
   register_geometric(r);
   register_mask(r);
+  register_partial_views(r);
   register_pcl_stock(r);
   register_pcl_organized(r);
 }

@@ -122,3 +122,15 @@ TEST_CASE("views of unknown distance have no physical neighbours") {
   CHECK(nb.threshold[1] == doctest::Approx(1.0));
   CHECK(nb.neighbours[1] == std::vector<int>{0, 2});
 }
+
+TEST_CASE("a part of a view is a physical neighbour only of parts cut alike") {
+  // Two whole views 5 cm apart, a part of each cut alike (variant 101), one cut otherwise (202).
+  std::vector<ExampleFacts> facts = {{0, 1.0, 0}, {0, 1.05, 0}, {0, 1.0, 101}, {0, 1.05, 101}, {0, 1.0, 202}};
+  const RowMatrix h = rows({vec({0.0f}), vec({0.1f}), vec({3.0f}), vec({3.2f}), vec({9.0f})});
+  TestL2 l2;
+  const Neighbourhoods nb = neighbourhoods(pairwise_distances(h, l2), facts, 0.10);
+  // A whole view's threshold is not widened by the far-away parts.
+  CHECK(nb.threshold[0] == doctest::Approx(0.1));
+  CHECK(nb.threshold[2] == doctest::Approx(0.2));
+  CHECK(nb.threshold[4] == 0.0f);
+}

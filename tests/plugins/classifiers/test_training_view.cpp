@@ -64,6 +64,44 @@ TEST_CASE("without an instance image: the largest segment; without segments: the
   CHECK_FALSE(training_view(info, &f, &none, 0, "", "n"));
 }
 
+TEST_CASE("parts of the object's segment are further views of it, cut alike parts share a variant") {
+  const Frame f = test::labelled_frame("sofa", 0.5, 2.0);
+  Segments s = three_segments();
+  s[0].bbox = BoundingBox{0, 0, 9, 3};
+  // Parts of the largest segment (the object): its right half (cut by the left border), its left
+  // 0.7; one part of segment 2, which is not the object.
+  Segment right_half, left_part, other;
+  right_half.indices = {3, 4}, right_half.bbox = BoundingBox{5, 0, 9, 3}, right_half.part_of = 0;
+  right_half.centroid = Eigen::Vector3f(0.0f, 0.0f, 3.0f);
+  left_part.indices = {0, 1, 2}, left_part.bbox = BoundingBox{0, 0, 6, 3}, left_part.part_of = 0;
+  other.indices = {9, 10}, other.part_of = 2;
+  s.push_back(right_half), s.push_back(left_part), s.push_back(other);
+  // Far more points in a part than in any segment would not make it the object.
+  s[4].indices.assign(50, 1);
+  SampleInfo info;
+  info.id = "z";
+  const auto views = training_views(info, &f, &s, s.size(), "", "n");
+  REQUIRE(views.size() == 3);
+  CHECK(views[0].segment == 0);
+  CHECK(views[0].variant == 0);
+  CHECK(views[1].segment == 3);
+  CHECK(views[1].label == "sofa");
+  CHECK(views[1].viewing_angle == 0.5);
+  CHECK(views[1].distance == doctest::Approx(3.0));  // the part's own centroid
+  CHECK(views[2].segment == 4);
+  CHECK(views[1].variant != 0);
+  CHECK(views[2].variant != 0);
+  CHECK(views[1].variant != views[2].variant);  // another border, another fraction
+  // The same cut of another view has the same code.
+  Segments t = s;
+  t[0].bbox = BoundingBox{10, 0, 29, 7};
+  t[3].bbox = BoundingBox{20, 0, 29, 7};
+  CHECK(training_views(info, &f, &t, t.size(), "", "n")[1].variant == views[1].variant);
+  // Only parts: no object segment, nothing taught.
+  const Segments parts_only{right_half};
+  CHECK(training_views(info, &f, &parts_only, 1, "", "n").empty());
+}
+
 TEST_CASE("viewing angles round to the nearest of the equally spaced ones") {
   const double deg = 3.14159265358979 / 180;
   CHECK(angle_index(0.0, 6) == 0);

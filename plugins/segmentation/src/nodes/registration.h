@@ -14,6 +14,7 @@ void register_cluster(Registry& r);
 void register_reject(Registry& r);
 void register_geometric(Registry& r);
 void register_mask(Registry& r);
+void register_partial_views(Registry& r);
 void register_pcl_stock(Registry& r);
 void register_pcl_organized(Registry& r);
 void register_timing_type(Registry& r);
