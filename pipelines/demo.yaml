@@ -109,8 +109,10 @@ nodes:
 
   # §6.3.4, figure 6-5: the views of one object are associated by position (30 cm), then each
   # of 12 sectors around it gets one vote, so a robot that stops in front of it cannot outvote.
+  # An object seen in one view only stays unknown: it may be a segmentation artefact.
   sectors:
     type: multiview.sectors
+    params: {min_views: 2}
     inputs: {frame: source.frame, segments: walls.segments, scores: answer.scores}
 
   # §3.5, §6.4.2: recall (single view and multi-view), ties, precision/recall, confusion matrix.

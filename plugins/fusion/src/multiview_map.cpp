@@ -139,6 +139,9 @@ FusedObject MultiviewMap::fused(std::size_t index) const {
     if (seen) f.scores /= float(seen);
   }
   f.decision = decide(f.scores, axis_.labels());
+  // One view alone may be a segmentation artefact or a piece of background: an object is
+  // labelled once it has been seen min_views times.
+  if (f.views < config_.min_views) f.decision = Decision{};
   return f;
 }
 

@@ -17,6 +17,7 @@ struct MultiviewConfig {
   bool planar = true;                // distances in the floor plane (map x, y) rather than in 3-D
   bool sectors = false;              // §6.3.4 sector fusion instead of the §5.5 average
   int sector_count = 12;             // §6.3.4
+  std::size_t min_views = 1;         // objects seen in fewer views stay unknown
 };
 
 // One candidate of one frame.

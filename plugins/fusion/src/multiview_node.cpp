@@ -37,6 +37,9 @@ class MultiviewBase : public Node {
     c.param_enum("association_space", "floor", {"floor", "3d"},
                  "where the association distance is measured: floor = in the map's floor plane (x, y), robust to "
                  "partial views that shift a centroid's height; 3d = Euclidean in the map frame");
+    c.param_int("min_views", 1, "an object seen in fewer views stays unknown (its label withheld, in the map, the "
+                                "detections and the recall): one view may be an artefact or background")
+        .min(1);
     c.param_float("truth_min_fraction", 0.5, "ground truth (recall only): a candidate shows the object whose instance "
                                              "covers at least this fraction of its points, else nothing")
         .range(0.0, 1.0);
@@ -44,6 +47,7 @@ class MultiviewBase : public Node {
   void configure(const Params& p) override {
     config_.association_radius = p.number("association_radius");
     config_.planar = p.string("association_space") == "floor";
+    config_.min_views = std::size_t(p.integer("min_views"));
     truth_fraction_ = p.number("truth_min_fraction");
   }
   void process(ProcessContext& ctx) override {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "fusion_fixtures.h"
+#include "homesight/types/detection.h"
 #include "homesight/types/semantic_map.h"
 #include "multiview_map.h"
 #include "view_decision.h"
@@ -111,4 +112,17 @@ TEST_CASE("sectors: an empty sector does not dilute, a tie is undecided") {
   CHECK(o.sector_views == std::vector<std::size_t>{1, 1, 0, 0});
   CHECK(o.scores.values[0] == doctest::Approx(0.5));
   CHECK(o.label == "undecided");
+}
+
+TEST_CASE("min_views: an object stays unknown until it has been seen that often") {
+  NodeHarness h(test::plugin_registry(), "multiview.sectors", "min_views: 2");
+  int n = 0;
+  const PortValues first = view(h, n, deg(45), 100, scores(kLabels, {1, 0}));
+  CHECK(first.get<SemanticMap>("map").objects.at(0).label.empty());
+  CHECK(first.get<Detections>("detections").at(0).label.empty());
+  // Its fused scores are kept: the second view decides from both.
+  CHECK(first.get<SemanticMap>("map").objects.at(0).scores.values[0] == doctest::Approx(1.0));
+  const PortValues second = view(h, n, deg(100), 100, scores(kLabels, {0.8f, 0.2f}));
+  CHECK(second.get<SemanticMap>("map").objects.at(0).label == "chair");
+  CHECK(second.get<Detections>("detections").at(0).label == "chair");
 }
