@@ -125,9 +125,9 @@ sweep() {  # NAME PIPELINE ARGS...
 # Table 4.2 (chapter 4).
 sweep segmentation segmentation.yaml "${seg_vars[@]}" --grid test.seed=1
 # Chapter 6: the offline test set, then the online tour (each with its own object count).
-sweep knn knn.yaml "${knn_vars[@]}" --zip test.preset=offline,online --zip test.objects="$knn_objects"
+sweep knn knn.yaml "${knn_vars[@]}" --zip test.preset=offline,online --zip test.seed=1,2 --zip test.objects="$knn_objects"
 # Table 5.1 (chapter 5).
-sweep network network.yaml "${net_vars[@]}" --zip test.preset=offline,online --zip test.objects="$net_objects"
+sweep network network.yaml "${net_vars[@]}" --zip test.preset=offline,online --zip test.seed=1,2 --zip test.objects="$net_objects"
 
 seconds=$(( $(date +%s) - start ))
 for name in segmentation knn network; do

@@ -3,7 +3,8 @@
 # fused by majority (§6.3.3) and, on the online tour, over views by sector (§6.3.4).
 #
 #   homesight sweep pipelines/thesis/knn.yaml --zip test.preset=offline,online \
-#       --zip test.objects=6,6 --out DIR     # the online room: the first `objects` of the library
+#       --zip test.seed=1,2 --zip test.objects=6,6 --out DIR
+#   (the online room holds the first `objects` of the library)
 #   scripts/reproduce.sh                 # runs this sweep, then scripts/reproduce_tables.py
 #
 # The thesis' grid — SPRH 3x3, 4x4, 5x5 (angle x distance bins, §5.3.4) x opponent colour 8x8,
@@ -12,7 +13,7 @@
 # rendered on the fly and a source is not cached, so every sweep point would render and read
 # the whole training set again; here one pass fits all 32 classifiers (8 feature sizes x 4
 # metrics) and each test frame is rendered once for all 72 combinations. The sweep's only axis
-# is the test set, zipped with its object count (offline with another seed, §6.4.1; the online
+# is the test set, zipped with its object count (offline: held-out views, §6.4.1; the online
 # tour, §3.4). Node names:
 #   knn_<feature><size>_<metric>          one classifier (Table 6.1: eval_<feature><size>_<metric>)
 #   maj_s<S>_o<O>_t<T>_<metric>           majority of three (Tables 6.2, A.1-A.8: eval_s..)
@@ -31,7 +32,7 @@ vars:
   # 0.086 m apart, so views have some (with the 5 views of the small preset every threshold is
   # 0 and every answer unknown: docs/classifiers.md).
   per_angle: 36
-  # Offline test views per angle: the offline preset with another seed (unseen noise and poses).
+  # Offline test views per angle: held-out views of the training recording (view_seed below).
   test_per_angle: 4
   # Online tour frames (-1: the scale's, 40 small / 150 full).
   online_frames: -1
@@ -41,8 +42,12 @@ sources:
   # §3.3: every object alone, 6 viewing angles, 1-4 m.
   train: {type: io.simulator, params: {preset: offline, scale: "${scale}", seed: "${seed}", objects: "${objects}",
                                        per_angle: "${per_angle}"}}
-  # The test set, swept: offline (seed + 1: unseen noise and poses) or online (the tour, §3.4).
-  test:  {type: io.simulator, params: {preset: offline, scale: "${scale}", seed: 2, objects: "${objects}",
+  # The test set, swept: offline or online (the tour, §3.4).
+  # The offline test: held-out views of the training's own recording (its room, light and object
+  # placement; other sensor noise and pose jitter: view_seed), as the thesis tested on its offline
+  # dataset's own 21,411 views. reproduce.sh zips test.seed=1,2: the online tour is seed 2's room.
+  test:  {type: io.simulator, params: {preset: offline, scale: "${scale}", seed: "${seed}", view_seed: 2,
+                                       objects: "${objects}",
                                        per_angle: "${test_per_angle}", frames: "${online_frames}"}}
 
 nodes:

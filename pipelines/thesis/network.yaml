@@ -1,10 +1,12 @@
 # Thesis chapter 5 (§5.3–5.6, Table 5.1): the feed-forward network on every combination of the
 # four features of chapter 5 — bag of SIFT words (§5.3.1), hue weighted by saturation (§5.3.2),
-# transformed RGB (§5.3.3) and SPRH (§5.3.4): 15 combinations — tested offline (unseen views,
-# another seed), on the online tour view by view, and fused over views by position (§5.5).
+# transformed RGB (§5.3.3) and SPRH (§5.3.4): 15 combinations — tested offline (held-out views
+# of the training recording), on the online tour view by view, and fused over views by
+# position (§5.5).
 #
 #   homesight sweep pipelines/thesis/network.yaml --zip test.preset=offline,online \
-#       --zip test.objects=6,6 --out DIR     # the online room: the first `objects` of the library
+#       --zip test.seed=1,2 --zip test.objects=6,6 --out DIR
+#   (the online room holds the first `objects` of the library)
 #
 # §5.6 protocol: each network is trained on two random 90/10 splits x two initialisations
 # (folds 2, inits 2) and the four softmax outputs are averaged. The inputs of a combination are
@@ -32,7 +34,11 @@ vars:
 sources:
   train: {type: io.simulator, params: {preset: offline, scale: "${scale}", seed: "${seed}", objects: "${objects}",
                                        per_angle: "${per_angle}"}}
-  test:  {type: io.simulator, params: {preset: offline, scale: "${scale}", seed: 2, objects: "${objects}",
+  # The offline test: held-out views of the training's own recording (its room, light and object
+  # placement; other sensor noise and pose jitter: view_seed), as the thesis tested on its offline
+  # dataset's own 21,411 views. reproduce.sh zips test.seed=1,2: the online tour is seed 2's room.
+  test:  {type: io.simulator, params: {preset: offline, scale: "${scale}", seed: "${seed}", view_seed: 2,
+                                       objects: "${objects}",
                                        per_angle: "${test_per_angle}", frames: "${online_frames}"}}
 
 nodes:

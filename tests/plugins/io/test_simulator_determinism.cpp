@@ -112,3 +112,30 @@ TEST_CASE("another seed gives another dataset") {
   REQUIRE(runs[0].count("cloud/s000.pcd"));
   CHECK(runs[0]["cloud/s000.pcd"] != runs[1]["cloud/s000.pcd"]);
 }
+
+TEST_CASE("view_seed: other noise and jitter in the same recording (room, light, object placement)") {
+  auto render = [](long long seed, long long view_seed) {
+    SimConfig cfg;
+    cfg.preset = "offline";
+    cfg.seed = std::uint64_t(seed);
+    cfg.view_seed = view_seed;
+    Simulation sim(cfg);
+    Frame f;
+    sim.render(4, f);
+    return f;
+  };
+  const Frame base = render(1, -1);
+  CHECK(same_frame(base, render(1, 1)));  // view_seed = seed is the default
+  const Frame held_out = render(1, 2), other = render(2, -1);
+  CHECK_FALSE(same_frame(base, held_out));
+  // The camera looks at the object from the same side of the same placement (pose jitter is
+  // 1.5° and 2 cm); another seed turns the object, and the camera with it.
+  auto yaw = [](const Frame& f) {
+    const Eigen::Vector3d z = f.camera_pose.rotation().col(2);
+    return std::atan2(z.y(), z.x());
+  };
+  auto gap = [](double a, double b) { return std::abs(std::remainder(a - b, 2 * 3.14159265358979323846)); };
+  CHECK(gap(yaw(base), yaw(held_out)) < 0.1);
+  CHECK(gap(yaw(base), yaw(other)) > 0.2);
+  CHECK((base.camera_pose.translation() - held_out.camera_pose.translation()).norm() < 0.15);
+}

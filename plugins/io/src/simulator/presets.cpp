@@ -283,7 +283,7 @@ SamplePlan Simulation::plan_offline(std::size_t index) const {
   p.object_id = objects_[static_cast<std::size_t>(o)];
   p.angle_index = a;
   p.id = format_id("o%02d_a%d_v%03d", p.object_id, a, v);
-  p.render_seed = hash3(config_.seed, hash_string("offline"), index);
+  p.render_seed = hash3(view_seed(), hash_string("offline"), index);
   Rng rng(p.render_seed);
   // A clear area: a big room whose walls are beyond the sensor's range, one floor per dataset.
   Rng room_rng(hash2(config_.seed, hash_string("offline-room")));
@@ -313,7 +313,7 @@ SamplePlan Simulation::plan_online(std::size_t index) const {
   p.id = format_id("f%04d", static_cast<int>(index));
   p.sequence = "online_s" + std::to_string(config_.seed);
   p.view = static_cast<int>(index);
-  p.render_seed = hash3(config_.seed, hash_string("online"), index);
+  p.render_seed = hash3(view_seed(), hash_string("online"), index);
   p.timestamp = (static_cast<double>(index) + 0.5) * config_.frame_interval;
   const Motion* seg = &tour_.back();
   for (const Motion& mo : tour_)

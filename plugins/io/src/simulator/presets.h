@@ -20,6 +20,8 @@ namespace homesight::io::sim {
 struct SimConfig {
   std::string preset = "offline";  // offline | online | segmentation
   std::uint64_t seed = 1;
+  // Offline and online: the seed of per-view randomness (noise, pose and lamp jitter); -1 = seed.
+  long long view_seed = -1;
   std::string scale = "small";     // small | full
   int objects = -1;    // offline: objects; online: objects in the room; segmentation: max per scene
   int per_angle = -1;  // offline: views per viewing angle
@@ -66,6 +68,9 @@ class Simulation {
   void render(std::size_t index, Frame& out) const;
 
  private:
+  std::uint64_t view_seed() const {
+    return config_.view_seed < 0 ? config_.seed : static_cast<std::uint64_t>(config_.view_seed);
+  }
   SamplePlan plan_offline(std::size_t index) const;
   SamplePlan plan_online(std::size_t index) const;
   SamplePlan plan_segmentation(std::size_t index) const;

@@ -27,6 +27,11 @@ class SimulatorSource : public SourceNode {
     c.param_enum("preset", "offline", {"offline", "online", "segmentation"},
                  "which dataset: offline (thesis §3.3), online (§3.4), segmentation (§4.4)");
     c.param_int("seed", 1, "seed of everything random in the dataset").min(0);
+    c.param_int("view_seed", -1,
+                "offline and online: seed of what differs from view to view (sensor noise, pose and lamp jitter) "
+                "while `seed` keeps the recording (room, lighting, object placement); -1 = seed. Held-out views "
+                "of one recording, as the thesis' offline test: the training's seed, another view_seed")
+        .min(-1);
     c.param_enum("scale", "small", {"small", "full"},
                  "small for tests (offline 12x6x5, online 8 objects / 40 frames, 10 scenes) or full "
                  "(52x6x70, 23 objects / 150 frames, 70 scenes)");
@@ -45,6 +50,7 @@ class SimulatorSource : public SourceNode {
     SimConfig cfg;
     cfg.preset = p.string("preset");
     cfg.seed = static_cast<std::uint64_t>(p.integer("seed"));
+    cfg.view_seed = p.integer("view_seed");
     cfg.scale = p.string("scale");
     cfg.objects = static_cast<int>(p.integer("objects"));
     cfg.per_angle = static_cast<int>(p.integer("per_angle"));
