@@ -61,19 +61,15 @@ nodes:
 
   # §6.2: nearest neighbour over every training view (squared chord); the answer is the nearest
   # view's object when the nearest view of any other object is at least 1/0.8 times farther
-  # (Lowe 2004's ratio).
+  # (Lowe 2004's ratio). Its `nearest` output, from the same scan: shape's 3 nearest objects.
   knn_sprh:
     type: classifiers.knn
-    params: {metric: squared_chord, selection: all, scoring: ratio, ratio: 0.8}
+    params: {metric: squared_chord, selection: all, scoring: ratio, ratio: 0.8, nearest_labels: 3}
     inputs: {histograms: sprh.histograms, frame: source.frame, segments: parts.segments}
 
   # Figure 6-3's argument: shape tells a chair from a sofa, colour a red chair from a blue one.
   # Shape's 3 nearest objects are the candidates; colour picks the nearest of them (opponent
   # colour 16x16 ranks every object; fusion.veto keeps only shape's candidates).
-  knn_sprh_candidates:
-    type: classifiers.knn
-    params: {metric: squared_chord, selection: all, scoring: nearest_labels, nearest_labels: 3}
-    inputs: {histograms: sprh.histograms, frame: source.frame, segments: parts.segments}
   opponent_color:
     type: features.opponent_color
     params: {bins: 16}
@@ -84,7 +80,7 @@ nodes:
     inputs: {histograms: opponent_color.histograms, frame: source.frame, segments: walls.segments}
   colour_among_shape:
     type: fusion.veto
-    inputs: {scores: [knn_opponent_color.scores, knn_sprh_candidates.scores]}
+    inputs: {scores: [knn_opponent_color.scores, knn_sprh.nearest]}
   # Shape's own answer where it has one (weight 2 outweighs the colour pick), else colour's pick.
   answer:
     type: fusion.mean

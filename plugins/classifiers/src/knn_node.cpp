@@ -57,6 +57,8 @@ class KnnNode : public Node {
         .optional();
     c.input<Segments>("segments", "the segments: their centroids give the camera-to-object distance").optional();
     c.output<ScoresList>("scores", "per segment: > 0 for every label with an admitting model (1, or its margin), else 0");
+    c.output<ScoresList>("nearest", "scoring ratio or nearest_labels only, from the same scan: per segment the "
+                                    "`nearest_labels` labels nearest by their nearest model, scored (k - rank) / k");
     c.param_component("metric", "metric", "squared_chord",
                       "histogram distance; squared chord and Jeffreys did best in the thesis (§6.4)");
     c.param_float("physical_threshold", 0.10, "views of the same object and angle this close in camera-to-object "
@@ -273,17 +275,23 @@ class KnnNode : public Node {
       throw config_error("classifiers.knn has no models: fit it on a training source (or load its state)").node(ctx.node());
     const auto& hists = ctx.in<Histograms>("histograms");
     const std::vector<std::string> labels = store_.labels();
-    ScoresList out;
+    const bool scans = scoring_ == Scoring::Ratio || scoring_ == Scoring::NearestLabels;
+    ScoresList out, nearest_out;
     out.reserve(hists.size());
     for (const auto& h : hists) {
       check_histogram(h, store_, ctx.sample().id);
       Scores s;
       s.labels = labels;
       s.values = Eigen::VectorXf::Zero(static_cast<Eigen::Index>(labels.size()));
-      if (scoring_ == Scoring::Ratio) {
-        ratio_score(h.bins, s.values);
-      } else if (scoring_ == Scoring::NearestLabels) {
-        nearest_labels_score(h.bins, s.values);
+      if (scans) {
+        // One scan of every model gives both answers.
+        const Eigen::VectorXf nearest = nearest_per_label(h.bins, s.values.size());
+        Scores ranked = s;
+        nearest_labels_score(nearest, ranked.values);
+        ranked.confidence = ranked.values.size() ? ranked.values.maxCoeff() : 0.0f;
+        if (scoring_ == Scoring::Ratio) ratio_score(nearest, s.values);
+        else s.values = ranked.values;
+        nearest_out.push_back(std::move(ranked));
       } else {
         for (int m : search_.admitted(h.bins)) {
           float& v = s.values[model_object_[static_cast<std::size_t>(m)]];
@@ -298,6 +306,7 @@ class KnnNode : public Node {
       out.push_back(std::move(s));
     }
     ctx.out("scores", std::move(out));
+    if (scans) ctx.out("nearest", std::move(nearest_out));
   }
 
   // How deep inside model m's threshold the query lies: 1 on the model, → 0 at the threshold (a
@@ -308,11 +317,11 @@ class KnnNode : public Node {
     return std::max(1e-6f, 1.0f - search_.distance_to(query, m) / t);
   }
 
+  // `nearest`: per label, the distance to its nearest model (nearest_per_label).
   // The distance-ratio test (Lowe 2004, §7.1) over labels: the nearest model's label is the
   // answer when the nearest model of any other label is clearly farther, d1/d2 < ratio; its score
   // 1 - (d1/d2)/ratio. A view between two objects, or unlike all (background), stays unknown.
-  void ratio_score(const Eigen::VectorXf& query, Eigen::VectorXf& values) const {
-    const Eigen::VectorXf nearest = nearest_per_label(query, values.size());
+  void ratio_score(const Eigen::VectorXf& nearest, Eigen::VectorXf& values) const {
     if (nearest.size() < 2) return;
     Eigen::Index best = 0;
     nearest.minCoeff(&best);
@@ -325,8 +334,7 @@ class KnnNode : public Node {
   }
 
   // The labels ranked by their nearest model; the first k score (k - rank) / k.
-  void nearest_labels_score(const Eigen::VectorXf& query, Eigen::VectorXf& values) const {
-    const Eigen::VectorXf nearest = nearest_per_label(query, values.size());
+  void nearest_labels_score(const Eigen::VectorXf& nearest, Eigen::VectorXf& values) const {
     std::vector<Eigen::Index> order(static_cast<std::size_t>(nearest.size()));
     for (Eigen::Index l = 0; l < nearest.size(); ++l) order[static_cast<std::size_t>(l)] = l;
     std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return nearest[a] < nearest[b]; });

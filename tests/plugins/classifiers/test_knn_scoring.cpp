@@ -74,3 +74,31 @@ TEST_CASE("scoring: nearest_labels grades the k labels whose nearest views are n
   CHECK(s.values[2] == 0.5f);   // then the table
   CHECK(s.values[0] == 0.0f);   // the chair is third of k = 2
 }
+
+TEST_CASE("output nearest: the nearest_labels ranking from the same scan as the ratio answer") {
+  NodeHarness h(plugin_registry(), "classifiers.knn", "metric: l2\nselection: all\nscoring: ratio\nnearest_labels: 2");
+  std::vector<TrainingSample> t;
+  add_object(h, "chair", {0.10f, 0.12f}, 0.5f, t);
+  add_object(h, "sofa", {0.50f, 0.52f}, 0.5f, t);
+  add_object(h, "table", {0.90f, 0.92f}, 0.5f, t);
+  h.fit(t);
+  h.input("histograms", Value::make(Histograms{histogram(vec({0.60f, 0.5f}), "shape")}));
+  const PortValues out = h.process();
+  // The ratio answer: d1 = 0.08 (sofa), d2 = 0.30 (table).
+  const Scores& answer = out.get<ScoresList>("scores").at(0);
+  CHECK(answer.best() == std::vector<std::string>{"sofa"});
+  const Scores& nearest = out.get<ScoresList>("nearest").at(0);
+  REQUIRE(nearest.labels == answer.labels);
+  CHECK(nearest.values[1] == 1.0f);
+  CHECK(nearest.values[2] == 0.5f);
+  CHECK(nearest.values[0] == 0.0f);
+  CHECK(nearest.confidence == 1.0f);
+
+  // The thresholded scorings search within thresholds and give no ranking.
+  NodeHarness admitted(plugin_registry(), "classifiers.knn", "metric: l2\nselection: all");
+  std::vector<TrainingSample> u;
+  add_object(admitted, "chair", {0.10f, 0.12f}, 0.5f, u);
+  admitted.fit(u);
+  admitted.input("histograms", Value::make(Histograms{histogram(vec({0.11f, 0.5f}), "shape")}));
+  CHECK_FALSE(admitted.process().has("nearest"));
+}
