@@ -61,6 +61,11 @@ class KnnNode : public Node {
                                     "`nearest_labels` labels nearest by their nearest model, scored (k - rank) / k");
     c.param_component("metric", "metric", "squared_chord",
                       "histogram distance; squared chord and Jeffreys did best in the thesis (§6.4)");
+    c.param_float("min_coverage", 0.0,
+                  "training frames with an instance image: skip the view unless the object's segment holds this share "
+                  "of the object's measured pixels (split or range-cut objects make outlier physical neighbours); "
+                  "0 = every view (the thesis)")
+        .range(0.0, 1.0);
     c.param_float("physical_threshold", 0.10, "views of the same object and angle this close in camera-to-object "
                                               "distance are physical neighbours (§6.3.2)")
         .min(0.0)
@@ -113,6 +118,7 @@ class KnnNode : public Node {
     models_dir_ = p.string("models_dir");
     start_from_ = p.string("start_from");
     label_ = p.string("label");
+    min_coverage_ = p.number("min_coverage");
     const std::string source = p.string("feature_source");
     feature_source_ = Json();
     if (!source.empty()) {
@@ -160,7 +166,8 @@ class KnnNode : public Node {
     ModelStore& store = fit_store_;
     const auto& hists = s.inputs.get<Histograms>("histograms");
     const auto views = training_views(s.info, optional_input<Frame>(s.inputs, "frame"),
-                                      optional_input<Segments>(s.inputs, "segments"), hists.size(), label_, name_);
+                                      optional_input<Segments>(s.inputs, "segments"), hists.size(), label_, name_,
+                                      min_coverage_);
     if (views.empty()) {
       ++skipped_;
       return true;
@@ -459,6 +466,7 @@ class KnnNode : public Node {
   int viewing_angles_ = 6;
   SearchMode mode_ = SearchMode::Auto;
   std::string models_dir_, start_from_, label_;
+  double min_coverage_ = 0.0;  // training views whose segment holds less of the object are skipped
   Json feature_source_;
   int threads_ = 2;
   enum class Scoring { Admitted, Margin, Ratio, NearestLabels } scoring_ = Scoring::Admitted;

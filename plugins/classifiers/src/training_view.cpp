@@ -47,9 +47,22 @@ std::optional<std::size_t> object_segment(const Frame* frame, const Segments* se
   return best;
 }
 
+double object_coverage(const Frame& frame, const Segment& segment) {
+  if (frame.object_id < 0 || frame.instance_labels.empty() || !frame.cloud) return 1.0;
+  const auto wanted = static_cast<std::uint16_t>(frame.object_id + 1);
+  const auto& pts = frame.cloud->points;
+  const std::size_t n = std::min(pts.size(), frame.instance_labels.size());
+  std::size_t measured = 0, held = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (frame.instance_labels[i] == wanted && std::isfinite(pts[i].z)) ++measured;
+  for (int i : segment.indices)
+    if (i >= 0 && std::size_t(i) < n && frame.instance_labels[std::size_t(i)] == wanted) ++held;
+  return measured ? double(held) / double(measured) : 1.0;
+}
+
 std::optional<TrainingView> training_view(const SampleInfo& sample, const Frame* frame, const Segments* segments,
                                           std::size_t histogram_count, const std::string& label_override,
-                                          const std::string& node) {
+                                          const std::string& node, double min_coverage) {
   if (segments && segments->size() != histogram_count)
     throw data_error(std::to_string(histogram_count) + " histograms for " + std::to_string(segments->size()) +
                      " segments: the histograms must come from these segments")
@@ -63,6 +76,8 @@ std::optional<TrainingView> training_view(const SampleInfo& sample, const Frame*
         .sample(sample.id);
   const auto seg = object_segment(frame, segments, histogram_count);
   if (!seg) return std::nullopt;
+  if (min_coverage > 0.0 && frame && segments && object_coverage(*frame, (*segments)[*seg]) < min_coverage)
+    return std::nullopt;
 
   TrainingView v;
   v.segment = *seg;
@@ -98,9 +113,9 @@ int cut_code(const Segment& whole, const Segment& part) {
 
 std::vector<TrainingView> training_views(const SampleInfo& sample, const Frame* frame, const Segments* segments,
                                          std::size_t histogram_count, const std::string& label_override,
-                                         const std::string& node) {
+                                         const std::string& node, double min_coverage) {
   std::vector<TrainingView> views;
-  const auto whole = training_view(sample, frame, segments, histogram_count, label_override, node);
+  const auto whole = training_view(sample, frame, segments, histogram_count, label_override, node, min_coverage);
   if (!whole) return views;
   views.push_back(*whole);
   if (!segments) return views;

@@ -38,15 +38,22 @@ struct TrainingView {
 // sample's metadata (object_label, viewing_angle, distance — what io.dataset passes along).
 // `label_override` (non-empty) replaces the label. Throws Error(Data) naming node and sample for
 // inconsistent inputs.
+// `min_coverage` > 0 (frames with an instance image only): the sample teaches nothing unless its
+// object's segment holds at least that share of the object's measured pixels — a view whose
+// object was split into pieces or cut by the range limit is not a view of the object.
 std::optional<TrainingView> training_view(const SampleInfo& sample, const Frame* frame, const Segments* segments,
                                           std::size_t histogram_count, const std::string& label_override,
-                                          const std::string& node);
+                                          const std::string& node, double min_coverage = 0.0);
 
 // That view, then one per part of its segment (same label and angle; the part's own distance).
 // Empty when the sample teaches nothing.
 std::vector<TrainingView> training_views(const SampleInfo& sample, const Frame* frame, const Segments* segments,
                                          std::size_t histogram_count, const std::string& label_override,
-                                         const std::string& node);
+                                         const std::string& node, double min_coverage = 0.0);
+
+// The share of the frame's measured pixels of its object (instance image, object_id) that
+// `segment` holds; 1 when the frame has no instance image.
+double object_coverage(const Frame& frame, const Segment& segment);
 
 // The segment a sample's ground truth points at (rules 1–3 above), for measuring a classifier on
 // labelled run samples; nullopt when there is none.

@@ -102,6 +102,34 @@ TEST_CASE("parts of the object's segment are further views of it, cut alike part
   CHECK(training_views(info, &f, &parts_only, 1, "", "n").empty());
 }
 
+TEST_CASE("min_coverage: a view whose segment holds too little of its object teaches nothing") {
+  // 13 pixels with depth; the object (id 4) covers 6, 7, 8, 12 and 0; segment 1 holds 6, 7, 8.
+  Frame f = test::labelled_frame("chair", 1.0, 9.0);
+  f.object_id = 4;
+  f.instance_labels.assign(13, 0);
+  for (int i : {0, 6, 7, 8, 12}) f.instance_labels[static_cast<std::size_t>(i)] = 5;
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGBA>>(13, 1);
+  for (auto& p : cloud->points) p.x = p.y = 0.0f, p.z = 1.0f;
+  f.cloud = cloud;
+  Segments s = three_segments();
+  s[0].indices = {1, 2, 3, 4, 5};  // no object pixel
+  SampleInfo info;
+  info.id = "c";
+  CHECK(object_coverage(f, s[1]) == doctest::Approx(3.0 / 5.0));
+  CHECK(training_view(info, &f, &s, 3, "", "n", 0.5));
+  CHECK_FALSE(training_view(info, &f, &s, 3, "", "n", 0.7));
+  CHECK(training_views(info, &f, &s, 3, "", "n", 0.7).empty());
+  // A pixel without depth is not part of what the segment could hold: 3 of 4 measured.
+  auto holed = std::make_shared<pcl::PointCloud<pcl::PointXYZRGBA>>(*cloud);
+  holed->points[0].z = std::numeric_limits<float>::quiet_NaN();
+  f.cloud = holed;
+  CHECK(object_coverage(f, s[1]) == doctest::Approx(0.75));
+  CHECK(training_view(info, &f, &s, 3, "", "n", 0.7));
+  // Without an instance image the rule cannot apply: every view counts.
+  Frame plain = test::labelled_frame("chair");
+  CHECK(object_coverage(plain, s[1]) == 1.0);
+}
+
 TEST_CASE("viewing angles round to the nearest of the equally spaced ones") {
   const double deg = 3.14159265358979 / 180;
   CHECK(angle_index(0.0, 6) == 0);
