@@ -19,7 +19,8 @@ class PartialViewsNode : public Node {
           "far side of a line parallel to that border, keeping that fraction of the candidate's bounding box (a "
           "robot sees near and big objects so; offline views show them whole). Parts carry part_of = their "
           "candidate's index; classifiers learn each part as a view of the candidate's object. In the run the "
-          "segments pass unchanged (phase: fit), or get their parts too (phase: always, to look at them).");
+          "segments pass unchanged (phase: fit), or get their parts too (phase: always, to look at them). Unorganized clouds and segments without a bounding box "
+          "get no parts.");
     c.input<Frame>("frame", "the frame the segments index (organized: parts are cut in image columns and rows)");
     c.input<Segments>("segments", "candidates with bounding boxes");
     c.output<Segments>("segments", "the candidates in their order, then every part (part_of >= 0)");
