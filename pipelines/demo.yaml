@@ -29,11 +29,14 @@ vars:
   # 36 views per object and angle lie 0.086 m apart in camera distance: every view has physical
   # neighbours within 0.10 m (eq. 6.2), so every model gets a threshold (docs/classifiers.md).
   per_angle: 36
+  # full: the 23-object room of 150 frames (then learn all 52 objects: --var objects=52;
+  # docs/recognition-quality.md measures it so).
+  scale: small
 
 sources:
-  train: {type: io.simulator, params: {preset: offline, scale: small, seed: "${seed}", objects: "${objects}",
+  train: {type: io.simulator, params: {preset: offline, scale: "${scale}", seed: "${seed}", objects: "${objects}",
                                        per_angle: "${per_angle}"}}
-  test:  {type: io.simulator, params: {preset: online, scale: small, seed: "${seed}"}}
+  test:  {type: io.simulator, params: {preset: online, scale: "${scale}", seed: "${seed}"}}
 
 nodes:
   # §4.3.1: the floor, calibrated on the first training frames (the mounting is the same).
