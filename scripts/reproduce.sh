@@ -82,7 +82,9 @@ case "$scale" in
     # per angle; the online room: the full scale's 23 objects and 150 frames.
     knn_vars=(--var objects=52 --var per_angle=70 --var test_per_angle=10)
     knn_objects="52,23"
-    net_vars=(--var objects=52 --var per_angle=20 --var test_per_angle=10 --var sift_descriptors=200000)
+    # The network: 36 views per angle (the thesis' dataset has 21,411 / 52 / 6 ≈ 69); with 20 it
+    # reached 96.3 % offline (all four features), with 36 97.7 % (docs/results/).
+    net_vars=(--var objects=52 --var per_angle=36 --var test_per_angle=10 --var sift_descriptors=200000)
     net_objects="52,23"
     ;;
   *) echo "reproduce.sh: --scale must be tiny, small or full, not '$scale'" >&2; exit 2 ;;
