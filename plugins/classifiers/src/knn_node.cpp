@@ -324,10 +324,10 @@ class KnnNode : public Node {
     return std::max(1e-6f, 1.0f - search_.distance_to(query, m) / t);
   }
 
-  // `nearest`: per label, the distance to its nearest model (nearest_per_label).
-  // The distance-ratio test (Lowe 2004, §7.1) over labels: the nearest model's label is the
-  // answer when the nearest model of any other label is clearly farther, d1/d2 < ratio; its score
-  // 1 - (d1/d2)/ratio. A view between two objects, or unlike all (background), stays unknown.
+  // The distance-ratio test (Lowe 2004, §7.1) over labels, on `nearest` = nearest_per_label():
+  // the nearest model's label is the answer when the nearest model of any other label is clearly
+  // farther, d1/d2 < ratio; its score 1 - (d1/d2)/ratio. A view between two objects, or unlike
+  // all (background), stays unknown.
   void ratio_score(const Eigen::VectorXf& nearest, Eigen::VectorXf& values) const {
     if (nearest.size() < 2) return;
     Eigen::Index best = 0;

@@ -1,7 +1,8 @@
 #include "algorithms/partial_views.h"
 
-#include <algorithm>
 #include <cmath>
+
+#include "algorithms/candidate_rejection.h"
 
 namespace homesight::seg {
 
@@ -21,19 +22,13 @@ Segments partial_views(const CloudView& view, const Segment& segment, int index,
       const int last = keeps_high ? hi : lo - 1 + int(std::lround(keep * extent));
       Segment part;
       part.part_of = index;
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       for (int i : segment.indices) {
-        const int u = int(std::size_t(i) % width), v = int(std::size_t(i) / width);
-        const int c = horizontal ? u : v;
-        if (c < first || c > last) continue;
-        part.indices.push_back(i);
-        sum += view.points[i].getVector3fMap().cast<double>();
-        if (part.bbox.empty()) part.bbox = BoundingBox{u, v, u, v};
-        part.bbox.x0 = std::min(part.bbox.x0, u), part.bbox.x1 = std::max(part.bbox.x1, u);
-        part.bbox.y0 = std::min(part.bbox.y0, v), part.bbox.y1 = std::max(part.bbox.y1, v);
+        const std::size_t u = std::size_t(i) % width, v = std::size_t(i) / width;
+        const int c = int(horizontal ? u : v);
+        if (c >= first && c <= last) part.indices.push_back(i);
       }
       if (part.indices.size() < settings.min_points || part.indices.size() == segment.indices.size()) continue;
-      part.centroid = (sum / double(part.indices.size())).cast<float>();
+      describe_segment(view, part);
       parts.push_back(std::move(part));
     }
   }
