@@ -2,11 +2,12 @@
 # The thesis' experiments on simulated data (issue 8 §3; docs/reproduce.md):
 #
 #   scripts/reproduce.sh [--scale tiny|small|full] [--out DIR] [--threads N] [--bin HOMESIGHT]
-#                        [--only segmentation|knn|network] [--thesis DIR] [--no-tables]
+#                        [--only segmentation|knn|network|demo] [--thesis DIR] [--no-tables]
 #
-# Runs three sweeps with `homesight sweep` — pipelines/thesis/segmentation.yaml (Table 4.2),
-# pipelines/thesis/knn.yaml (Tables 6.1-6.3, A.1-A.12) and pipelines/thesis/network.yaml
-# (Table 5.1) — into DIR/sweeps/<name>/ (resumable: a re-run skips finished points), then
+# Runs four sweeps with `homesight sweep` — pipelines/thesis/segmentation.yaml (Table 4.2),
+# pipelines/thesis/knn.yaml (Tables 6.1-6.3, A.1-A.12), pipelines/thesis/network.yaml
+# (Table 5.1), and pipelines/demo.yaml on knn.yaml's online room (our classifier, printed below
+# Table 6.3 beside the thesis' best) — into DIR/sweeps/<name>/ (resumable: a re-run skips finished points), then
 # scripts/reproduce_tables.py puts each row of ours beside the thesis' row of the same
 # configuration (read from --thesis DIR, default ../shared/thesis beside the project):
 # DIR/table_<id>.csv and .md, and DIR/summary.md; and `reproduce_tables.py check` fails (exit 1)
@@ -18,8 +19,8 @@
 #   full   what the note reports: the simulator's full scale (52 objects x 6 angles x 70 views,
 #          the 23-object room, 70 segmentation scenes); hours — shard it (docs/reproduce.md)
 #
-# --only NAME runs one of the three sweeps (e.g. one Slurm array task each); the tables are
-# made once all three sweeps have their table.csv.
+# --only NAME runs one of the four sweeps (e.g. one Slurm array task each); the tables are
+# made once all four sweeps have their table.csv.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -54,8 +55,8 @@ done
 # Per scale: simulator scale, then the --var settings of each pipeline and the objects of the
 # offline and online test sets (zipped with test.preset=offline,online).
 case "$only" in
-  ""|segmentation|knn|network) ;;
-  *) echo "reproduce.sh: --only must be segmentation, knn or network, not '$only'" >&2; exit 2 ;;
+  ""|segmentation|knn|network|demo) ;;
+  *) echo "reproduce.sh: --only must be segmentation, knn, network or demo, not '$only'" >&2; exit 2 ;;
 esac
 case "$scale" in
   tiny)
@@ -66,6 +67,8 @@ case "$scale" in
     net_vars=(--var objects=3 --var per_angle=4 --var test_per_angle=3 --var online_frames=40
               --var folds=1 --var inits=1 --var sift_descriptors=5000)
     net_objects="3,3"
+    demo_vars=(--var objects=3)
+    demo_room=(--zip test.objects=3 --zip test.frames=40)
     ;;
   small)
     sim=small
@@ -74,6 +77,8 @@ case "$scale" in
     knn_objects="6,6"
     net_vars=(--var objects=6 --var per_angle=10 --var test_per_angle=4 --var online_frames=120)
     net_objects="6,6"
+    demo_vars=(--var objects=6)
+    demo_room=(--zip test.objects=6 --zip test.frames=120)
     ;;
   full)
     sim=full
@@ -86,6 +91,8 @@ case "$scale" in
     # reached 96.3 % offline (all four features), with 36 97.7 % (docs/results/).
     net_vars=(--var objects=52 --var per_angle=36 --var test_per_angle=10 --var sift_descriptors=200000)
     net_objects="52,23"
+    demo_vars=(--var objects=52)
+    demo_room=(--zip test.objects=23 --zip test.frames=-1)
     ;;
   *) echo "reproduce.sh: --scale must be tiny, small or full, not '$scale'" >&2; exit 2 ;;
 esac
@@ -107,7 +114,7 @@ start=$(date +%s)
 count_points() { find "$out/sweeps" -name point.json 2>/dev/null | wc -l; }
 points_before=$(count_points)
 
-sweep() {  # NAME PIPELINE ARGS...
+sweep() {  # NAME PIPELINE (under pipelines/) ARGS...
   local name="$1" pipeline="$2"; shift 2
   if [ -n "$only" ] && [ "$only" != "$name" ]; then return 0; fi
   local m=()
@@ -115,7 +122,7 @@ sweep() {  # NAME PIPELINE ARGS...
   echo "== $name: homesight sweep $pipeline $* (scale $scale)" >&2
   local t0=$(date +%s)
   set +e
-  "$bin" sweep "$root/pipelines/thesis/$pipeline" --var scale="$sim" "$@" "${m[@]}" \
+  "$bin" sweep "$root/pipelines/$pipeline" --var scale="$sim" "$@" "${m[@]}" \
       --out "$out/sweeps/$name" --threads "$threads" --cache "$out/cache"
   local rc=$?
   set -e
@@ -125,14 +132,19 @@ sweep() {  # NAME PIPELINE ARGS...
 }
 
 # Table 4.2 (chapter 4).
-sweep segmentation segmentation.yaml "${seg_vars[@]}" --grid test.seed=1
+sweep segmentation thesis/segmentation.yaml "${seg_vars[@]}" --grid test.seed=1
 # Chapter 6: the offline test set, then the online tour (each with its own object count).
-sweep knn knn.yaml "${knn_vars[@]}" --zip test.preset=offline,online --zip test.seed=1,2 --zip test.objects="$knn_objects"
+sweep knn thesis/knn.yaml "${knn_vars[@]}" --zip test.preset=offline,online --zip test.seed=1,2 --zip test.objects="$knn_objects"
 # Table 5.1 (chapter 5).
-sweep network network.yaml "${net_vars[@]}" --zip test.preset=offline,online --zip test.seed=1,2 --zip test.objects="$net_objects"
+sweep network thesis/network.yaml "${net_vars[@]}" --zip test.preset=offline,online --zip test.seed=1,2 --zip test.objects="$net_objects"
+# Our classifier (pipelines/demo.yaml: shape's ratio test, colour among shape's candidates,
+# sectors), learning the objects knn.yaml learns (training seed 1) and run on its online room
+# (seed 2, its objects and frames), for the row below Table 6.3. Its own segmentation limits
+# (4.5 m, no border margin) see more of the room's views.
+sweep demo demo.yaml "${demo_vars[@]}" --zip test.seed=2 "${demo_room[@]}"
 
 seconds=$(( $(date +%s) - start ))
-for name in segmentation knn network; do
+for name in segmentation knn network demo; do
   if [ ! -f "$out/sweeps/$name/table.csv" ]; then
     echo "reproduce.sh: sweep $name has not run yet ($out/sweeps/$name): tables not made" >&2
     exit 0

@@ -55,6 +55,9 @@ VIEW_KEYS = ["recall", "strict_recall", "ties", "unknown", "micro.precision"]
 # objects a share is of (the captions' counts) and the objects with a view recognised.
 COUNT_KEYS = ["avg_labels", "counts.ties", "views", "objects", "object_recall"]
 MAP_KEYS = ["map_recall", "map_precision", "correct_objects", "map_objects"]
+# pipelines/demo.yaml's eval.recognition measures, for the row below Table 6.3.
+DEMO_KEYS = ["views", "objects", "recall", "strict_recall", "unknown", "background", "correct_objects",
+             "map_objects", "labelled_objects", "true_objects", "map_recall", "map_precision"]
 SEG_METHODS = ["geometric", "pcl_stock", "pcl_organized"]
 SEG_CLASSES = ["floor", "wall", "object"]
 
@@ -109,6 +112,10 @@ def measures(name):
             for k in MAP_KEYS:
                 a.append("eval_%s.%s" % (n, k))
             a.append("pos_%s.recall.multi_view" % n)
+    elif name == "demo":
+        for k in DEMO_KEYS:
+            a.append("recognition.%s" % k)
+        a.append("sectors.recall.multi_view")
     else:
         raise SystemExit("unknown sweep %r" % name)
     return a
@@ -124,6 +131,15 @@ def read_sweep(out, name):
         raise SystemExit("reproduce_tables.py: %s not found: sweep %s has not run (scripts/reproduce.sh)" % (path, name))
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
+
+
+def read_optional_sweep(out, name):
+    """The first row of OUT/sweeps/NAME/table.csv, or None when that sweep has not run."""
+    path = os.path.join(out, "sweeps", name, "table.csv")
+    if not os.path.exists(path):
+        return None
+    rows = read_sweep(out, name)
+    return rows[0] if rows else None
 
 
 def num(v):
@@ -671,6 +687,7 @@ def build(out, thesis):
                  ("single_view_object_recall", "object_recall")])
     cross_check(cmp, {k: v for (kind, k), v in appendix.items() if kind == "multi"},
                 [("multi_view_recall_pct", "recall_pct"), ("multi_view_correct_objects", "correct_objects")])
+    cmp.extra = demo_section(read_optional_sweep(out, "demo"), thesis, th_on_obj)
     cmps["6_3"] = cmp
 
     for tid, c in cmps.items():
@@ -681,6 +698,52 @@ def build(out, thesis):
 
 # ----------------------------------------------------------------------------------------------
 # rendering
+
+def demo_section(row, thesis, th_on_obj):
+    """Markdown lines: our own classifier (pipelines/demo.yaml) on the same online room, beside
+    the thesis' best online results (Table 6.3's highest multi-view recall and most correct
+    objects); [] when the demo sweep has not run."""
+    if row is None:
+        return []
+
+    def g(k):
+        return num(row.get("recognition." + k))
+    rows = [r for _, r in thesis.rows("6_3")]
+    best_obj = max(rows, key=lambda r: tnum(r.get("multi_view_correct_objects", "")) or -1)
+    best_mv = max(rows, key=lambda r: tnum(r.get("multi_view_recall_pct", "")) or -1)
+
+    def config(r):
+        return "%s, SPRH %s, OppCo %s, TRGB %s" % (r["distance"], r["sprh"], r["oppco"], r["trgb"])
+    true_obj, map_recall = g("true_objects"), g("map_recall")
+    found = None if true_obj is None or map_recall is None else round(map_recall * true_obj)
+
+    def thesis_row(what, r):
+        right = tnum(r.get("multi_view_correct_objects", ""))
+        return "| thesis, %s (%s) | — (recall %s, ties counted) | %s | %s of %d | %s %% | — |" % (
+            what, config(r), r.get("single_view_recall_pct", "—"), r.get("multi_view_recall_pct", "—"),
+            r.get("multi_view_correct_objects", "—"), th_on_obj,
+            fmt_num(None if right is None else 100.0 * right / th_on_obj, "%.0f"))
+    s = ["", "#### Beyond the thesis: our classifier on the same room", "",
+         "`pipelines/demo.yaml` (docs/recognition-quality.md): SPRH 5×5 over every training view and its "
+         "border-cut copies, Lowe's ratio test (0.8) for shape's answer, opponent colour choosing among "
+         "shape's 3 nearest objects where shape cannot decide, sectors with `min_views: 2`; its own "
+         "segmentation limits (4.5 m, no border margin). Learnt from the same training objects, run on "
+         "the online room above. Objects labelled right: objects of the room seen by the tour with at "
+         "least one map object carrying their label alone (`eval.recognition`'s map_recall × true_objects; "
+         "the thesis' correct objects of its 20); map precision: labelled map objects that are right.", "",
+         "| | single-view strict recall | multi-view recall | objects labelled right on the map | share | "
+         "map precision |",
+         "|---|---|---|---|---|---|",
+         "| **ours, `pipelines/demo.yaml`** | %s | %s | **%s of %s** | **%s %%** | %s (%s of %s) |" % (
+             fmt_num(pct(g("strict_recall"))), fmt_num(pct(num(row.get("sectors.recall.multi_view")))),
+             fmt_num(found, "%.0f"), fmt_num(true_obj, "%.0f"), fmt_num(pct(map_recall), "%.0f"),
+             fmt_num(g("map_precision"), "%.2f"), fmt_num(g("correct_objects"), "%.0f"),
+             fmt_num(g("labelled_objects"), "%.0f")),
+         thesis_row("most correct objects", best_obj)]
+    if best_mv is not best_obj:
+        s.append(thesis_row("highest multi-view recall", best_mv))
+    return s
+
 
 def fmt_num(x, f="%.1f"):
     return "–" if x is None else (f % x).replace("-", "−")
@@ -774,6 +837,7 @@ def render(cmp, meta):
         s.append("")
         for i, t in enumerate(notes):
             s.append("[%d] %s  " % (i + 1, t) if i + 1 < len(notes) else "[%d] %s" % (i + 1, t))
+    s += getattr(cmp, "extra", [])
     return buf.getvalue(), "\n".join(s) + "\n"
 
 
@@ -998,6 +1062,7 @@ def summary(cmps, meta, sweeps, thesis):
             s.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 name, label, METRIC_NAMES[m], r.key[1], r.key[2], r.key[3], f1(r.ours.get("recall")),
                 (r.thesis or {}).get("recall_pct") or "—", fmt_num(second, "%.1f" if sel[0] != "recall" else "%.0f")))
+    s += [l.replace("#### ", "### ") for l in getattr(by["6_3"], "extra", [])]
     s.append("")
     nr = [i for c in cmps for i in c.info]
     if nr:

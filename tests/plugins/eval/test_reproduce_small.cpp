@@ -1,5 +1,6 @@
 // scripts/reproduce.sh (issue 8 §3, docs/reproduce.md) end to end at its `tiny` scale: the three
-// thesis sweeps (segmentation, nearest neighbour, network) run for real with `homesight sweep`,
+// thesis sweeps (segmentation, nearest neighbour, network) and the demo's classifier on the
+// nearest neighbour's online room run for real with `homesight sweep`,
 // and every thesis table (table_4_2, table_5_1, table_6_1..6_3, table_A_1..A_12, .csv and .md)
 // and summary.md exist with our rows beside the thesis' (read from ../shared/thesis) and
 // reproduce_tables.py check passes; a re-run resumes (every sweep point is skipped). Without
@@ -75,7 +76,7 @@ TEST_CASE("scripts/reproduce.sh --scale tiny writes every thesis table") {
 
   if (!have_thesis) {
     MESSAGE(thesis << " not found: the sweeps ran alone (--no-tables); the tables beside the thesis' are not checked");
-    for (const char* name : {"segmentation", "knn", "network"})
+    for (const char* name : {"segmentation", "knn", "network", "demo"})
       CHECK(fs::exists(out + "/sweeps/" + name + "/table.csv"));
     const std::string before = read_file(out + "/sweeps/knn/table.csv");
     rc = sh(cmd);
@@ -113,6 +114,13 @@ TEST_CASE("scripts/reproduce.sh --scale tiny writes every thesis table") {
   CHECK(beside(t61[1], thesis_cell(thesis, "6_1", "sprh,3x3,L2,", "recall_pct")));
   CHECK(lines_of(out + "/table_6_2.csv").size() == 13);
   CHECK(lines_of(out + "/table_6_3.csv").size() == 13);
+  // Below Table 6.3: our classifier's row from the demo sweep, beside the thesis' best row (the
+  // most correct objects: 13 of its 20).
+  const std::string t63 = read_file(out + "/table_6_3.md");
+  CHECK(t63.find("Beyond the thesis: our classifier on the same room") != std::string::npos);
+  CHECK(t63.find("| **ours, `pipelines/demo.yaml`** |") != std::string::npos);
+  CHECK(t63.find("| 13 of 20 | 65 % |") != std::string::npos);
+  CHECK(read_file(out + "/summary.md").find("### Beyond the thesis") != std::string::npos);
   auto t42 = lines_of(out + "/table_4_2.csv");
   REQUIRE(t42.size() == 7);  // ours: geometric and two baselines; the thesis' three MRF rows, not run
   CHECK(t42[1].rfind("Geometric,", 0) == 0);
