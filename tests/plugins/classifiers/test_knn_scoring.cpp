@@ -102,3 +102,41 @@ TEST_CASE("output nearest: the nearest_labels ranking from the same scan as the 
   admitted.input("histograms", Value::make(Histograms{histogram(vec({0.11f, 0.5f}), "shape")}));
   CHECK_FALSE(admitted.process().has("nearest"));
 }
+
+TEST_CASE("nearest_gap: the nearest labels end at the first clear gap, none without one") {
+  // Two chairs of one shape (0.10, 0.14), a sofa far off (0.80), a table farther (0.95).
+  NodeHarness h(plugin_registry(), "classifiers.knn",
+                "metric: l2\nselection: all\nscoring: ratio\nnearest_labels: 3\nnearest_gap: 0.5");
+  std::vector<TrainingSample> t;
+  add_object(h, "chair_red", {0.10f, 0.101f}, 0.5f, t);
+  add_object(h, "chair_blue", {0.14f, 0.141f}, 0.5f, t);
+  add_object(h, "sofa", {0.80f, 0.801f}, 0.5f, t);
+  add_object(h, "table", {0.95f, 0.951f}, 0.5f, t);
+  h.fit(t);
+  auto nearest = [&](float x) {
+    h.input("histograms", Value::make(Histograms{histogram(vec({x, 0.5f}), "shape")}));
+    return h.process().get<ScoresList>("nearest").at(0);
+  };
+  // Between the chairs: d = 0.02, 0.02, 0.68 → the two chairs are the group (0.02/0.68 < 0.5).
+  Scores chairs = nearest(0.12f);
+  REQUIRE(chairs.labels == std::vector<std::string>{"chair_blue", "chair_red", "sofa", "table"});
+  CHECK(chairs.values[0] > 0.0f);
+  CHECK(chairs.values[1] > 0.0f);
+  CHECK(chairs.values[2] == 0.0f);
+  CHECK(chairs.values[3] == 0.0f);
+  // Unlike every object, far from all (d = 0.33, 0.33, 0.37, 0.48; no d1/d(k+1) < 0.5 for k ≤ 3):
+  // no labels, so a colour pick among them answers unknown.
+  Scores none = nearest(0.47f);
+  CHECK(none.values.maxCoeff() == 0.0f);
+  CHECK(none.confidence == 0.0f);
+  // Without a gap ratio the ranking always holds nearest_labels labels.
+  NodeHarness plain(plugin_registry(), "classifiers.knn", "metric: l2\nselection: all\nscoring: ratio\nnearest_labels: 3");
+  std::vector<TrainingSample> u;
+  add_object(plain, "chair_red", {0.10f, 0.101f}, 0.5f, u);
+  add_object(plain, "chair_blue", {0.14f, 0.141f}, 0.5f, u);
+  add_object(plain, "sofa", {0.80f, 0.801f}, 0.5f, u);
+  add_object(plain, "table", {0.95f, 0.951f}, 0.5f, u);
+  plain.fit(u);
+  plain.input("histograms", Value::make(Histograms{histogram(vec({0.47f, 0.5f}), "shape")}));
+  CHECK((plain.process().get<ScoresList>("nearest").at(0).values.array() > 0.0f).count() == 3);
+}
