@@ -187,3 +187,48 @@ TEST_CASE("timings are not table columns unless asked for: the table must not de
   const SweepTable m = sweep_table(spec, expand_sweep(spec), results, {"ok"}, {"knn.selection_ms"});
   CHECK(m.rows[0].back() == "7.5");
 }
+
+TEST_CASE("an axis of several parameters joined by '+' sets each of them to each value") {
+  const SweepSpec spec = parse_sweep({"feat.factor+feat.mode=2,3", "met.metric=absolute,squared"}, {});
+  const auto points = expand_sweep(spec);
+  REQUIRE(points.size() == 2 * 2);  // one axis, not a product of its parameters
+  CHECK(spec.targets() == std::vector<std::string>{"feat.factor+feat.mode", "met.metric"});
+  CHECK(split_targets("a.x+b.y") == std::vector<std::string>{"a.x", "b.y"});
+  CHECK(points[2].sets() == std::vector<std::string>{"feat.factor=3", "feat.mode=3", "met.metric=absolute"});
+  CHECK(points[2].params_json() == Json{{"feat.factor+feat.mode", 3}, {"met.metric", "absolute"}});
+
+  auto error_of = [](std::vector<std::string> grid) {
+    try {
+      parse_sweep(grid, {});
+    } catch (const ConfigErrors& e) {
+      return messages(e);
+    }
+    return std::vector<std::string>{};
+  };
+  CHECK(error_of({"a.x+=1"}).size() == 1);
+  CHECK(error_of({"a.x+b=1"}).size() == 1);
+  const auto twice = error_of({"a.x+b.y=1", "b.y=2"});
+  REQUIRE(twice.size() == 1);
+  CHECK(twice[0] == "--grid b.y=2: error: 'b.y' is swept twice (also by --grid a.x+b.y=1)");
+}
+
+TEST_CASE("a joined axis is validated per parameter and its errors point at the option") {
+  test::TempDir dir("homesight-sweep");
+  const std::string path = dir / "p.yaml";
+  test::write_file(path, kPipeline);
+  Registry& reg = test::test_registry();
+  const SweepSpec spec = parse_sweep({"feat.factor+test.count=2,3"}, {});
+  const auto graphs = load_sweep_graphs(path, reg, {}, spec, expand_sweep(spec));
+  REQUIRE(graphs.size() == 2);
+  CHECK(graphs[1].find_node("feat")->params["factor"] == 3.0);
+  CHECK(graphs[1].find_source("test")->params["count"] == 3);
+  const SweepSpec bad = parse_sweep({"feat.factor+feat.mode=2"}, {});
+  try {
+    load_sweep_graphs(path, reg, {}, bad, expand_sweep(bad));
+    FAIL("expected ConfigErrors");
+  } catch (const ConfigErrors& e) {
+    const auto m = messages(e);
+    REQUIRE(m.size() == 1);
+    CHECK(m[0].rfind("--grid feat.factor+feat.mode=2: error: parameter 'mode' of test.scale must be one of", 0) == 0);
+  }
+}

@@ -14,13 +14,34 @@ namespace {
 
 SourceLocation option_loc(const std::string& option) { return SourceLocation{option, 0, 0}; }
 
-// Parses "NODE.PARAM=v1,v2" into an axis; diagnostics name the option.
+}  // namespace
+
+std::vector<std::string> split_targets(const std::string& target) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (;;) {
+    const auto plus = target.find('+', start);
+    out.push_back(target.substr(start, plus == std::string::npos ? std::string::npos : plus - start));
+    if (plus == std::string::npos) return out;
+    start = plus + 1;
+  }
+}
+
+namespace {
+
+// Parses "NODE.PARAM=v1,v2" (or "A.X+B.Y=v1,v2": one axis setting several parameters to the same
+// value) into an axis; diagnostics name the option.
 bool parse_axis(const std::string& text, bool zip, SweepAxis& axis, std::vector<Diagnostic>& diags) {
   axis.option = std::string(zip ? "--zip " : "--grid ") + text;
   axis.zip = zip;
   const auto eq = text.find('=');
-  const auto dot = text.find('.');
-  if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq) {
+  bool ok = eq != std::string::npos;
+  if (ok)
+    for (const auto& part : split_targets(text.substr(0, eq))) {
+      const auto dot = part.find('.');
+      ok = ok && dot != std::string::npos && dot != 0 && dot + 1 != part.size();
+    }
+  if (!ok) {
     diags.push_back({option_loc(axis.option), std::string("expected ") + (zip ? "--zip" : "--grid") +
                                                   " NODE.PARAM=VALUE,VALUE,... (NODE is a node or a source)"});
     return false;
@@ -140,7 +161,8 @@ std::vector<std::string> split_sweep_values(const std::string& text) {
 
 std::vector<std::string> SweepPoint::sets() const {
   std::vector<std::string> out;
-  for (const auto& [target, value] : assignments) out.push_back(target + "=" + value);
+  for (const auto& [target, value] : assignments)
+    for (const auto& part : split_targets(target)) out.push_back(part + "=" + value);
   return out;
 }
 
@@ -169,12 +191,14 @@ SweepSpec parse_sweep(const std::vector<std::string>& grid, const std::vector<st
   auto add = [&](const std::string& text, bool is_zip) {
     SweepAxis axis;
     if (!parse_axis(text, is_zip, axis, diags)) return;
-    auto it = seen.find(axis.target);
-    if (it != seen.end()) {
-      diags.push_back({option_loc(axis.option), "'" + axis.target + "' is swept twice (also by " + it->second + ")"});
-      return;
+    for (const auto& part : split_targets(axis.target)) {
+      auto it = seen.find(part);
+      if (it != seen.end()) {
+        diags.push_back({option_loc(axis.option), "'" + part + "' is swept twice (also by " + it->second + ")"});
+        return;
+      }
+      seen[part] = axis.option;
     }
-    seen[axis.target] = axis.option;
     spec.axes.push_back(std::move(axis));
   };
   for (const auto& g : grid) add(g, false);
@@ -268,11 +292,13 @@ std::vector<Graph> load_sweep_graphs(const std::string& path, const Registry& re
     } catch (const ConfigErrors& e) {
       for (Diagnostic d : e.diagnostics()) {
         // An error at a point's own --set is the axis's: show the --grid/--zip option.
-        for (std::size_t a = 0; a < p.assignments.size(); ++a)
-          if (d.location.file == "--set " + sets[a]) {
-            for (const auto& axis : spec.axes)
-              if (axis.target == p.assignments[a].first) d.location = option_loc(axis.option);
-          }
+        std::size_t k = 0;
+        for (const auto& assignment : p.assignments)
+          for (std::size_t n = split_targets(assignment.first).size(); n-- > 0; ++k)
+            if (d.location.file == "--set " + sets[k]) {
+              for (const auto& axis : spec.axes)
+                if (axis.target == assignment.first) d.location = option_loc(axis.option);
+            }
         keep(std::move(d));
       }
     }

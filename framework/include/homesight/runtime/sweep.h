@@ -15,7 +15,9 @@ namespace homesight {
 // One axis as given on the command line: `--grid NODE.PARAM=v1,v2,...` (or --zip).
 struct SweepAxis {
   std::string option;  // "--grid a.x=1,2" as written, for diagnostics
-  std::string target;  // "a.x": a node or source name, a dot, a parameter name
+  // "a.x": a node or source name, a dot, a parameter name; or several joined by '+'
+  // ("a.x+b.y"), all set to the axis's value at each point (one axis, not a product).
+  std::string target;
   std::vector<std::string> values;  // YAML texts, split at top-level commas
   bool zip = false;
 };
@@ -40,6 +42,9 @@ SweepSpec parse_sweep(const std::vector<std::string>& grid, const std::vector<st
 // Every point: the Cartesian product of the grid axes (the first slowest) times the zipped
 // axes (which advance together, innermost). No axes at all is one point with no assignments.
 std::vector<SweepPoint> expand_sweep(const SweepSpec& spec);
+
+// The parameters an axis target names: "a.x+b.y" -> "a.x", "b.y".
+std::vector<std::string> split_targets(const std::string& target);
 
 // Splits a YAML list of values at top-level commas: "1,[2,3],'a,b'" -> "1", "[2,3]", "'a,b'".
 std::vector<std::string> split_sweep_values(const std::string& text);
