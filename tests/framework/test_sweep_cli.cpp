@@ -30,12 +30,14 @@ std::vector<std::string> cli(std::vector<std::string> args) {
   return args;
 }
 
-// Each point's profile by node: {calls, cache_hits} (and the trained state's origin).
+// Each point's profile by node: {calls, cache_hits} (and the trained state's origin, and the
+// point that computed a node shared with it).
 Json profile_of(const std::string& point_dir) {
   Json out = Json::object();
   for (const auto& row : Json::parse(test::read_file(point_dir + "/profile.json"))) {
     out[row["node"].get<std::string>()] = {{"calls", row["calls"]}, {"cache_hits", row["cache_hits"]}};
     if (row.contains("state")) out[row["node"].get<std::string>()]["state"] = row["state"];
+    if (row.contains("computed_in")) out[row["node"].get<std::string>()]["computed_in"] = row["computed_in"];
   }
   return out;
 }
@@ -72,19 +74,30 @@ TEST_CASE("sweeping the metric reuses the cached features and trained state; swe
   CHECK(p0["feat"]["cache_hits"] == 0);
   CHECK(p0["model"]["state"] == "fit");
   CHECK(p0["met"]["calls"] == 6);
-  // Point 1 only changes the metric: no feature or model call at all, every value from the cache.
+  // Point 1 only changes the metric: it ran in one plan with point 0 and shares its feature, its
+  // model and its source; their calls are counted at point 0.
   CHECK(p1["feat"]["calls"] == 0);
+  CHECK(p1["feat"]["computed_in"] == fs::path(dirs[0]).filename().string());
   CHECK(p1["model"]["calls"] == 0);
-  CHECK(p1["model"]["cache_hits"] == 6);
-  CHECK(p1["model"]["state"] == "cache");
+  CHECK(p1["model"]["state"] == "fit");  // the one model, fitted once
   CHECK(p1["met"]["calls"] == 6);
-  CHECK(p1["test"]["calls"] == 0);  // not even the source is read again
-  // Point 2 changes the feature: computed again, and the model is refitted on it.
+  CHECK(p1["test"]["calls"] == 0);  // the source is read once for both
+  // Point 2 changes the feature: its own feature and model, fitted on it.
   CHECK(p2["feat"]["calls"] == 10);
   CHECK(p2["model"]["state"] == "fit");
-  // Point 3: the new feature's outputs are cached now.
+  // Point 3 shares point 2's.
   CHECK(p3["feat"]["calls"] == 0);
-  CHECK(p3["model"]["cache_hits"] == 6);
+  CHECK(p3["model"]["calls"] == 0);
+  CHECK(p3["met"]["calls"] == 6);
+
+  // A later sweep of one more point reads the model's outputs and state from the cache.
+  const auto more = test::run_cli(cli({"sweep", dir / "p.yaml", "--grid", "met.metric=squared", "--out", dir / "S2",
+                                       "--cache", dir / "cache"}));
+  REQUIRE(more.exit_code == 0);
+  const Json q0 = profile_of(point_dirs(dir / "S2")[0]);
+  CHECK(q0["feat"]["calls"] == 0);
+  CHECK(q0["model"]["cache_hits"] == 6);
+  CHECK(q0["model"]["state"] == "cache");
 
   // The table: rows = points, columns = parameters and measures. mean of 2*[0..3] = 3, so the
   // test values 2*i - 3 are -3, -1, 1, 3, 5, 7.
@@ -92,21 +105,101 @@ TEST_CASE("sweeping the metric reuses the cached features and trained state; swe
   CHECK(csv ==
         "point,feat.factor,met.metric,status,samples,failed,model.mean,model.fits,out.count,out.sum\n"
         "0,2,absolute,ok,6,0,3.0,1,6,20.0\n"
-        "1,2,squared,ok,6,0,3.0,0,6,94.0\n"
+        "1,2,squared,ok,6,0,3.0,1,6,94.0\n"
         "2,3,absolute,ok,6,0,4.5,1,6,30.0\n"
-        "3,3,squared,ok,6,0,4.5,0,6,211.5\n");
+        "3,3,squared,ok,6,0,4.5,1,6,211.5\n");
   CHECK(test::read_file(dir / "S/table.md").find("| point | feat.factor | met.metric | status |") == 0);
   const Json manifest = Json::parse(test::read_file(dir / "S/sweep.json"));
   CHECK(manifest["points"].size() == 4);
   CHECK(manifest["points"][3]["params"] == Json{{"feat.factor", 3}, {"met.metric", "squared"}});
 }
 
+namespace {
+
+// render (the source) -> segment -> model (trainable) -> met (metric) -> post (a factor) -> out:
+// the two swept parameters are below segmentation and the model.
+const char* kSharing = R"(pipeline: sharing_test
+sources:
+  train: {type: test.counter, params: {count: 4}}
+  test: {type: test.counter, params: {count: 6}}
+nodes:
+  segment: {type: test.scale, inputs: {x: source.value}, params: {factor: 2}, cache: false}
+  model: {type: test.mean_model, inputs: {x: segment.y}}
+  met: {type: test.metric_user, inputs: {x: model.y}}
+  post: {type: test.scale, inputs: {x: met.y}}
+  out: {type: test.collect, inputs: {x: post.y}}
+)";
+
+Json batch_profile(const std::string& sweep) {
+  REQUIRE(fs::exists(sweep + "/batches"));
+  std::vector<std::string> batches;
+  for (const auto& e : fs::directory_iterator(sweep + "/batches")) batches.push_back(e.path().string());
+  REQUIRE(batches.size() == 1);
+  return profile_of(batches.front());
+}
+
+}  // namespace
+
+TEST_CASE("a 2 x 2 grid below segmentation renders and segments each frame once and fits once") {
+  test::TempDir dir("homesight-sweep");
+  test::write_file(dir / "p.yaml", kSharing);
+  // No disk cache: the sharing is the plan's, not the cache's.
+  const auto r = test::run_cli(cli({"sweep", dir / "p.yaml", "--grid", "met.metric=absolute,squared", "--grid",
+                                    "post.factor=1,3", "--out", dir / "S", "--no-cache", "--threads", "2"}));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  // The one run of the four points: 4 training and 6 test frames rendered once each, segmented
+  // once each (4 while fitting, 6 in the run), one model fitted, two metrics, four factors.
+  const Json b = batch_profile(dir / "S");
+  CHECK(b["train"]["calls"] == 4);
+  CHECK(b["test"]["calls"] == 6);
+  CHECK(b["segment"]["calls"] == 10);
+  CHECK(b["segment"]["cache_hits"] == 0);
+  CHECK(b["model"]["state"] == "fit");
+  CHECK(b.size() == 2 + 2 + 2 + 4 + 4);  // sources, segment and model, met x 2, post x 4, out x 4
+  // Summed over the points' profiles, each unit's calls are the batch's: counted once.
+  const auto dirs = point_dirs(dir / "S");
+  REQUIRE(dirs.size() == 4);
+  std::size_t train = 0, segment = 0, met = 0, post = 0, fits = 0;
+  for (const auto& d : dirs) {
+    const Json p = profile_of(d);
+    train += p["train"]["calls"].get<std::size_t>();
+    segment += p["segment"]["calls"].get<std::size_t>();
+    met += p["met"]["calls"].get<std::size_t>();
+    post += p["post"]["calls"].get<std::size_t>();
+    if (p["model"]["calls"].get<std::size_t>() > 0) ++fits;
+  }
+  CHECK(train == 4);
+  CHECK(segment == 10);
+  CHECK(met == 2 * 6);
+  CHECK(post == 4 * 6);
+  CHECK(fits == 1);
+
+  // Each point's results are those of the point run on its own.
+  for (std::size_t k = 0; k < dirs.size(); ++k) {
+    const Json point = Json::parse(test::read_file(dirs[k] + "/results.json"));
+    const char* metric = k < 2 ? "absolute" : "squared";
+    const char* factor = k % 2 ? "3" : "1";
+    const std::string alone = dir / ("alone" + std::to_string(k));
+    const auto a = test::run_cli(cli({"run", dir / "p.yaml", "--set", std::string("met.metric=") + metric, "--set",
+                                      std::string("post.factor=") + factor, "--out", alone, "--no-cache"}));
+    REQUIRE(a.exit_code == 0);
+    const Json own = Json::parse(test::read_file(alone + "/results.json"));
+    CHECK(point["nodes"] == own["nodes"]);
+    CHECK(point["samples"] == own["samples"]);
+    CHECK(test::read_file(dirs[k] + "/config.resolved.yaml") == test::read_file(alone + "/config.resolved.yaml"));
+  }
+}
+
 TEST_CASE("a re-run resumes: finished points are skipped, the rest run, the table is the same") {
   test::TempDir dir("homesight-sweep");
   test::write_file(dir / "p.yaml", kPipeline);
+  // The measures that do not count what was computed (model.fits does: the rerun point reads the
+  // model from the cache, where in the first run it shared the fit of point 0).
   const std::vector<std::string> args = cli({"sweep", dir / "p.yaml", "--grid", "met.metric=absolute,squared",
                                              "--zip", "fail.sample=s0001,none", "--zip", "feat.factor=1,2",
-                                             "--out", dir / "S", "--cache", dir / "cache"});
+                                             "--measure", "samples", "--measure", "failed", "--measure", "model.mean",
+                                             "--measure", "out", "--out", dir / "S", "--cache", dir / "cache"});
   const auto first = test::run_cli(args);
   INFO(first.err);
   CHECK(first.exit_code == 3);  // fail.sample=s0001 makes one sample fail in two points

@@ -1,6 +1,8 @@
 // sweep: run one pipeline over a grid of parameter values (docs/sweeps.md). Every point is
-// validated before anything runs; points run one after another through the shared disk cache,
-// so stages whose parameters and inputs two points share are computed once.
+// validated before anything runs. Points with the same sources and settings run together as one
+// merged plan (sweep_batch.h), so a stage two points configure alike is computed once per sample,
+// sources included; batches run one after another through the shared disk cache, which carries
+// fitted state and cacheable stages from one batch to the next.
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,10 +11,12 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "cli.h"
 #include "executor/files.h"
 #include "homesight/runtime/executor.h"
+#include "sweep_batch.h"
 #include "sweep_dir.h"
 
 namespace fs = std::filesystem;
@@ -45,7 +49,7 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
            "                           slowest). Values are YAML, split at top-level commas ([1,2] is one value)\n"
            "  --zip NODE.PARAM=V,...   axes that advance together (same length), innermost\n"
            "  --out DIR                the sweep directory (required): sweep.json, points/<id>/, table.csv, table.md\n"
-           "  --threads N              samples in parallel within each point (points run one after another)\n"
+           "  --threads N              samples in parallel (the points of a batch run as one plan, batches in turn)\n"
            "  --shard I/N              run only shard I (0-based) of N: a contiguous block of the points\n"
            "  --measure NAME           a table column: NODE.KEY[.SUB...], samples, failed, or NODE (all its measures);\n"
            "                           repeatable; default: the eval.* nodes' measures (every number at depth 1-2 of\n"
@@ -132,33 +136,52 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
   std::signal(SIGINT, on_sweep_sigint);
   std::size_t ran = 0, resumed = 0, with_failures = 0, errored = 0;
   bool interrupted = false;
-  for (std::size_t n = 0; n < mine.size(); ++n) {
+  auto head_of = [&](std::size_t n) {
     const SweepPoint& p = points[mine[n]];
-    const std::string head = "[" + std::to_string(n + 1) + "/" + std::to_string(mine.size()) + "] point " +
-                             std::to_string(p.index) + " " + describe_point(p);
-    if (!read_point_record(out_dir, p).is_null()) {
+    return "[" + std::to_string(n + 1) + "/" + std::to_string(mine.size()) + "] point " + std::to_string(p.index) +
+           " " + describe_point(p);
+  };
+  std::vector<std::size_t> pending;  // indices into points
+  std::map<std::size_t, std::size_t> position;  // point index -> n in `mine`
+  for (std::size_t n = 0; n < mine.size(); ++n) {
+    position[mine[n]] = n;
+    if (!read_point_record(out_dir, points[mine[n]]).is_null()) {
       ++resumed;
-      std::cerr << head << ": finished before, skipped\n";
-      continue;
+      std::cerr << head_of(n) << ": finished before, skipped\n";
+    } else {
+      pending.push_back(mine[n]);
     }
-    if (g_sweep_stop.load()) {
-      interrupted = true;
-      break;
-    }
-    if (tty) std::cerr << head << "\n";
-    RunOptions opt = base;
+  }
+  RunOptions common = base;
+  common.plugins = env.plugins;
+  common.progress = tty;
+  common.timing_table = false;
+  common.stop = &g_sweep_stop;
+  auto report = [&](std::size_t n, const Json& record) {
+    const SweepPoint& p = points[mine[n]];
+    exec::write_file_atomic(point_dir(out_dir, p) + "/point.json", record.dump(2) + "\n");
+    ++ran;
+    if (record.value("status", std::string()) == "failed_samples") ++with_failures;
+    if (record.value("status", std::string()) == "error") ++errored;
+    std::cerr << head_of(n) << ": " << record["status"].get<std::string>();
+    if (record.contains("samples")) std::cerr << ", " << record["samples"] << " samples";
+    if (record.contains("error")) std::cerr << "\n  " << record["error"].get<std::string>();
+    std::cerr << "\n";
+  };
+  // One point on its own: its run directory is the run's.
+  auto run_alone = [&](std::size_t index) {
+    const SweepPoint& p = points[index];
+    const std::size_t n = position[index];
+    if (tty) std::cerr << head_of(n) << "\n";
+    RunOptions opt = common;
     opt.out_dir = point_dir(out_dir, p);
-    opt.plugins = env.plugins;
-    opt.progress = tty;
-    opt.timing_table = false;
-    opt.stop = &g_sweep_stop;
     Json record{{"index", p.index}, {"id", p.id}, {"params", p.params_json()}};
     const auto t0 = std::chrono::steady_clock::now();
     try {
       RunSummary s = run(graphs[p.index], env.registry, opt);
       if (s.interrupted) {
         interrupted = true;  // not recorded: a re-run does this point again
-        break;
+        return;
       }
       record["status"] = status_of(s);
       record["samples"] = s.samples;
@@ -166,19 +189,69 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
       Json cache = Json::object();
       for (const auto& np : s.profile) cache[np.node] = {{"calls", np.calls}, {"cache_hits", np.cache_hits}};
       record["nodes"] = std::move(cache);
-      if (s.failed) ++with_failures;
     } catch (const Error& e) {
       record["status"] = "error";
       record["error"] = e.describe();
-      ++errored;
     }
     record["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    exec::write_file_atomic(point_dir(out_dir, p) + "/point.json", record.dump(2) + "\n");
-    ++ran;
-    std::cerr << head << ": " << record["status"].get<std::string>();
-    if (record.contains("samples")) std::cerr << ", " << record["samples"] << " samples";
-    if (record.contains("error")) std::cerr << "\n  " << record["error"].get<std::string>();
-    std::cerr << "\n";
+    report(n, record);
+  };
+  const std::vector<SweepBatch> batches = make_batches(graphs, points, pending);
+  for (std::size_t b = 0; b < batches.size() && !interrupted; ++b) {
+    const SweepBatch& batch = batches[b];
+    if (g_sweep_stop.load()) {
+      interrupted = true;
+      break;
+    }
+    if (batch.points.size() == 1) {
+      run_alone(batch.points.front());
+      continue;
+    }
+    // The points as one run: shared stages once, forking below them.
+    const std::string batch_dir = out_dir + "/batches/" + batch.id;
+    std::cerr << "homesight: points";
+    for (std::size_t p : batch.points) std::cerr << " " << points[p].index;
+    std::cerr << " (batch " << b + 1 << "/" << batches.size() << ") run as one plan of " << batch.graph.nodes.size()
+              << " nodes\n";
+    RunOptions opt = common;
+    opt.out_dir = batch_dir;
+    const auto t0 = std::chrono::steady_clock::now();
+    RunSummary s;
+    bool whole = false;
+    try {
+      s = run(batch.graph, env.registry, opt);
+      whole = true;
+    } catch (const Error& e) {
+      // Which point the error belongs to is told by running each point alone.
+      std::cerr << "homesight: the batch stopped (" << e.describe() << "); its points run one by one\n";
+    }
+    if (whole && s.interrupted) {
+      interrupted = true;
+      break;
+    }
+    if (!whole) {
+      for (std::size_t p : batch.points) {
+        if (interrupted || g_sweep_stop.load()) {
+          interrupted = true;
+          break;
+        }
+        run_alone(p);
+      }
+      continue;
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (std::size_t k = 0; k < batch.points.size(); ++k) {
+      const SweepPoint& p = points[batch.points[k]];
+      Json record{{"index", p.index}, {"id", p.id}, {"params", p.params_json()}};
+      try {
+        write_batch_point(batch, k, graphs[p.index], points, batch_dir, s, point_dir(out_dir, p), record);
+      } catch (const Error& e) {
+        record["status"] = "error";
+        record["error"] = e.describe();
+      }
+      record["seconds"] = seconds;
+      report(position[p.index], record);
+    }
   }
   std::signal(SIGINT, SIG_DFL);
 

@@ -56,10 +56,15 @@ PhasePlan build_plan(const Graph& graph, std::vector<Instance>& nodes, Instance&
                      bool use_cache) {
   PhasePlan plan;
   plan.label = fit_targets.empty() ? "run" : "fit";
+  // The label heads the progress bar and each error's phase: a wave of dozens of classifiers (a
+  // sweep's merged plan) is named by its first few.
+  constexpr std::size_t kNamed = 4;
   for (std::size_t t : fit_targets) {
     plan.fit_targets.push_back(t + 1);
-    plan.label += (plan.fit_targets.size() == 1 ? " " : ", ") + graph.nodes[t].name;
+    if (plan.fit_targets.size() <= kNamed || fit_targets.size() == kNamed + 1)
+      plan.label += (plan.fit_targets.size() == 1 ? " " : ", ") + graph.nodes[t].name;
   }
+  if (fit_targets.size() > kNamed + 1) plan.label += " and " + std::to_string(fit_targets.size() - kNamed) + " more";
   const std::size_t n = graph.nodes.size();
   plan.units.resize(n + 1);
   plan.units[0].inst = &source;
