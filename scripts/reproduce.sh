@@ -110,12 +110,13 @@ points_before=$(count_points)
 sweep() {  # NAME PIPELINE ARGS...
   local name="$1" pipeline="$2"; shift 2
   if [ -n "$only" ] && [ "$only" != "$name" ]; then return 0; fi
-  local m=()
+  local m=() g=()
   mapfile -t m < <(measures "$name")
-  echo "== $name: homesight sweep $pipeline $* (scale $scale)" >&2
+  mapfile -t g < <("$py" "$tables" grid "$name")
+  echo "== $name: homesight sweep $pipeline ${g[*]} $* (scale $scale)" >&2
   local t0=$(date +%s)
   set +e
-  "$bin" sweep "$root/pipelines/thesis/$pipeline" --var scale="$sim" "$@" "${m[@]}" \
+  "$bin" sweep "$root/pipelines/thesis/$pipeline" --var scale="$sim" "${g[@]}" "$@" "${m[@]}" \
       --out "$out/sweeps/$name" --threads "$threads" --cache "$out/cache"
   local rc=$?
   set -e
@@ -126,7 +127,8 @@ sweep() {  # NAME PIPELINE ARGS...
 
 # Table 4.2 (chapter 4).
 sweep segmentation segmentation.yaml "${seg_vars[@]}" --grid test.seed=1
-# Chapter 6: the offline test set, then the online tour (each with its own object count).
+# Chapter 6: the thesis' grid (feature sizes x metrics, §6.4) on the offline test set and on the
+# online tour (each with its own object count). The points of one test set run as one plan.
 sweep knn knn.yaml "${knn_vars[@]}" --zip test.preset=offline,online --zip test.seed=1,2 --zip test.objects="$knn_objects"
 # Table 5.1 (chapter 5).
 sweep network network.yaml "${net_vars[@]}" --zip test.preset=offline,online --zip test.seed=1,2 --zip test.objects="$net_objects"

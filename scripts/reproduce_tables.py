@@ -12,8 +12,8 @@ Subcommands (Python 3, standard library only):
                        every row of ours has its thesis row (an error otherwise), the thesis' rows we did
                        not run are listed, the files under OUT are what the sweeps and DIR give now, values
                        are sane; exit 1 with one line per error (reproduce.sh runs it after `tables`)
-  gen-knn, gen-network write pipelines/thesis/knn.yaml / network.yaml (their node lists are long
-                       and regular: the grid of chapter 6, the 15 combinations of chapter 5)
+  grid NAME            print the `--grid` options of sweep NAME, one word a line (knn: the thesis'
+                       feature sizes x metrics; the other sweeps have none)
 
 --thesis DIR defaults to <project root>/../shared/thesis; without it `tables` and `check` stop with
 a message naming the path (our numbers are only meaningful beside the thesis').
@@ -91,16 +91,14 @@ def measures(name):
                     a.append("eval_%s.%s.%s" % (m, kind, c))
             a.append("eval_%s.ms_per_frame.mean" % m)
     elif name == "knn":
-        for f in FEATURES_CH6:
-            for m in METRICS:
-                for k in ["recall", "strict_recall", "ties", "unknown"] + COUNT_KEYS:
-                    a.append("eval_%s_%s.%s" % (f, m, k))
-        for (s, o, t) in COMBOS:
-            for m in METRICS:
-                c = combo_id(s, o, t, m)
-                for k in VIEW_KEYS + COUNT_KEYS + MAP_KEYS:
-                    a.append("eval_%s.%s" % (c, k))
-                a.append("sec_%s.recall.multi_view" % c)
+        # One point per configuration (grid() below): each classifier alone, their majority and
+        # its sector fusion.
+        for f in KNN_FEATURES:
+            for k in ["recall", "strict_recall", "ties", "unknown"] + COUNT_KEYS:
+                a.append("eval_%s.%s" % (f, k))
+        for k in VIEW_KEYS + COUNT_KEYS + MAP_KEYS:
+            a.append("eval.%s" % k)
+        a.append("sec.recall.multi_view")
     elif name == "network":
         for c in NET_COMBOS:
             n = "_".join(c)
@@ -112,6 +110,46 @@ def measures(name):
     else:
         raise SystemExit("unknown sweep %r" % name)
     return a
+
+
+# ----------------------------------------------------------------------------------------------
+# the knn sweep's grid (pipelines/thesis/knn.yaml's nodes)
+
+KNN_FEATURES = ["sprh", "opp", "trgb"]
+KNN_AXES = [("sprh.angle_bins+sprh.distance_bins", SPRH), ("opp.bins", OPP), ("trgb.bins", TRGB),
+            ("knn_sprh.metric+knn_opp.metric+knn_trgb.metric", METRICS)]
+
+
+def grid(name):
+    """The `--grid` options of sweep NAME, as separate words (the other sweeps have none)."""
+    if name != "knn":
+        return []
+    return [w for t, vs in KNN_AXES for w in ("--grid", "%s=%s" % (t, ",".join(str(v) for v in vs)))]
+
+
+def knn_wide(rows, preset):
+    """The knn sweep's points of one test set as one row, keyed as the thesis' configurations:
+    eval_s<S>_o<O>_t<T>_<metric>.*, sec_s..._<metric>.*, eval_<feature><size>_<metric>.*."""
+    wide = {}
+    for r in rows:
+        if r.get("test.preset") != preset:
+            continue
+        s, o, t, m = (r[a] for a, _ in KNN_AXES)
+        c = combo_id(int(s), int(o), int(t), m)
+        size = {"sprh": s, "opp": o, "trgb": t}
+        for col, v in r.items():
+            node, _, key = col.partition(".")
+            if node == "eval":
+                wide["eval_%s.%s" % (c, key)] = v
+            elif node == "sec":
+                wide["sec_%s.%s" % (c, key)] = v
+            elif node.startswith("eval_") and node[5:] in size:
+                wide["eval_%s%s_%s.%s" % (node[5:], size[node[5:]], m, key)] = v
+            elif "." not in col and col not in wide:
+                wide[col] = v
+    if not wide:
+        raise SystemExit("no sweep point with test.preset=%s in the knn sweep" % preset)
+    return wide
 
 
 # ----------------------------------------------------------------------------------------------
@@ -549,8 +587,7 @@ def build(out, thesis):
 
     # ---- chapter 6 -----------------------------------------------------------------------------
     knn = read_sweep(out, "knn")
-    off = row_for(knn, **{"test.preset": "offline"})
-    onl = row_for(knn, **{"test.preset": "online"})
+    off, onl = knn_wide(knn, "offline"), knn_wide(knn, "online")
 
     def view_values(row, node):
         objects, orec = g(row, "%s.objects" % node), g(row, "%s.object_recall" % node)
@@ -1087,84 +1124,6 @@ def check(out, thesis_dir):
     return 0
 
 
-# ----------------------------------------------------------------------------------------------
-# pipeline generators
-
-def gen_knn():
-    path = os.path.join(ROOT, "pipelines", "thesis", "knn.yaml")
-    text = open(path).read()
-    # Keep the hand-written head (comments, vars, sources, segmentation) up to the marker.
-    marker = "  # §6.3.1: the three features of chapter 6 at every size of the grid.\n"
-    if marker not in text:
-        raise SystemExit("%s: marker line not found" % path)
-    o = [text.split(marker)[0], marker]
-    for s in SPRH:
-        o.append("  sprh%d:\n    type: features.sprh\n    params: {angle_bins: %d, distance_bins: %d}\n"
-                 "    inputs: {frame: source.frame, segments: segment.segments, normals: normals.normals}\n" % (s, s, s))
-    for b in OPP:
-        o.append("  opp%d:\n    type: features.opponent_color\n    params: {bins: %d}\n"
-                 "    inputs: {frame: source.frame, segments: segment.segments}\n" % (b, b))
-    for b in TRGB:
-        o.append("  trgb%d:\n    type: features.transformed_rgb\n    params: {bins: %d}\n"
-                 "    inputs: {frame: source.frame, segments: segment.segments}\n" % (b, b))
-    o.append("\n  # §6.2-6.3: one classifier per feature size and metric (eq. 6.2-6.3, Algorithms 3-4, bounded search).\n")
-    for f in FEATURES_CH6:
-        for m in METRICS:
-            o.append("  knn_%s_%s:\n    type: classifiers.knn\n    params: {metric: %s}\n"
-                     "    inputs: {histograms: %s.histograms, frame: source.frame, segments: segment.segments}\n"
-                     % (f, m, m, f))
-    o.append("\n  # §6.4.2, Table 6.1: each classifier alone (recall: the answer contains the right label).\n")
-    for f in FEATURES_CH6:
-        for m in METRICS:
-            o.append("  eval_%s_%s:\n    type: eval.recognition\n"
-                     "    inputs: {frame: source.frame, segments: segment.segments, scores: knn_%s_%s.scores}\n"
-                     % (f, m, f, m))
-    o.append("\n  # §6.3.3, figure 6-4: majority of the three features; §6.3.4, figure 6-5: views fused by sector\n"
-             "  # around each map object (12 sectors, 0.30 m association); Tables 6.2, A.1-A.12.\n")
-    for (s, b, t) in COMBOS:
-        for m in METRICS:
-            c = combo_id(s, b, t, m)
-            o.append("  maj_%s:\n    type: fusion.majority\n"
-                     "    inputs: {scores: [knn_sprh%d_%s.scores, knn_opp%d_%s.scores, knn_trgb%d_%s.scores]}\n"
-                     % (c, s, m, b, m, t, m))
-            o.append("  sec_%s:\n    type: multiview.sectors\n"
-                     "    inputs: {frame: source.frame, segments: segment.segments, scores: maj_%s.scores}\n" % (c, c))
-            o.append("  eval_%s:\n    type: eval.recognition\n"
-                     "    inputs: {frame: source.frame, segments: segment.segments, scores: maj_%s.scores,\n"
-                     "             map: sec_%s.map, detections: sec_%s.detections}\n" % (c, c, c, c))
-    o.append("\nsettings:\n  fit_source: train\n  run_source: test\n")
-    open(path, "w").write("".join(o))
-    print("wrote", path)
-
-
-def gen_network():
-    path = os.path.join(ROOT, "pipelines", "thesis", "network.yaml")
-    text = open(path).read()
-    marker = "  # §5.4, §5.6: one network per combination (Table 5.1's rows).\n"
-    if marker not in text:
-        raise SystemExit("%s: marker line not found" % path)
-    o = [text.split(marker)[0], marker]
-    for c in NET_COMBOS:
-        n = "_".join(c)
-        hs = ", ".join("%s.histograms" % f for f in c)
-        o.append('  mlp_%s:\n    type: classifiers.mlp\n    params: {folds: "${folds}", inits: "${inits}", seed: "${seed}"}\n'
-                 "    inputs: {histograms: [%s], frame: source.frame, segments: segment.segments}\n" % (n, hs))
-    o.append("\n  # §5.5: the views of an object fused by position (0.30 m association, point-count weights).\n")
-    for c in NET_COMBOS:
-        n = "_".join(c)
-        o.append("  pos_%s:\n    type: multiview.position\n"
-                 "    inputs: {frame: source.frame, segments: segment.segments, scores: mlp_%s.scores}\n" % (n, n))
-    o.append("\n  # §5.6: the share of views recognised (recall = accuracy for a softmax's single answer).\n")
-    for c in NET_COMBOS:
-        n = "_".join(c)
-        o.append("  eval_%s:\n    type: eval.recognition\n"
-                 "    inputs: {frame: source.frame, segments: segment.segments, scores: mlp_%s.scores,\n"
-                 "             map: pos_%s.map, detections: pos_%s.detections}\n" % (n, n, n, n))
-    o.append("\nsettings:\n  fit_source: train\n  run_source: test\n")
-    open(path, "w").write("".join(o))
-    print("wrote", path)
-
-
 def main(argv):
     args = argv[1:]
     thesis = DEFAULT_THESIS
@@ -1190,11 +1149,9 @@ def main(argv):
         return tables(args[1], thesis)
     if cmd == "check" and len(args) == 2:
         return check(args[1], thesis)
-    if cmd == "gen-knn":
-        gen_knn()
-        return 0
-    if cmd == "gen-network":
-        gen_network()
+    if cmd == "grid" and len(args) == 2:
+        for w in grid(args[1]):
+            print(w)
         return 0
     print(__doc__)
     return 2
