@@ -209,10 +209,11 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
     }
     // The points as one run: shared stages once, forking below them.
     const std::string batch_dir = out_dir + "/batches/" + batch.id;
-    std::cerr << "homesight: points";
-    for (std::size_t p : batch.points) std::cerr << " " << points[p].index;
-    std::cerr << " (batch " << b + 1 << "/" << batches.size() << ") run as one plan of " << batch.graph.nodes.size()
-              << " nodes\n";
+    std::cerr << "homesight: batch " << b + 1 << "/" << batches.size() << ": points";
+    const std::size_t shown = batch.points.size() > 8 ? 3 : batch.points.size();
+    for (std::size_t i = 0; i < shown; ++i) std::cerr << " " << points[batch.points[i]].index;
+    if (shown < batch.points.size()) std::cerr << " ... " << points[batch.points.back()].index;
+    std::cerr << " (" << batch.points.size() << ") run as one plan of " << batch.graph.nodes.size() << " nodes\n";
     RunOptions opt = common;
     opt.out_dir = batch_dir;
     const auto t0 = std::chrono::steady_clock::now();
