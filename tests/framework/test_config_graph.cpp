@@ -147,7 +147,7 @@ TEST_CASE("settings: values checked, unknown keys, sources to run and fit") {
     REQUIRE(errors.size() == 6);
     CHECK(errors[0] == "pipe.yaml:3:64: error: node 'a': 'cache' is true or false, not string \"maybe\"");
     CHECK(errors[1] == "pipe.yaml:5:13: error: settings.on_error must be skip or abort, not \"skp\" (did you mean 'skip'?)");
-    CHECK(errors[2] == "pipe.yaml:6:12: error: settings.threads must be an int >= 1, not int 0");
+    CHECK(errors[2] == "pipe.yaml:6:12: error: settings.threads must be an int from 1 to 256, not int 0");
     CHECK(errors[3] ==
           "pipe.yaml:7:3: error: unknown settings key 'thread' (did you mean 'threads'?); valid keys: on_error, threads, "
           "run_source, fit_source");

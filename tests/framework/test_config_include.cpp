@@ -1,6 +1,9 @@
 // include: merging files (the includer wins), locations inside included files, include
 // cycles, missing files. Uses the real fixture files in tests/fixtures/pipelines/config/.
+#include <sys/stat.h>
+
 #include <filesystem>
+#include <fstream>
 
 #include "test_config_helpers.h"
 
@@ -129,4 +132,49 @@ TEST_CASE("include from text: relative to the fake path's directory; a list or a
   auto bad = test::config_errors("include: {a: b}\nsources: {test: {type: test.counter}}\n");
   REQUIRE(bad.size() == 1);
   CHECK(bad[0] == "pipe.yaml:1:10: error: 'include' takes a file name or a list of file names, not a map");
+}
+
+TEST_CASE("includes are bounded: special files, directories, huge files and include explosions are located errors") {
+  test::TempDir tmp("homesight-include");
+  auto errors_of = [&](const std::string& main) {
+    test::write_file(tmp / "main.yaml", main);
+    try {
+      load_graph(tmp / "main.yaml", test::test_registry(), {});
+    } catch (const ConfigErrors& e) {
+      std::vector<std::string> out;
+      for (const auto& d : e.diagnostics()) out.push_back(d.str());
+      return out;
+    }
+    return std::vector<std::string>{};
+  };
+  const std::string tail = "sources:\n  test: {type: test.counter}\n";
+  auto e = errors_of("include: /dev/zero\n" + tail);
+  REQUIRE(e.size() == 1);
+  CHECK(e[0].find("main.yaml:1:10: error: cannot read included file '/dev/zero': it is not a regular file") != std::string::npos);
+  e = errors_of("include: " + tmp.path() + "\n" + tail);
+  REQUIRE(e.size() == 1);
+  CHECK(e[0].find("it is a directory") != std::string::npos);
+  {
+    std::ofstream(tmp / "huge.yaml") << "doc: x\n";
+    fs::resize_file(tmp / "huge.yaml", std::uintmax_t(17) << 20);  // sparse: costs no disk
+  }
+  e = errors_of("include: huge.yaml\n" + tail);
+  REQUIRE(e.size() == 1);
+  CHECK(e[0].find("more than the 16 MiB a pipeline file may have") != std::string::npos);
+  // Each level includes the next one twice: 2^12 includes of a few files.
+  for (int k = 0; k < 12; ++k)
+    test::write_file(tmp / ("l" + std::to_string(k) + ".yaml"),
+                     "include: [l" + std::to_string(k + 1) + ".yaml, l" + std::to_string(k + 1) + ".yaml]\n");
+  test::write_file(tmp / "l12.yaml", "doc: leaf\n");
+  e = errors_of("include: l0.yaml\n" + tail);
+  REQUIRE_FALSE(e.empty());
+  CHECK(e[0].find("more than 1000 pipeline files") != std::string::npos);
+  // The main file itself: a FIFO is refused, not waited on.
+  REQUIRE(::mkfifo((tmp / "fifo.yaml").c_str(), 0600) == 0);
+  try {
+    load_graph(tmp / "fifo.yaml", test::test_registry(), {});
+    FAIL("loaded a FIFO");
+  } catch (const ConfigErrors& err) {
+    CHECK(err.diagnostics().at(0).message.find("not a regular file") != std::string::npos);
+  }
 }

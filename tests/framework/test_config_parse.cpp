@@ -320,3 +320,57 @@ TEST_CASE("odd documents give located diagnostics, never a crash") {
     }
   }
 }
+
+namespace {
+// "Billion laughs": level k is a list of nine aliases of level k - 1 (9^levels scalars).
+std::string laughs(int levels, const std::string& key) {
+  std::string y = "a0: &a0 lol\n";
+  for (int k = 1; k <= levels; ++k) {
+    y += "a" + std::to_string(k) + ": &a" + std::to_string(k) + " [";
+    for (int i = 0; i < 9; ++i) y += (i ? ", *a" : "*a") + std::to_string(k - 1);
+    y += "]\n";
+  }
+  return key + ":\n  " + [&] {
+    std::string indented;
+    for (char c : y) indented += c == '\n' ? std::string("\n  ") : std::string(1, c);
+    return indented;
+  }() + "\n";
+}
+}  // namespace
+
+TEST_CASE("alias expansion is bounded: a billion laughs is a located error, wherever it is written") {
+  for (const std::string key : {"doc", "vars", "unknown_key"}) {
+    const std::string text = laughs(10, key) + test::kOneSource;
+    INFO(key);
+    const auto errors = config_errors(text);
+    REQUIRE_FALSE(errors.empty());
+    CHECK(errors[0].rfind("pipe.yaml:", 0) == 0);
+    CHECK(errors[0].find("expands to more than 1000000 nodes") != std::string::npos);
+  }
+  // In a parameter, too.
+  std::string in_param = "sources:\n  test: {type: test.counter}\nnodes:\n  n:\n    type: test.noop\n"
+                         "    inputs: {x: source.value}\n    params:\n      junk:\n";
+  for (int k = 0; k <= 10; ++k) {
+    in_param += "        - &b" + std::to_string(k) + " [";
+    for (int i = 0; i < 9; ++i) in_param += k ? std::string(i ? ", " : "") + "*b" + std::to_string(k - 1) : std::string(i ? ", x" : "x");
+    in_param += "]\n";
+  }
+  CHECK(config_errors(in_param).at(0).find("expands to more than 1000000 nodes") != std::string::npos);
+  // yaml_to_json (other YAML the framework reads) has the same bound.
+  CHECK_THROWS_AS(yaml_to_json(laughs(10, "doc"), "x.yaml"), ConfigErrors);
+}
+
+TEST_CASE("aliases of a long text count its bytes; a recursive alias is refused") {
+  const std::string big(1 << 20, 'x');
+  std::string text = "doc: &big \"" + big + "\"\nvars:\n  v: [";
+  for (int i = 0; i < 80; ++i) text += (i ? ", *big" : "*big");
+  text += "]\n";
+  CHECK(only_error(text).find("expands to more than 64 MiB of text") != std::string::npos);
+  CHECK(only_error("doc: &a [*a, *a]\n").find("an alias inside the node it names") != std::string::npos);
+}
+
+TEST_CASE("aliases within the bounds still work") {
+  Graph g = load_text("sources:\n  test: &src {type: test.counter, params: {count: 3}}\n"
+                      "  train: *src\nsettings: {fit_source: train}\n");
+  CHECK(g.find_source("train")->params["count"] == 3);
+}

@@ -160,3 +160,36 @@ TEST_CASE("--set overrides node and source parameters, checked like the file") {
     CHECK(errors[8].rfind("--set test.count=[1: error: the value is not valid YAML: YAML syntax error: ", 0) == 0);
   }
 }
+
+TEST_CASE("variables are bounded: doubling text, nesting depth and count are located errors") {
+  std::string doubling = "vars:\n  v0: xxxxxxxx\n";
+  for (int i = 1; i <= 20; ++i)
+    doubling += "  v" + std::to_string(i) + ": ${v" + std::to_string(i - 1) + "}${v" + std::to_string(i - 1) + "}\n";
+  doubling += "sources:\n  test: {type: test.counter}\n";
+  const auto e = config_errors(doubling);
+  REQUIRE_FALSE(e.empty());
+  CHECK(e[0].find("pipe.yaml:") == 0);
+  CHECK(e[0].find("longer than 1 MiB") != std::string::npos);
+
+  std::string chain = "vars:\n  c0: end\n";
+  for (int i = 1; i <= 150; ++i) chain += "  c" + std::to_string(i) + ": ${c" + std::to_string(i - 1) + "}\n";
+  chain += "sources:\n  test: {type: test.counter, params: {count: 1}}\nnodes:\n"
+           "  n: {type: test.fail_on, params: {sample: \"${c150}\"}, inputs: {x: source.value}}\n";
+  const auto c = config_errors(chain);
+  REQUIRE_FALSE(c.empty());
+  CHECK(c[0].find("nested more than 100 variables deep") != std::string::npos);
+
+  std::string many = "vars:\n";
+  for (int i = 0; i <= 100000; ++i) many += "  m" + std::to_string(i) + ": " + std::to_string(i) + "\n";
+  many += "sources:\n  test: {type: test.counter}\n";
+  CHECK(only_error(many).find("pipe.yaml:100002:3: error: more than 100000 variables") == 0);
+}
+
+TEST_CASE("100,000 variables, each using the one before, resolve (in linear time)") {
+  std::string text = "vars:\n  w0: 1\n";
+  for (int i = 1; i < 100000; ++i) text += "  w" + std::to_string(i) + ": ${w" + std::to_string(i % 50 ? i - 1 : 0) + "}\n";
+  text += "sources:\n  test: {type: test.counter, params: {count: \"${w99999}\"}}\n";
+  Graph g = load_text(text);
+  CHECK(g.find_source("test")->params["count"] == 1);
+  CHECK(g.vars.size() == 100000);
+}

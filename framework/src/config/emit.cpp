@@ -77,9 +77,14 @@ std::string emit_resolved(const Graph& g) {
   }
   if (!g.vars.empty()) {
     emit_key(out, "vars");
-    Json vars = Json::object();
-    for (const auto& [k, v] : g.vars) vars[k] = v;
-    emit_json(out, vars);
+    // Straight from the map, as emit_json would write it: building an ordered_json object first
+    // made 100,000 vars cost 16 s (each insertion scans the object).
+    out << YAML::Flow << YAML::BeginMap;
+    for (const auto& [k, v] : g.vars) {
+      emit_key(out, k);
+      emit_string(out, v);
+    }
+    out << YAML::EndMap;
   }
 
   emit_key(out, "sources");

@@ -3,6 +3,8 @@
 #include "config/loader.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -25,14 +27,6 @@ std::string join(const std::vector<std::string>& v) {
   return s;
 }
 
-bool read_text(const fs::path& p, std::string& out) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  out = ss.str();
-  return !in.bad();
-}
 
 bool is_identifier(const std::string& s) {
   static const std::regex re("[A-Za-z_][A-Za-z0-9_]*");
@@ -56,17 +50,37 @@ std::vector<Diagnostic> sorted(std::vector<Diagnostic> diags, const std::vector<
     if (a.location.line != b.location.line) return a.location.line < b.location.line;
     return a.location.col < b.location.col;
   });
+  // A set, not a scan of what is kept: a file can hold a million diagnostics.
   std::vector<Diagnostic> out;
-  for (auto& d : diags) {
-    bool dup = std::any_of(out.begin(), out.end(), [&](const Diagnostic& o) {
-      return o.message == d.message && o.location.str() == d.location.str();
-    });
-    if (!dup) out.push_back(std::move(d));
-  }
+  std::set<std::pair<std::string, std::string>> seen;
+  for (auto& d : diags)
+    if (seen.emplace(d.location.str(), d.message).second) out.push_back(std::move(d));
   return out;
 }
 
 }  // namespace
+
+std::string read_pipeline_file(const std::string& path, std::string& out) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (st.type() == fs::file_type::not_found) return "no such file";
+  if (ec) return ec.message();
+  if (st.type() == fs::file_type::directory) return "it is a directory";
+  if (st.type() != fs::file_type::regular) return "it is not a regular file (a FIFO, device or socket)";
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return ec.message();
+  if (size > kMaxPipelineFileBytes)
+    return "it has " + std::to_string(size) + " bytes, more than the " + std::to_string(kMaxPipelineFileBytes >> 20) +
+           " MiB a pipeline file may have";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::strerror(errno);
+  out.assign(static_cast<std::size_t>(size), '\0');
+  // It may have grown since: read no more than was checked.
+  in.read(out.data(), static_cast<std::streamsize>(size));
+  out.resize(static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) return "cannot read it";
+  return "";
+}
 
 Loader::Loader(const Registry& registry, const LoadOptions& options)
     : registry_(registry), options_(options), vars_("", &file_dirs_, ""), include_vars_("", &file_dirs_, "") {}
@@ -120,7 +134,7 @@ void Loader::load_file(const std::string& text, const std::string& path, const s
   f.dir = fs::absolute(path, ec).lexically_normal().parent_path().string();
   f.main = files_.empty();
   const int index = static_cast<int>(files_.size());
-  if (!parse_yaml(text, path, index, f.root, diags_)) return;
+  if (!parse_yaml(text, path, index, f.root, diags_, &yaml_budget_)) return;
   if (!f.root.is_map() && !f.root.is_null()) {
     error(f.root.loc, "a pipeline file is a map of top-level keys (" + join(kMainKeys) + "), not " + describe(f.root));
     f.root = YNode{};
@@ -155,10 +169,16 @@ void Loader::load_file(const std::string& text, const std::string& path, const s
         error(item.loc, "include cycle: " + chain + shown);
         continue;
       }
+      if (++files_read_ >= kMaxPipelineFiles) {
+        error(item.loc, "more than " + std::to_string(kMaxPipelineFiles) +
+                            " pipeline files (each include counts every time it is included)");
+        break;
+      }
       std::string content;
-      if (!read_text(target, content)) {
+      if (const std::string why = read_pipeline_file(target.string(), content); !why.empty()) {
         error(item.loc, "cannot read included file '" + shown + "'" +
-                            (fs::exists(target, ec) ? "" : " (no such file: " + target.lexically_normal().string() + ")"));
+                            (why == "no such file" ? " (no such file: " + target.lexically_normal().string() + ")"
+                                                   : ": " + why));
         continue;
       }
       load_file(content, shown, canon, stack, shown_stack);
@@ -201,6 +221,9 @@ void Loader::define_vars() {
           error(k.loc, "'" + k.text + "' is a built-in variable and cannot be redefined");
         } else if (v.is_seq() || v.is_map()) {
           error(v.loc, "variable '" + k.text + "' must be a scalar (a string or a number), not " + describe(v));
+        } else if (!vars_.defined(k.text) && vars_.size() >= kMaxVars) {
+          error(k.loc, "more than " + std::to_string(kMaxVars) + " variables");
+          break;
         } else {
           vars_.define(k.text, v);
         }
@@ -320,7 +343,7 @@ void Loader::apply_sets() {
     }
     YNode value;
     std::vector<Diagnostic> parse_errors;
-    if (!parse_yaml(s.substr(eq + 1), at.file, -1, value, parse_errors)) {
+    if (!parse_yaml(s.substr(eq + 1), at.file, -1, value, parse_errors, &yaml_budget_)) {
       error(at, "the value is not valid YAML: " + parse_errors.front().message);
       continue;
     }
@@ -362,12 +385,8 @@ Graph load_graph_text(const std::string& text, const std::string& path, const Re
 
 Graph load_graph(const std::string& path, const Registry& registry, const LoadOptions& options) {
   std::string text;
-  std::error_code ec;
-  if (fs::is_directory(path, ec) || !config::read_text(path, text)) {
-    std::string why = !fs::exists(path, ec) ? "no such file" : fs::is_directory(path, ec) ? "it is a directory"
-                                                                                           : "cannot read it";
+  if (const std::string why = config::read_pipeline_file(path, text); !why.empty())
     throw ConfigErrors({Diagnostic{SourceLocation{path, 0, 0}, "cannot load pipeline '" + path + "': " + why}});
-  }
   return load_graph_text(text, path, registry, options);
 }
 

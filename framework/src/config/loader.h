@@ -1,6 +1,7 @@
 #pragma once
 // The pipeline loader: parse (files and includes) → resolve (vars, merge, --set) → validate →
 // plan. One Loader per load; it collects every diagnostic and throws them together at the end.
+#include <cstdint>
 #include <map>
 #include <set>
 #include <string>
@@ -77,6 +78,16 @@ class Loader {
   std::vector<Stanza> sources_, nodes_;
   std::map<std::string, std::pair<SourceLocation, YNode>> settings_;  // key → (key loc, value)
   std::vector<Diagnostic> diags_;
+  YamlBudget yaml_budget_;  // shared by every file and --set value of this load
+  std::size_t files_read_ = 0;
 };
+
+// A pipeline file or an included one: a regular file (not a directory, FIFO or device: an
+// `include: /dev/zero` read 2.2 GB) of at most this size, and at most this many files per
+// pipeline (an include counts each time it is included).
+inline constexpr std::uintmax_t kMaxPipelineFileBytes = std::uintmax_t(16) << 20;
+inline constexpr std::size_t kMaxPipelineFiles = 1000;
+// Why `path` cannot be read as pipeline text ("" when it was read into `out`).
+std::string read_pipeline_file(const std::string& path, std::string& out);
 
 }  // namespace homesight::config

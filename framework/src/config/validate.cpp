@@ -160,11 +160,12 @@ Json Loader::check_stanza_params(const Stanza& s, const char* what, const NodeTy
       error(p->loc, who + ": 'params' is a map of name: value, not " + describe(*p));
     } else {
       sites[""] = {p->loc, p->loc};
+      std::set<std::string> seen;
       for (const auto& [k, v] : p->entries) {
-        if (given.contains(k.text)) continue;  // a duplicate key, reported already
+        if (!seen.insert(k.text).second) continue;  // a duplicate key, reported already
         const ParamSpec* spec = contract.find_param(k.text);
         // Text parameters take any scalar as written: `version: 1.10` stays "1.10".
-        given[k.text] = spec && is_textual(spec->type) && v.is_scalar() ? Json(v.text) : to_json(v);
+        append_entry(given, k.text, spec && is_textual(spec->type) && v.is_scalar() ? Json(v.text) : to_json(v));
         sites[k.text] = {k.loc, v.loc};
         locations[k.text] = v.loc;
       }
@@ -362,8 +363,10 @@ void Loader::check_settings(Graph& g) {
   if (auto it = settings_.find("threads"); it != settings_.end()) {
     const YNode& v = it->second.second;
     Json j = v.is_scalar() ? to_json(v) : Json();
-    if (j.is_number_integer() && j.get<long long>() >= 1 && j.get<long long>() <= std::numeric_limits<int>::max()) st.threads = j.get<int>();
-    else error(v.is_null() ? it->second.first : v.loc, "settings.threads must be an int >= 1, not " + describe(v));
+    if (j.is_number_integer() && j.get<long long>() >= 1 && j.get<long long>() <= kMaxThreads) st.threads = j.get<int>();
+    else
+      error(v.is_null() ? it->second.first : v.loc,
+            "settings.threads must be an int from 1 to " + std::to_string(kMaxThreads) + ", not " + describe(v));
   }
 
   std::vector<std::string> source_names;

@@ -52,6 +52,13 @@ bool Vars::lookup(const std::string& name, int file, const SourceLocation& at, s
     case State::Pending:
       break;
   }
+  if (resolving_.size() >= kMaxVarDepth) {
+    diagnostics.push_back({e.value.loc, "variable '" + name + "' is nested more than " + std::to_string(kMaxVarDepth) +
+                                            " variables deep (" + resolving_.front() + " -> ... -> " + name + ")"});
+    for (const auto& r : resolving_) vars_[r].state = State::Failed;
+    e.state = State::Failed;
+    return false;
+  }
   e.state = State::Resolving;
   resolving_.push_back(name);
   Expansion x;
@@ -101,6 +108,11 @@ bool Vars::expand(const std::string& in, int file, const SourceLocation& at, Exp
       if (i == 0 && close == n - 1) {
         e.single = true;
         e.single_quoted = quoted;
+      }
+      if (e.text.size() + text.size() > kMaxSubstitutedBytes) {
+        diagnostics.push_back({at, "substituting ${" + name + "} makes a text longer than " +
+                                       std::to_string(kMaxSubstitutedBytes >> 20) + " MiB"});
+        return false;
       }
       e.text += text;
       e.changed = true;

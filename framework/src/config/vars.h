@@ -10,6 +10,14 @@
 
 namespace homesight::config {
 
+// Bounds on variables, so that a pipeline cannot make resolution take minutes or gigabytes:
+// how many may be defined (files and --var together), how deep a variable's value may refer to
+// other variables (resolution recurses), and how long a substituted text may get (`b: ${a}${a}`,
+// `c: ${b}${b}`, ... doubles at each step).
+inline constexpr std::size_t kMaxVars = 100000;
+inline constexpr std::size_t kMaxVarDepth = 100;
+inline constexpr std::size_t kMaxSubstitutedBytes = std::size_t(1) << 20;
+
 class Vars {
  public:
   // `file_dirs[i]`: absolute directory of file i (what ${here} means there); `cwd` is ${here}
@@ -19,6 +27,7 @@ class Vars {
   // Defines (or redefines: the later definition wins) a variable. `value` must be a scalar or null.
   void define(const std::string& name, const YNode& value);
   bool defined(const std::string& name) const { return vars_.count(name) > 0; }
+  std::size_t size() const { return vars_.size(); }
   static bool is_builtin(const std::string& name) { return name == "pipeline_dir" || name == "here"; }
 
   // Substitutes in one scalar in place. A scalar that is exactly "${x}" (quoted or not) takes

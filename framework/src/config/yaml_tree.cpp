@@ -1,5 +1,6 @@
 #include "config/yaml_tree.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -10,6 +11,9 @@
 #include <limits>
 #include <map>
 #include <regex>
+#include <sstream>
+#include <string_view>
+#include <unordered_set>
 
 #include "homesight/runtime/graph.h"
 
@@ -105,6 +109,80 @@ struct Converter {
 
 bool full_match(const std::string& s, const std::regex& re) { return std::regex_match(s, re); }
 
+// A first pass over the parser's events that adds up what the document is once its aliases are
+// expanded: each anchored node's size is recorded when it ends, and an alias adds that size. It
+// is linear in the text, whatever the aliases multiply to.
+class ExpansionCounter : public YAML::EventHandler {
+ public:
+  struct Exceeded {
+    SourceLocation at;
+    std::string message;
+  };
+  ExpansionCounter(const std::string& file, YamlBudget& budget) : file_(file), budget_(budget) {}
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t a) override { leaf(m, a, 0); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t a, const std::string& value) override {
+    leaf(m, a, value.size());
+  }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t a) override {
+    for (const Open& o : open_)
+      if (o.anchor == a) throw Exceeded{at(m), "an alias inside the node it names (a recursive structure) is not allowed"};
+    if (a >= sizes_.size()) return;  // yaml-cpp reports an unknown alias itself
+    add(m, sizes_[a].first, sizes_[a].second);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a, YAML::EmitterStyle::value) override {
+    start(m, a);
+  }
+  void OnSequenceEnd() override { end(); }
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a, YAML::EmitterStyle::value) override {
+    start(m, a);
+  }
+  void OnMapEnd() override { end(); }
+
+ private:
+  struct Open {
+    YAML::anchor_t anchor;
+    std::size_t nodes, bytes;  // the budget's counts when the collection started
+  };
+  SourceLocation at(const YAML::Mark& m) const { return location_of(m, file_, SourceLocation{file_, 0, 0}); }
+  void add(const YAML::Mark& m, std::size_t nodes, std::size_t bytes) {
+    budget_.nodes += nodes, budget_.scalar_bytes += bytes;
+    if (budget_.nodes > kMaxYamlNodes)
+      throw Exceeded{at(m), "the YAML expands to more than " + std::to_string(kMaxYamlNodes) +
+                                " nodes (each use of an alias counts what it names again; that is the limit for a "
+                                "pipeline and everything it includes)"};
+    if (budget_.scalar_bytes > kMaxYamlScalarBytes)
+      throw Exceeded{at(m), "the YAML expands to more than " + std::to_string(kMaxYamlScalarBytes >> 20) +
+                                " MiB of text (each use of an alias counts what it names again; that is the limit "
+                                "for a pipeline and everything it includes)"};
+  }
+  void record(YAML::anchor_t a, std::size_t nodes, std::size_t bytes) {
+    if (a == YAML::NullAnchor) return;
+    if (sizes_.size() <= a) sizes_.resize(a + 1);
+    sizes_[a] = {nodes, bytes};
+  }
+  void leaf(const YAML::Mark& m, YAML::anchor_t a, std::size_t bytes) {
+    add(m, 1, bytes);
+    record(a, 1, bytes);
+  }
+  void start(const YAML::Mark& m, YAML::anchor_t a) {
+    open_.push_back({a, budget_.nodes, budget_.scalar_bytes});
+    add(m, 1, 0);
+  }
+  void end() {
+    const Open o = open_.back();
+    open_.pop_back();
+    record(o.anchor, budget_.nodes - o.nodes, budget_.scalar_bytes - o.bytes);
+  }
+
+  const std::string& file_;
+  YamlBudget& budget_;
+  std::vector<Open> open_;
+  std::vector<std::pair<std::size_t, std::size_t>> sizes_;  // by anchor id: nodes, scalar bytes
+};
+
 }  // namespace
 
 namespace {
@@ -147,7 +225,7 @@ std::string utf8_safe(const std::string& s) {
 }
 
 bool parse_yaml(const std::string& text, const std::string& file, int file_index, YNode& out,
-                std::vector<Diagnostic>& diagnostics) {
+                std::vector<Diagnostic>& diagnostics, YamlBudget* budget) {
   // YAML text is Unicode without C0 control characters but tab, LF and CR. Checked here, because
   // yaml-cpp would take NUL bytes for UTF-16/32 and invalid bytes through into JSON strings.
   std::size_t bad = invalid_utf8_at(text);
@@ -166,9 +244,19 @@ bool parse_yaml(const std::string& text, const std::string& file, int file_index
                                     : std::string("not valid UTF-8 (byte ") + byte + "): pipeline files are UTF-8 text"});
     return false;
   }
+  YamlBudget own;
   YAML::Node root;
   try {
+    {
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      ExpansionCounter counter(file, budget ? *budget : own);
+      parser.HandleNextDocument(counter);
+    }
     root = YAML::Load(text);
+  } catch (const ExpansionCounter::Exceeded& e) {
+    diagnostics.push_back({e.at, e.message});
+    return false;
   } catch (const YAML::Exception& e) {  // ParserException and the others (an undefined alias) alike
     SourceLocation loc{file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0};
     diagnostics.push_back({loc, "YAML syntax error: " + e.msg});
@@ -221,13 +309,20 @@ Json to_json(const YNode& n) {
       return a;
     }
     case YNode::Kind::Map: {
+      // Json is ordered_json, whose lookups scan its entries: appended directly, with a hash set
+      // for the first-wins rule, a map of a million keys takes a second, not hours.
       Json o = Json::object();
+      std::unordered_set<std::string_view> seen;
       for (const auto& [k, v] : n.entries)
-        if (!o.contains(k.text)) o[k.text] = to_json(v);
+        if (seen.insert(k.text).second) append_entry(o, k.text, to_json(v));
       return o;
     }
   }
   return nullptr;
+}
+
+void append_entry(Json& object, const std::string& key, Json value) {
+  static_cast<Json::object_t::Container&>(object.get_ref<Json::object_t&>()).emplace_back(key, std::move(value));
 }
 
 void check_duplicate_keys(const YNode& n, std::vector<Diagnostic>& diagnostics, const std::vector<std::string>& skip,

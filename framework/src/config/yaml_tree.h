@@ -37,15 +37,31 @@ std::size_t invalid_utf8_at(const std::string& s);
 // `s` with every such byte replaced by '?' (for showing it in a message).
 std::string utf8_safe(const std::string& s);
 
+// How much YAML one pipeline load may hold once aliases are expanded (every use of an alias
+// counts what it names again), over the main file, its includes and --set values together. A
+// 565-byte "billion laughs" file (10 levels of 9 aliases) otherwise expands to 3.5e9 nodes.
+inline constexpr std::size_t kMaxYamlNodes = 1000000;
+inline constexpr std::size_t kMaxYamlScalarBytes = std::size_t(64) << 20;  // 64 MiB of scalar text
+struct YamlBudget {
+  std::size_t nodes = 0, scalar_bytes = 0;
+};
+
 // Parse YAML text (the first document). Text that is not UTF-8 is a located error (JSON, which
 // parameters and results become, holds only UTF-8). On a syntax error adds a diagnostic and returns false.
+// An alias of a node that contains it (a recursive structure), or text that expands past the
+// budget, is a located error; nothing is expanded before the size is known.
 bool parse_yaml(const std::string& text, const std::string& file, int file_index, YNode& out,
-                std::vector<Diagnostic>& diagnostics);
+                std::vector<Diagnostic>& diagnostics, YamlBudget* budget = nullptr);
 
 // YAML 1.2 core-schema typing of one scalar; quoted scalars are strings.
 Json scalar_to_json(const std::string& text, bool quoted);
 // The whole subtree as JSON (for duplicate keys the first wins; report them separately).
 Json to_json(const YNode& n);
+
+// Appends `key: value` to a JSON object without looking `key` up (Json is ordered_json, whose
+// lookups scan every entry: filling a map of n keys by operator[] takes n^2 / 2 comparisons).
+// The caller makes sure `key` is not there yet.
+void append_entry(Json& object, const std::string& key, Json value);
 
 // Report every duplicate key in every map below `n`. Maps whose path (keys from the root,
 // joined by '/') is listed in `skip` are not checked themselves (their caller reports

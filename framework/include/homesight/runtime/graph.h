@@ -51,6 +51,10 @@ struct SourceConfig {
   SourceLocation location;
 };
 
+// At most this many threads run samples (settings.threads, --threads): more only costs memory,
+// and asking the OS for 100,000 ended the process ("terminate called ...").
+inline constexpr int kMaxThreads = 256;
+
 struct Settings {
   OnError on_error = OnError::Skip;
   int threads = 1;
