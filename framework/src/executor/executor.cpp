@@ -3,6 +3,9 @@
 // directory.
 #include "homesight/runtime/executor.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -158,6 +161,7 @@ void Executor::prepare_run_dir() {
   fs::create_directories(out_dir_ + "/state", ec);
   fs::create_directories(out_dir_ + "/artifacts", ec);
   if (ec) throw internal_error("cannot create the run directory '" + out_dir_ + "': " + ec.message());
+  fs::remove(out_dir_ + "/INTERRUPTED", ec);  // an earlier attempt's marker; this one writes its own
   write_file_atomic(out_dir_ + "/config.resolved.yaml", graph_.resolved_yaml);
   write_json_file(out_dir_ + "/plugins.json", plugins_json(options_.plugins));
 }
@@ -414,8 +418,20 @@ void Executor::run_phase() {
 }
 
 RunSummary Executor::finish() {
+  // A file that cannot be written (a full disk) must not cost the others: every one is tried,
+  // results.json last, and the first failure is reported after them.
+  std::optional<Error> write_error;
+  std::vector<std::string> write_failures;
+  auto attempt = [&](auto&& f) {
+    try {
+      f();
+    } catch (const Error& e) {
+      write_failures.push_back(e.message());
+      if (!write_error) write_error = e;
+    }
+  };
   if (tap_files_) {
-    tap_files_->commit();
+    attempt([&] { tap_files_->commit(); });
     tap_files_.reset();
   }
   std::vector<const Instance*> all;
@@ -458,10 +474,24 @@ RunSummary Executor::finish() {
                      {"timing", timing_json(fit_wall_ms_, run_wall_ms_, run_sample_ms_, threads_)},
                      {"nodes", std::move(reports)}};
   // results.json last: a run directory that has it is complete (what --resume looks for).
-  write_json_file(out_dir_ + "/profile.json", profile_json(summary.profile, all));
-  write_json_file(out_dir_ + "/errors.json", errors_json(errors_));
-  write_json_file(out_dir_ + "/results.json", summary.results);
+  attempt([&] { write_json_file(out_dir_ + "/profile.json", profile_json(summary.profile, all)); });
+  attempt([&] { write_json_file(out_dir_ + "/errors.json", errors_json(errors_)); });
+  if (!write_failures.empty()) summary.results["write_errors"] = write_failures;
+  try {
+    write_json_file(out_dir_ + "/results.json", summary.results);
+  } catch (const Error& e) {
+    if (!write_error) write_error = e;
+    // Without results.json the directory must still say that the run did not complete: a
+    // one-line marker has a chance on a disk too full for results.json.
+    const std::string marker = "interrupted: " + e.message() + "\n";
+    const int fd = ::open((out_dir_ + "/INTERRUPTED").c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd >= 0) {
+      [[maybe_unused]] const ssize_t n = ::write(fd, marker.data(), marker.size());
+      ::close(fd);
+    }
+  }
   if (options_.timing_table) print_timing_table(summary.profile);
+  if (write_error) throw *write_error;
   if (late_error) throw *late_error;
   return summary;
 }

@@ -2,20 +2,19 @@
 
 #include <unistd.h>
 
-#include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 
+#include "homesight/atomic_file.h"
 #include "homesight/error.h"
 
 namespace fs = std::filesystem;
 
 namespace homesight::exec {
 
-std::string temp_path_for(const std::string& path) {
-  static std::atomic<unsigned long> counter{0};
-  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
-}
+std::string temp_path_for(const std::string& path) { return temp_path_beside(path); }
 
 static void make_parent(const std::string& path) {
   fs::path parent = fs::path(path).parent_path();
@@ -26,27 +25,20 @@ static void make_parent(const std::string& path) {
 }
 
 bool try_write_file_atomic(const std::string& path, const std::string& content) {
-  make_parent(path);
-  const std::string temp = temp_path_for(path);
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) return false;
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.close();
-    if (!out) {
-      std::remove(temp.c_str());
-      return false;
-    }
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    std::remove(temp.c_str());
+  try {
+    homesight::write_file_atomic(path, content, /*sync=*/false);  // sealed: a torn entry is a miss
+    return true;
+  } catch (const Error&) {
     return false;
   }
-  return true;
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {
-  if (!try_write_file_atomic(path, content)) throw internal_error("cannot write file '" + path + "'");
+  try {
+    homesight::write_file_atomic(path, content);
+  } catch (const Error& e) {
+    throw internal_error(e.message());  // "cannot write PATH: No space left on device"
+  }
 }
 
 bool read_file(const std::string& path, std::string& content) {
@@ -64,7 +56,7 @@ bool read_file(const std::string& path, std::string& content) {
 AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)), temp_(temp_path_for(path_)) {
   make_parent(path_);
   out_.open(temp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw internal_error("cannot write file '" + path_ + "'");
+  if (!out_) throw internal_error("cannot write " + path_ + ": " + std::strerror(errno));
 }
 
 AtomicFileWriter::~AtomicFileWriter() {
@@ -75,12 +67,21 @@ AtomicFileWriter::~AtomicFileWriter() {
 }
 
 void AtomicFileWriter::commit() {
+  errno = 0;
   out_.close();
-  if (!out_ || std::rename(temp_.c_str(), path_.c_str()) != 0) {
+  if (!out_) {
+    // A stream says only that it failed; errno still holds why (ENOSPC) when a write(2) did.
+    const int err = errno;
     std::remove(temp_.c_str());
-    throw internal_error("cannot write file '" + path_ + "'");
+    committed_ = true;  // nothing left to discard
+    throw internal_error("cannot write " + path_ + ": " + (err ? std::strerror(err) : "the write failed"));
   }
   committed_ = true;
+  try {
+    commit_temp_file(temp_, path_);
+  } catch (const Error& e) {
+    throw internal_error(e.message());
+  }
 }
 
 }  // namespace homesight::exec

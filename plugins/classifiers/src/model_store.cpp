@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "homesight/atomic_file.h"
 #include "homesight/serialize.h"
 #include "state_io.h"
 
@@ -50,17 +51,7 @@ std::string object_bytes(const StoredObject& o) {
   return os.str();
 }
 
-void write_atomically(const fs::path& path, const std::string& bytes) {
-  fs::create_directories(path.parent_path());
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw data_error(tmp.string() + ": cannot write");
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!f) throw data_error(tmp.string() + ": write failed");
-  }
-  fs::rename(tmp, path);
-}
+void write_atomically(const fs::path& path, const std::string& bytes) { write_file_atomic(path.string(), bytes); }
 
 std::string read_bytes(const fs::path& path) {
   std::ifstream f(path, std::ios::binary);

@@ -9,6 +9,7 @@
 #include <map>
 #include <mutex>
 
+#include "homesight/atomic_file.h"
 #include "homesight/node.h"
 #include "homesight/params.h"
 #include "homesight/types/timing.h"
@@ -104,9 +105,7 @@ class SegmentationEval : public Node {
     for (const char* c : {"floor", "wall", "object"})
       csv += name() + "," + c + "," + cell(r["precision"][c]) + "," + cell(r["recall"][c]) + "," +
              cell(r["in_range"]["precision"][c]) + "," + cell(r["in_range"]["recall"][c]) + "\n";
-    const std::string path = dir + "/segmentation.csv", tmp = path + ".tmp";
-    std::ofstream(tmp) << csv;
-    std::filesystem::rename(tmp, path);
+    write_file_atomic(dir + "/segmentation.csv", csv);
   }
 
  private:

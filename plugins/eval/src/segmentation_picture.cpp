@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
+#include "homesight/atomic_file.h"
 #include "homesight/node.h"
 #include "homesight/params.h"
 #include "segmentation_metrics.h"
@@ -47,20 +48,17 @@ cv::Mat label_codes(const LabelImage& labels) {
   return img;
 }
 
+// Encoded in memory, written by the atomic writer (which names the OS's reason for a failure).
 void write_png(const cv::Mat& image, const std::string& path) {
-  const std::filesystem::path p(path);
-  std::error_code ec;
-  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
-  const std::string tmp = path + ".tmp.png";
+  std::vector<unsigned char> bytes;
   bool ok = false;
   try {
-    ok = !image.empty() && cv::imwrite(tmp, image);
+    ok = !image.empty() && cv::imencode(".png", image, bytes);
   } catch (const cv::Exception& e) {
     throw data_error("cannot write " + path + ": " + e.what());
   }
-  if (!ok) throw data_error("cannot write " + path + (image.empty() ? " (empty image)" : ""));
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw data_error("cannot write " + path + ": " + ec.message());
+  if (!ok) throw data_error("cannot write " + path + (image.empty() ? " (empty image)" : ": the PNG encoder failed"));
+  write_file_atomic(path, std::string(bytes.begin(), bytes.end()));
 }
 
 namespace {

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 
+#include "homesight/atomic_file.h"
 #include "homesight/params.h"
 #include "homesight/types/frame.h"
 #include "homesight/types/segment.h"
@@ -20,30 +21,19 @@ namespace homesight::fusion {
 namespace {
 namespace fs = std::filesystem;
 
-void write_text(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream os(tmp, std::ios::binary);
-    os << text;
-    if (!os) throw data_error("cannot write " + path.string());
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw data_error("cannot write " + path.string() + ": " + ec.message());
-}
+void write_text(const fs::path& path, const std::string& text) { write_file_atomic(path.string(), text); }
 
+// Encoded in memory, written by the atomic writer (which names the OS's reason for a failure).
 void write_png(const fs::path& path, const cv::Mat& img) {
-  const std::string tmp = path.string() + ".tmp.png";
+  std::vector<unsigned char> bytes;
   bool ok = false;
   try {
-    ok = !img.empty() && cv::imwrite(tmp, img);
+    ok = !img.empty() && cv::imencode(".png", img, bytes);
   } catch (const cv::Exception& e) {
     throw data_error("cannot write " + path.string() + ": " + e.what());
   }
-  if (!ok) throw data_error("cannot write " + path.string());
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw data_error("cannot write " + path.string() + ": " + ec.message());
+  if (!ok) throw data_error("cannot write " + path.string() + ": the PNG encoder failed");
+  write_file_atomic(path.string(), std::string(bytes.begin(), bytes.end()));
 }
 
 // The colour image of a segment's bounding box (pixels outside the segment dimmed), BGR.

@@ -43,7 +43,7 @@ nodes:
 )";
 
 // A dataset holding the samples of `all` whose object id is (or is not) `id`: a filtered
-// index.jsonl next to links to the sample files.
+// index.jsonl next to hard links to the sample files.
 std::set<int> subset(const std::string& all, const std::string& out, int id, bool keep) {
   fs::create_directories(out);
   std::ifstream in(all + "/index.jsonl");
@@ -57,7 +57,9 @@ std::set<int> subset(const std::string& all, const std::string& out, int id, boo
       objects.insert(o);
     }
   }
-  for (const char* d : {"cloud", "instance", "class"}) fs::create_directory_symlink(all + "/" + d, out + "/" + d);
+  // Hard links, not symlinks: io.dataset refuses files that resolve outside the dataset.
+  for (const char* d : {"cloud", "instance", "class"})
+    fs::copy(all + "/" + d, out + "/" + d, fs::copy_options::recursive | fs::copy_options::create_hard_links);
   return objects;
 }
 

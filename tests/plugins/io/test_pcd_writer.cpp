@@ -1,13 +1,20 @@
 // io.pcd_writer: round trips through io.pcd in every format, one file per segment, atomic
 // writes (no temp files left), report(), and bad segment indices as data errors.
 #include <pcl/io/pcd_io.h>
+#include <sys/resource.h>
 
+#include <csignal>
 #include <filesystem>
 
+#include "formats/pcd.h"
 #include "homesight/types/segment.h"
 #include "io_test_util.h"
 
 using namespace iotest;
+using homesight::Error;
+using homesight::Json;
+namespace io = homesight::io;
+namespace test = homesight::test;
 using homesight::Segment;
 using homesight::Segments;
 using homesight::Value;
@@ -138,4 +145,69 @@ TEST_CASE("io.pcd_writer: a directory it cannot create is a data error naming it
   Error e = error_of([&] { w.process(); });
   CHECK(e.category() == ErrorCategory::Data);
   CHECK(contains(e.message(), tmp / "file/sub"));
+}
+
+TEST_CASE("the PCD bytes are PCL's own in every format") {
+  Frame::Cloud cloud(4, 3);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    auto& p = cloud[i];
+    p.x = 0.1f * float(i), p.y = -1.0f / float(i + 1), p.z = i == 5 ? std::numeric_limits<float>::quiet_NaN() : 2.5f;
+    p.r = std::uint8_t(10 * i), p.g = 7, p.b = 200, p.a = std::uint8_t(255 - i);
+  }
+  test::TempDir tmp;
+  pcl::PCDWriter w;
+  REQUIRE(w.writeBinaryCompressed(tmp / "c.pcd", cloud) == 0);
+  REQUIRE(w.writeBinary(tmp / "b.pcd", cloud) == 0);
+  REQUIRE(w.writeASCII(tmp / "a.pcd", cloud, 8) == 0);
+  CHECK(io::pcd::encode(cloud, io::pcd::Format::BinaryCompressed) == test::read_file(tmp / "c.pcd"));
+  CHECK(io::pcd::encode(cloud, io::pcd::Format::Binary) == test::read_file(tmp / "b.pcd"));
+  CHECK(io::pcd::encode(cloud, io::pcd::Format::Ascii) == test::read_file(tmp / "a.pcd"));
+}
+
+TEST_CASE("an ascii PCD that does not fit on the disk is an error with the reason, not a short file") {
+  // PCL's ascii writer ignored the failed write and the truncated file counted as written.
+  Frame::Cloud cloud(200, 100);
+  for (auto& p : cloud) p.x = p.y = p.z = 1.2345678f;
+  test::TempDir tmp;
+  const std::string path = tmp / "full.pcd";
+  rlimit old{};
+  getrlimit(RLIMIT_FSIZE, &old);
+  auto previous = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit lim = old;
+  lim.rlim_cur = 64 * 1024;  // the cloud needs about 700 KB
+  setrlimit(RLIMIT_FSIZE, &lim);
+  std::string message;
+  try {
+    io::pcd::save(path, cloud, io::pcd::Format::Ascii);
+  } catch (const Error& e) {
+    message = e.message();
+  }
+  setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, previous);
+  INFO(message);
+  CHECK(message.find("cannot write " + path + ": File too large") == 0);
+  CHECK_FALSE(std::filesystem::exists(path));
+}
+
+TEST_CASE("a full disk in a run: the write is that sample's data error with the reason; errors.json and results.json are written") {
+  test::TempDir tmp;
+  // A 200 x 100 cloud: about 700 KB as ascii, past the 256 KB the run may write per file.
+  Frame::Cloud cloud(200, 100);
+  for (auto& p : cloud) p.x = p.y = p.z = 1.2345678f;
+  io::pcd::save(tmp / "in/a.pcd", cloud, io::pcd::Format::Binary);
+  test::write_file(tmp / "p.yaml", "pipeline: full\nsources:\n  test: {type: io.pcd, params: {path: " + q(tmp / "in") +
+                                       "}}\nnodes:\n  out: {type: io.pcd_writer, params: {dir: " + q(tmp / "out") +
+                                       ", format: ascii}, inputs: {frame: source.frame}}\n");
+  // RLIMIT_FSIZE plays the full disk (dash counts 512-byte blocks); SIGXFSZ ignored, so the
+  // write fails with EFBIG instead of killing the process.
+  const auto r = test::run_cli({"run", tmp / "p.yaml", "--out", tmp / "run", "--no-cache"}, "trap '' XFSZ; ulimit -f 512;");
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 3);
+  const Json errors = Json::parse(test::read_file(tmp / "run/errors.json"));
+  REQUIRE(errors.size() == 1);
+  CHECK(errors[0]["sample"] == "a");
+  CHECK(errors[0]["category"] == "data");
+  CHECK(errors[0]["message"].get<std::string>().find("File too large") != std::string::npos);
+  CHECK(Json::parse(test::read_file(tmp / "run/results.json"))["failed"] == 1);
+  CHECK_FALSE(fs::exists(tmp / "out/a.pcd"));
 }

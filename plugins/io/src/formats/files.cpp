@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -12,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "homesight/atomic_file.h"
 #include "homesight/error.h"
 
 namespace fs = std::filesystem;
@@ -52,6 +52,16 @@ bool exists(const std::string& path) {
   std::error_code ec;
   return fs::exists(path, ec);
 }
+std::string not_a_regular_file(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (st.type() == fs::file_type::not_found) return "missing";
+  if (ec) return "cannot be examined (" + ec.message() + ")";
+  if (st.type() == fs::file_type::directory) return "is a directory";
+  if (st.type() != fs::file_type::regular) return "is not a regular file (a FIFO, device or socket)";
+  return "";
+}
+
 bool is_directory(const std::string& path) {
   std::error_code ec;
   return fs::is_directory(path, ec);
@@ -81,47 +91,18 @@ std::string safe_name(const std::string& id) {
 }
 
 void write_atomic(const std::string& path, const std::function<void(const std::string& temp)>& write) {
-  static std::atomic<unsigned long> counter{0};
-  fs::path target(path);
-  std::error_code ec;
-  if (target.has_parent_path()) {
-    fs::create_directories(target.parent_path(), ec);
-    if (ec) throw data_error("cannot create directory " + target.parent_path().string() + ": " + ec.message());
-  }
-  // Same directory as the target, so the rename is atomic; pid + counter keep it unique across
-  // threads and processes. The target's extension stays last (some writers look at it).
-  fs::path temp = target.parent_path() / ("." + target.stem().string() + ".tmp" + std::to_string(::getpid()) + "-" +
-                                          std::to_string(counter++) + target.extension().string());
-  try {
-    write(temp.string());
-  } catch (const Error&) {
-    fs::remove(temp, ec);
-    throw;
-  } catch (const std::exception& e) {
-    fs::remove(temp, ec);
-    throw data_error("cannot write " + path + ": " + e.what());
-  }
-  fs::rename(temp, target, ec);
-  if (ec) {
-    std::error_code ignore;
-    fs::remove(temp, ignore);
-    throw data_error("cannot write " + path + ": " + ec.message());
-  }
+  homesight::write_file_atomic(path, write);
 }
 
 void write_atomic(const std::string& path, const std::vector<unsigned char>& bytes) {
-  write_atomic(path, [&](const std::string& temp) {
-    std::ofstream os(temp, std::ios::binary);
-    if (!os) throw data_error("cannot write " + path + ": " + std::strerror(errno));
-    os.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    os.close();
-    if (!os) throw data_error("cannot write " + path + ": write failed");
-  });
+  homesight::write_file_atomic(path, [&](const std::string& temp) { write_bytes(temp, bytes.data(), bytes.size()); });
 }
 
 std::vector<std::string> read_lines(const std::string& path) {
+  if (const std::string why = not_a_regular_file(path); !why.empty())
+    throw data_error("cannot read " + path + (why == "missing" ? ": no such file" : ": it " + why));
   std::ifstream is(path);
-  if (!is) throw data_error("cannot read " + path + (exists(path) ? "" : ": no such file"));
+  if (!is) throw data_error("cannot read " + path + ": " + std::strerror(errno));
   std::vector<std::string> lines;
   std::string line;
   while (std::getline(is, line)) {

@@ -13,6 +13,11 @@ namespace homesight::io::files {
 std::vector<std::string> expand(const std::string& path, const std::vector<std::string>& exts);
 
 bool exists(const std::string& path);
+// Why `path` cannot be read as a data file: "" when it is a regular file (symlinks followed),
+// else "missing", "is a directory" or "is not a regular file (a FIFO, device or socket)". Readers
+// check it before opening: a directory made PCL spin forever and a FIFO or /dev/zero blocks or
+// never ends.
+std::string not_a_regular_file(const std::string& path);
 bool is_directory(const std::string& path);
 std::string stem(const std::string& path);       // "a/b/x.pcd" -> "x"
 std::string filename(const std::string& path);   // "a/b/x.pcd" -> "x.pcd"
@@ -25,9 +30,10 @@ std::string identity(const std::string& path);
 // A sample id made safe as a file name ('/' and other separators become '_').
 std::string safe_name(const std::string& id);
 
-// Writes `path` atomically: `write` fills a temp file beside it (given its name), which is then
-// renamed over `path`, so nobody sees half a file. Creates the parent directory. On failure the
-// temp file is removed and a data Error naming `path` is thrown.
+// Writes `path` atomically (homesight/atomic_file.h): `write` fills a temp file beside it (given
+// its name), which is synced and renamed over `path`, so nobody sees half a file. Creates the
+// parent directory. On failure the temp file is removed and a data Error naming `path` and the
+// OS's reason is thrown.
 void write_atomic(const std::string& path, const std::function<void(const std::string& temp)>& write);
 void write_atomic(const std::string& path, const std::vector<unsigned char>& bytes);
 

@@ -14,7 +14,10 @@ namespace {
 std::string size_str(const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
 
 cv::Mat read(const std::string& path, int flags, const char* what) {
-  if (!files::exists(path)) throw data_error(std::string("missing ") + what + " image " + path);
+  if (const std::string why = files::not_a_regular_file(path); !why.empty()) {
+    if (why == "missing") throw data_error(std::string("missing ") + what + " image " + path);
+    throw data_error(std::string("cannot read ") + what + " image " + path + ": it " + why);
+  }
   cv::Mat m;
   try {
     m = cv::imread(path, flags);

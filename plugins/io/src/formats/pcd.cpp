@@ -12,9 +12,12 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <locale>
+#include <sstream>
 
 #include "formats/files.h"
 #include "formats/pcd_header.h"
+#include "homesight/atomic_file.h"
 #include "homesight/error.h"
 
 namespace homesight::io::pcd {
@@ -203,18 +206,48 @@ Format parse_format(const std::string& name) {
   throw config_error("unknown PCD format '" + name + "' (binary_compressed, binary or ascii)");
 }
 
+// The file's bytes, made in memory and written by write_bytes, which checks every write: PCL's
+// ascii writer ignores a failed write (a full disk left 1,301 of 13,704 points under the final
+// name, reported as success). The bytes are PCL's own (its header; its body layout, tested).
+std::string encode(const Frame::Cloud& cloud, Format format) {
+  if (format == Format::BinaryCompressed) {
+    pcl::PCLPointCloud2 blob;
+    pcl::toPCLPointCloud2(cloud, blob);
+    std::ostringstream os;
+    if (pcl::PCDWriter().writeBinaryCompressed(os, blob, cloud.sensor_origin_, cloud.sensor_orientation_) != 0)
+      throw data_error("PCL could not compress the cloud");
+    return os.str();
+  }
+  std::string out = pcl::PCDWriter::generateHeader<pcl::PointXYZRGBA>(cloud);
+  if (format == Format::Binary) {
+    out += "DATA binary\n";
+    const std::size_t at = out.size();
+    out.resize(at + 16 * cloud.size());
+    char* p = &out[at];
+    for (const auto& q : cloud.points) {  // x y z rgba, as PCL packs them without padding
+      std::memcpy(p, &q.x, 4), std::memcpy(p + 4, &q.y, 4), std::memcpy(p + 8, &q.z, 4), std::memcpy(p + 12, &q.rgba, 4);
+      p += 16;
+    }
+    return out;
+  }
+  std::ostringstream os;
+  os.precision(8);  // PCL's default for savePCDFileASCII
+  os.imbue(std::locale::classic());
+  os << out << "DATA ascii\n";
+  for (const auto& q : cloud.points) {
+    for (float v : {q.x, q.y, q.z}) {
+      if (std::isnan(v)) os << "nan ";
+      else os << v << ' ';
+    }
+    os << q.rgba << '\n';
+  }
+  return os.str();
+}
+
 void save(const std::string& path, const Frame::Cloud& cloud, Format format) {
   if (cloud.empty()) throw data_error("cannot write " + path + ": the cloud is empty");
-  files::write_atomic(path, [&](const std::string& temp) {
-    pcl::PCDWriter writer;
-    int rc = -1;
-    switch (format) {
-      case Format::BinaryCompressed: rc = writer.writeBinaryCompressed(temp, cloud); break;
-      case Format::Binary: rc = writer.writeBinary(temp, cloud); break;
-      case Format::Ascii: rc = writer.writeASCII(temp, cloud, 8); break;
-    }
-    if (rc != 0) throw data_error("cannot write " + path + " (PCL writer failed, code " + std::to_string(rc) + ")");
-  });
+  const std::string bytes = encode(cloud, format);
+  files::write_atomic(path, [&](const std::string& temp) { write_bytes(temp, bytes); });
 }
 
 }  // namespace homesight::io::pcd

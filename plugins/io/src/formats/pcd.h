@@ -15,7 +15,10 @@ Frame::Cloud::Ptr load(const std::string& path);
 enum class Format { BinaryCompressed, Binary, Ascii };
 Format parse_format(const std::string& name);  // "binary_compressed" | "binary" | "ascii"
 
-// Writes `cloud` to `path` atomically (temp file + rename).
+// The bytes of `cloud` as a PCD file in `format`, exactly as PCL's writers make them.
+std::string encode(const Frame::Cloud& cloud, Format format);
+// Writes `cloud` to `path` atomically (temp file, fsync, rename); a failed write is a data Error
+// naming `path` and the OS's reason.
 void save(const std::string& path, const Frame::Cloud& cloud, Format format);
 
 }  // namespace homesight::io::pcd

@@ -73,6 +73,10 @@ int Header::field(const std::string& name) const {
 }
 
 Header read_header(const std::string& path) {
+  if (const std::string why = files::not_a_regular_file(path); !why.empty()) {
+    if (why == "missing") throw data_error("missing PCD file " + path);
+    throw data_error("cannot read PCD file " + path + ": it " + why);
+  }
   std::ifstream is(path, std::ios::binary);
   if (!is) throw data_error(files::exists(path) ? "cannot read PCD file " + path : "missing PCD file " + path);
   is.seekg(0, std::ios::end);

@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "homesight/atomic_file.h"
 #include "homesight/error.h"
 #include "nodes.h"
 
@@ -99,12 +100,9 @@ class ContactSheet : public Node {
       tile.copyTo(sheet(cv::Rect((k % cols) * tile_, (k / cols) * tile_, tile_, tile_)));
       ++k;
     }
-    namespace fs = std::filesystem;
-    const fs::path out(path_);
-    if (out.has_parent_path()) fs::create_directories(out.parent_path());
-    const fs::path tmp = out.parent_path() / (out.stem().string() + ".tmp.png");
-    if (!cv::imwrite(tmp.string(), sheet)) throw data_error("cannot write " + path_);
-    fs::rename(tmp, out);
+    std::vector<unsigned char> bytes;
+    if (!cv::imencode(".png", sheet, bytes)) throw data_error("cannot write " + path_ + ": the PNG encoder failed");
+    write_file_atomic(path_, std::string(bytes.begin(), bytes.end()));
     written_ = true;
   }
 

@@ -10,6 +10,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "formats/files.h"
+#include "formats/images.h"
+#include "formats/pcd.h"
+#include "homesight/atomic_file.h"
 #include "homesight/error.h"
 
 namespace homesight::io::dataset {
@@ -18,20 +22,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Write through "<stem>.tmp<ext>" (OpenCV picks the encoder by extension) and rename.
-template <class WriteFn>
-void write_atomic(const fs::path& path, WriteFn&& write) {
-  fs::create_directories(path.parent_path());
-  const fs::path tmp = path.parent_path() / (path.stem().string() + ".tmp" + path.extension().string());
-  if (!write(tmp.string())) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw data_error("cannot write " + path.string());
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw data_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
-}
+// Encoded in memory, then written by the one atomic writer (homesight/atomic_file.h), which
+// checks every write and syncs before the rename: cv::imwrite's bool said nothing about why.
+void write_png(const fs::path& path, const cv::Mat& m) { images::save_png(path.string(), m); }
 
 Json pose_rows(const Eigen::Isometry3d& T) {
   Json rows = Json::array();
@@ -51,8 +44,31 @@ Error sample_error(const IndexEntry& e, const std::string& file, const std::stri
   return err;
 }
 
+// `rel` (an index value) resolved against the dataset directory, refused when it leads outside
+// it: the index is data, and must not make a run read (and a writer republish) /etc/passwd.
+// Resolved with symlinks followed, so a link inside the dataset cannot lead out either.
+fs::path inside(const IndexEntry& e, const fs::path& root, const std::string& key, bool allow_outside) {
+  const std::string rel = e.line.at(key).get<std::string>();
+  const fs::path path = root / rel;
+  if (allow_outside) return path;
+  std::error_code ec;
+  const fs::path real_root = fs::weakly_canonical(fs::absolute(root, ec), ec);
+  const fs::path real = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  auto r = real_root.begin(), p = real.begin();
+  for (; r != real_root.end() && p != real.end() && *r == *p; ++r, ++p) {}
+  // weakly_canonical keeps a trailing separator as an empty last element.
+  const bool within = (r == real_root.end() || (std::next(r) == real_root.end() && r->empty())) && !ec;
+  if (!within)
+    throw sample_error(e, path.string(),
+                       "\"" + key + "\" leads outside the dataset directory " + real_root.string() +
+                           (real.empty() ? std::string() : " (to " + real.string() + ")") +
+                           "; set allow_outside: true to read it");
+  return path;
+}
+
 cv::Mat read_png(const IndexEntry& e, const fs::path& path, int type, int width, int height) {
-  if (!fs::exists(path)) throw sample_error(e, path.string(), "missing");
+  if (const std::string why = files::not_a_regular_file(path.string()); !why.empty())
+    throw sample_error(e, path.string(), why == "missing" ? why : "unreadable PNG: it " + why);
   cv::Mat m = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   if (m.empty()) throw sample_error(e, path.string(), "unreadable PNG");
   if (m.type() != type)
@@ -68,11 +84,7 @@ cv::Mat read_png(const IndexEntry& e, const fs::path& path, int type, int width,
 }  // namespace
 
 void write_text_atomic(const std::string& path, const std::string& text) {
-  write_atomic(fs::path(path), [&](const std::string& tmp) {
-    std::ofstream os(tmp, std::ios::binary);
-    os << text;
-    return static_cast<bool>(os.flush());
-  });
+  homesight::write_file_atomic(path, text);
 }
 
 std::string intrinsics_yaml(const Intrinsics& k) {
@@ -101,16 +113,14 @@ Json write_sample(const std::string& dir, const SampleInfo& info, const Frame& f
   line["timestamp"] = frame.timestamp;
 
   const std::string cloud_rel = "cloud/" + info.id + ".pcd";
-  write_atomic(root / cloud_rel, [&](const std::string& tmp) {
-    return pcl::io::savePCDFileBinaryCompressed(tmp, cloud) == 0;
-  });
+  pcd::save((root / cloud_rel).string(), cloud, pcd::Format::BinaryCompressed);
   line["cloud"] = cloud_rel;
 
   std::map<int, std::size_t> instance_pixels;
   if (frame.instance_labels.size() == n && H > 1) {
     const std::string rel = "instance/" + info.id + ".png";
     cv::Mat m(H, W, CV_16UC1, const_cast<std::uint16_t*>(frame.instance_labels.data()));
-    write_atomic(root / rel, [&](const std::string& tmp) { return cv::imwrite(tmp, m); });
+    write_png(root / rel, m);
     line["instance"] = rel;
     for (std::uint16_t k : frame.instance_labels)
       if (k) ++instance_pixels[k];
@@ -118,7 +128,7 @@ Json write_sample(const std::string& dir, const SampleInfo& info, const Frame& f
   if (frame.class_labels.size() == n && H > 1) {
     const std::string rel = "class/" + info.id + ".png";
     cv::Mat m(H, W, CV_8UC1, const_cast<std::uint8_t*>(frame.class_labels.data()));
-    write_atomic(root / rel, [&](const std::string& tmp) { return cv::imwrite(tmp, m); });
+    write_png(root / rel, m);
     line["class"] = rel;
   }
   if (options.rgbd && H > 1) {
@@ -131,8 +141,8 @@ Json write_sample(const std::string& dir, const SampleInfo& info, const Frame& f
           std::isfinite(z) && z > 0 ? static_cast<std::uint16_t>(std::min(65535.0f, std::round(z * 1000.0f))) : 0;
     }
     const std::string crel = "color/" + info.id + ".png", drel = "depth/" + info.id + ".png";
-    write_atomic(root / crel, [&](const std::string& tmp) { return cv::imwrite(tmp, colour); });
-    write_atomic(root / drel, [&](const std::string& tmp) { return cv::imwrite(tmp, depth); });
+    write_png(root / crel, colour);
+    write_png(root / drel, depth);
     line["color"] = crel;
     line["depth"] = drel;
   }
@@ -158,30 +168,25 @@ Json write_sample(const std::string& dir, const SampleInfo& info, const Frame& f
   return line;
 }
 
-Frame read_sample(const std::string& dir, const IndexEntry& e) {
+Frame read_sample(const std::string& dir, const IndexEntry& e, bool allow_outside) {
   const Json& l = e.line;
   Frame f;
   const fs::path root(dir);
-  const fs::path cloud_path = root / l.at("cloud").get<std::string>();
-  if (!fs::exists(cloud_path)) throw sample_error(e, cloud_path.string(), "missing");
-  // Check the header first: PCL 1.13 crashes loading a file whose header declares no fields.
-  {
-    pcl::PCLPointCloud2 header;
-    Eigen::Vector4f origin;
-    Eigen::Quaternionf orientation;
-    int version = 0, data_type = 0;
-    unsigned int offset = 0;
-    pcl::PCDReader reader;
-    if (reader.readHeader(cloud_path.string(), header, origin, orientation, version, data_type, offset) < 0 ||
-        header.fields.empty())
-      throw sample_error(e, cloud_path.string(), "unreadable PCD (no valid header)");
-    bool x = false, y = false, z = false;
-    for (const auto& field : header.fields) x |= field.name == "x", y |= field.name == "y", z |= field.name == "z";
-    if (!(x && y && z)) throw sample_error(e, cloud_path.string(), "unreadable PCD (no x y z fields)");
+  const fs::path cloud_path = inside(e, root, "cloud", allow_outside);
+  // The hardened reader every cloud goes through (formats/pcd.cpp): sizes checked against the
+  // file before anything is allocated, directories and special files refused. PCL's own reader
+  // segfaulted on a 105-byte header and spun forever on a directory.
+  if (const std::string why = files::not_a_regular_file(cloud_path.string()); !why.empty())
+    throw sample_error(e, cloud_path.string(), why == "missing" ? why : "unreadable PCD: it " + why);
+  Frame::Cloud::Ptr cloud;
+  try {
+    cloud = pcd::load(cloud_path.string());
+  } catch (const Error& err) {
+    std::string why = err.message();
+    for (std::size_t at; (at = why.find(" " + cloud_path.string())) != std::string::npos;)
+      why.erase(at, cloud_path.string().size() + 1);
+    throw sample_error(e, cloud_path.string(), "unreadable PCD (" + why + ")");
   }
-  auto cloud = std::make_shared<Frame::Cloud>();
-  if (pcl::io::loadPCDFile<pcl::PointXYZRGBA>(cloud_path.string(), *cloud) < 0)
-    throw sample_error(e, cloud_path.string(), "unreadable PCD");
   const int W = static_cast<int>(cloud->width), H = static_cast<int>(cloud->height);
   if (l.contains("width") && l.contains("height") &&
       (l["width"].get<int>() != W || l["height"].get<int>() != H))
@@ -216,12 +221,12 @@ Frame read_sample(const std::string& dir, const IndexEntry& e) {
   if (l.contains("viewing_angle")) f.viewing_angle = l["viewing_angle"].get<double>();
   if (l.contains("distance")) f.distance = l["distance"].get<double>();
   if (l.contains("instance")) {
-    const cv::Mat m = read_png(e, root / l["instance"].get<std::string>(), CV_16UC1, W, H);
+    const cv::Mat m = read_png(e, inside(e, root, "instance", allow_outside), CV_16UC1, W, H);
     const auto* p = reinterpret_cast<const std::uint16_t*>(m.data);
     f.instance_labels.assign(p, p + static_cast<std::size_t>(W) * H);
   }
   if (l.contains("class")) {
-    const cv::Mat m = read_png(e, root / l["class"].get<std::string>(), CV_8UC1, W, H);
+    const cv::Mat m = read_png(e, inside(e, root, "class", allow_outside), CV_8UC1, W, H);
     f.class_labels.assign(m.data, m.data + static_cast<std::size_t>(W) * H);
   }
   return f;

@@ -39,7 +39,9 @@ struct IndexEntry {
 };
 
 // Read a sample listed in the index back into a Frame. Throws Error(Data) naming the file (and
-// the index line that listed it) for missing or unreadable files and wrong sizes.
-Frame read_sample(const std::string& dir, const IndexEntry& entry);
+// the index line that listed it) for missing or unreadable files and wrong sizes, and for a file
+// that is not inside `dir` once resolved (absolute paths, "..", symlinks leading out) unless
+// `allow_outside`.
+Frame read_sample(const std::string& dir, const IndexEntry& entry, bool allow_outside = false);
 
 }  // namespace homesight::io::dataset

@@ -33,6 +33,9 @@ class DatasetSource : public SourceNode {
     c.param_float("max_distance", -1.0, "keep samples at most this far from their object (-1 = no limit)").unit("m");
     c.param_int("first_frame", 0, "first frame (view number, or position in the index) to keep").min(0);
     c.param_int("last_frame", -1, "last frame to keep (-1 = to the end)").min(-1);
+    c.param_bool("allow_outside", false,
+                 "read files the index names outside the dataset directory (absolute paths, '..', symlinks "
+                 "leading out); otherwise each such sample is a data error naming its index line");
   }
 
   void configure(const Params& p) override {
@@ -50,6 +53,7 @@ class DatasetSource : public SourceNode {
     max_distance_ = p.number("max_distance");
     first_ = p.integer("first_frame");
     last_ = p.integer("last_frame");
+    allow_outside_ = p.flag("allow_outside");
   }
 
   std::vector<SampleInfo> enumerate() override {
@@ -115,7 +119,7 @@ class DatasetSource : public SourceNode {
     if (it == entries_.end()) throw internal_error("io.dataset: unknown sample '" + ctx.sample().id + "'");
     Frame f;
     try {
-      f = dataset::read_sample(dir_, it->second);
+      f = dataset::read_sample(dir_, it->second, allow_outside_);
     } catch (const Json::exception& err) {
       throw data_error(it->second.index_file + ":" + std::to_string(it->second.line_number) + ": " + err.what())
           .sample(ctx.sample().id);
@@ -161,6 +165,7 @@ class DatasetSource : public SourceNode {
   std::set<std::string> object_names_;
   double min_distance_ = 0, max_distance_ = -1;
   long long first_ = 0, last_ = -1;
+  bool allow_outside_ = false;
   std::unordered_map<std::string, IndexEntry> entries_;
 };
 
