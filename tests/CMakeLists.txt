@@ -26,6 +26,8 @@ foreach(src ${fixture_plugins})
   set(out_dir ${HOMESIGHT_TEST_PLUGIN_DIR}/bad)
   if(stem STREQUAL "testnodes")
     set(out_dir ${HOMESIGHT_TEST_PLUGIN_DIR})
+  elseif(stem STREQUAL "crash_on_load")
+    set(out_dir ${HOMESIGHT_TEST_PLUGIN_DIR}/crash)  # loading it ends the process
   endif()
   set_target_properties(homesight_test_${stem} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${out_dir})
   list(APPEND test_plugin_targets homesight_test_${stem})

@@ -2,10 +2,13 @@
 #include "homesight/runtime/plugin_loader.h"
 
 #include <dlfcn.h>
+#include <signal.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <boost/dll/shared_library.hpp>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 
 #include "homesight/plugin.h"
@@ -33,7 +36,52 @@ void add_unique(std::vector<std::string>& v, const std::string& dir) {
   if (std::find(v.begin(), v.end(), s) == v.end()) v.push_back(s);
 }
 
+// A library's initialisers run inside dlopen, before anything can check the library: one that
+// crashes takes the process down. These handlers say which file it was, then die of the same
+// signal (the previous handlers are back once the file is loaded).
+const char* g_loading = nullptr;
+constexpr int kFatalSignals[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
+
+extern "C" void on_fatal_while_loading(int sig) {
+  if (const char* f = g_loading) {
+    const char head[] = "homesight: crashed while loading plugin ";
+    [[maybe_unused]] ssize_t n = ::write(STDERR_FILENO, head, sizeof head - 1);
+    n = ::write(STDERR_FILENO, f, std::strlen(f));
+    const char tail[] = " (its initialisers or register function); remove it from the plugin path\n";
+    n = ::write(STDERR_FILENO, tail, sizeof tail - 1);
+  }
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
+class LoadingGuard {
+ public:
+  explicit LoadingGuard(const std::string& file) {
+    g_loading = file.c_str();
+    struct sigaction sa {};
+    sa.sa_handler = on_fatal_while_loading;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    for (std::size_t i = 0; i < std::size(kFatalSignals); ++i) ::sigaction(kFatalSignals[i], &sa, &previous_[i]);
+  }
+  ~LoadingGuard() {
+    for (std::size_t i = 0; i < std::size(kFatalSignals); ++i) ::sigaction(kFatalSignals[i], &previous_[i], nullptr);
+    g_loading = nullptr;
+  }
+  LoadingGuard(const LoadingGuard&) = delete;
+  LoadingGuard& operator=(const LoadingGuard&) = delete;
+
+ private:
+  struct sigaction previous_[std::size(kFatalSignals)] {};
+};
+
 }  // namespace
+
+bool is_plugin_file_name(const std::string& name) {
+  const std::string prefix = "libhomesight_", suffix = ".so";
+  return name.size() > prefix.size() + suffix.size() && name.compare(0, prefix.size(), prefix) == 0 &&
+         name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
 
 std::vector<std::string> plugin_search_path(const std::vector<std::string>& extra_dirs) {
   std::vector<std::string> dirs;
@@ -56,6 +104,7 @@ std::vector<std::string> plugin_search_path(const std::vector<std::string>& extr
 PluginRecord load_plugin_file(Registry& registry, const std::string& file) {
   PluginRecord rec;
   rec.file = file;
+  const LoadingGuard guard(file);
   std::shared_ptr<boost::dll::shared_library> lib;
   try {
     // rtld_now: a missing symbol is reported here, naming the file, not as a crash mid-run.
@@ -110,10 +159,30 @@ std::vector<PluginRecord> load_plugins(Registry& registry, const std::vector<std
   for (const auto& dir : dirs) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
+    // Only libhomesight_*.so: loading a library runs its initialisers, and a plugin path pointing
+    // at /usr/lib would run hundreds of them. Every check takes an error_code: a symlink loop or
+    // an unreadable entry is that entry's refusal, not an exception that stops every command.
     std::vector<std::string> files;
-    for (const auto& e : fs::directory_iterator(dir, ec)) {
-      const std::string name = e.path().filename().string();
-      if (e.is_regular_file() && name.rfind("lib", 0) == 0 && e.path().extension() == ".so") files.push_back(e.path().string());
+    fs::directory_iterator it(dir, ec), end;
+    for (; !ec && it != end; it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      if (!is_plugin_file_name(name)) continue;
+      std::error_code type_ec;
+      const bool regular = it->is_regular_file(type_ec);
+      if (type_ec) {
+        PluginRecord rec;
+        rec.file = it->path().string();
+        rec.reason = "cannot load " + rec.file + ": " + type_ec.message();
+        out.push_back(std::move(rec));
+      } else if (regular) {
+        files.push_back(it->path().string());
+      }
+    }
+    if (ec) {
+      PluginRecord rec;
+      rec.file = dir;
+      rec.reason = "cannot list plugin directory " + dir + ": " + ec.message();
+      out.push_back(std::move(rec));
     }
     std::sort(files.begin(), files.end());
     for (const auto& f : files) out.push_back(load_plugin_file(registry, f));

@@ -1,4 +1,6 @@
 // The homesight command line: inspect, plugins, help and exit codes.
+#include <filesystem>
+
 #include "test_support.h"
 
 using namespace homesight;
@@ -97,4 +99,49 @@ settings: {fit_source: data, run_source: data}
   CHECK(r.exit_code > 0);
   CHECK(r.exit_code < 128);
   CHECK(r.err.find("fit failed on purpose") != std::string::npos);
+}
+
+TEST_CASE("--threads out of range or not a number is a config error, not an abort") {
+  test::TempDir tmp("homesight-cli-threads");
+  test::write_file(tmp / "p.yaml", "pipeline: p\nsources:\n  test: {type: test.counter, params: {count: 2}}\n");
+  for (const char* bad : {"100000", "0", "-3", "2x", "99999999999999999999"}) {
+    auto r = test::run_cli({"run", tmp / "p.yaml", "--out", tmp / "run", "--threads", bad, "--no-cache", "--plugin-path",
+                            test::test_plugin_dir()});
+    INFO(bad << ": " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("--threads") != std::string::npos);
+  }
+  test::write_file(tmp / "q.yaml", "pipeline: q\nsources:\n  test: {type: test.counter, params: {count: 2}}\n"
+                                   "settings: {threads: 100000}\n");
+  auto r = test::run_cli({"validate", tmp / "q.yaml", "--plugin-path", test::test_plugin_dir()});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("settings.threads must be an int from 1 to 256") != std::string::npos);
+}
+
+TEST_CASE("--out refuses the run directory of another pipeline or configuration without --force") {
+  test::TempDir tmp("homesight-cli-out");
+  const std::string pipe = "pipeline: p\nsources:\n  test: {type: test.counter, params: {count: 3}}\n"
+                           "nodes:\n  scaled: {type: test.scale, inputs: {x: source.value}, params: {factor: 2}}\n";
+  test::write_file(tmp / "p.yaml", pipe);
+  auto run = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args{"run", tmp / "p.yaml", "--out", tmp / "run", "--no-cache", "--plugin-path",
+                                  test::test_plugin_dir()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return test::run_cli(args);
+  };
+  REQUIRE(run({}).exit_code == 0);
+  test::write_file(tmp / "run/state/old.bin", "a state of the first run");
+  CHECK(run({}).exit_code == 0);  // the same configuration again: fine
+  const auto other = run({"--set", "scaled.factor=3"});
+  INFO(other.err);
+  CHECK(other.exit_code == 2);
+  CHECK(other.err.find("holds a run of a different pipeline or configuration") != std::string::npos);
+  CHECK(other.err.find("--force") != std::string::npos);
+  CHECK(test::read_file(tmp / "run/config.resolved.yaml").find("factor: 2") != std::string::npos);  // untouched
+  const auto forced = run({"--set", "scaled.factor=3", "--force"});
+  INFO(forced.err);
+  CHECK(forced.exit_code == 0);
+  CHECK(test::read_file(tmp / "run/config.resolved.yaml").find("factor: 3") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(tmp / "run/state/old.bin"));  // the old run's state went with it
+  CHECK(run({"--resume", "--force"}).exit_code == 2);
 }

@@ -3,6 +3,7 @@
 #include "homesight/plugin.h"
 
 #include <cstdlib>
+#include <filesystem>
 
 #include "test_support.h"
 
@@ -75,7 +76,7 @@ TEST_CASE("search path: the build's plugin dir, then $HOMESIGHT_PLUGIN_PATH, the
   CHECK(dirs[3] == "/tmp/hs-cli");
 }
 
-TEST_CASE("load_plugins loads every lib*.so of a directory and records refusals") {
+TEST_CASE("load_plugins loads every libhomesight_*.so of a directory and records refusals") {
   Registry r;
   auto recs = load_plugins(r, {test::test_plugin_dir(), test::test_plugin_dir() + "/bad"});
   int loaded = 0, refused = 0;
@@ -90,4 +91,42 @@ TEST_CASE("a library with a missing symbol is refused at load time, naming the f
   CHECK_FALSE(rec.loaded);
   CHECK(rec.reason.find("libhomesight_test_missing_symbol.so") != std::string::npos);
   CHECK(rec.reason.find("homesight_test_function_nobody_defines") != std::string::npos);
+}
+
+TEST_CASE("discovery opens only libhomesight_*.so: other libraries in a plugin folder are not loaded") {
+  CHECK(is_plugin_file_name("libhomesight_io.so"));
+  CHECK_FALSE(is_plugin_file_name("libhomesight_.so"));
+  CHECK_FALSE(is_plugin_file_name("libm.so"));
+  CHECK_FALSE(is_plugin_file_name("libhomesight_io.so.1"));
+  CHECK_FALSE(is_plugin_file_name("homesight_io.so"));
+  // A copy of a real plugin under another library's name is not even opened.
+  test::TempDir dir("homesight-plugins");
+  std::filesystem::copy_file(test::test_plugin_dir() + "/libhomesight_test_testnodes.so", dir / "libother.so");
+  Registry r;
+  CHECK(load_plugins(r, {dir.path()}).empty());
+  CHECK(r.node_types().empty());
+}
+
+TEST_CASE("a symlink loop in a plugin folder is that entry's refusal, not an exception") {
+  test::TempDir dir("homesight-plugins");
+  namespace fs = std::filesystem;
+  fs::create_symlink("libhomesight_loop.so", dir / "libhomesight_loop.so");
+  fs::create_directory_symlink(".", dir / "self");
+  fs::create_symlink(test::test_plugin_dir() + "/libhomesight_test_testnodes.so", dir / "libhomesight_test_testnodes.so");
+  Registry r;
+  std::vector<PluginRecord> recs;
+  REQUIRE_NOTHROW(recs = load_plugins(r, {dir.path()}));
+  REQUIRE(recs.size() == 2);
+  CHECK_FALSE(recs[0].loaded);
+  CHECK(recs[0].reason.find(dir / "libhomesight_loop.so") != std::string::npos);
+  CHECK(recs[0].reason.find("symbolic links") != std::string::npos);
+  CHECK(recs[1].loaded);  // the good plugin beside it still loads
+}
+
+TEST_CASE("a library that crashes while it loads ends the command with a message naming the file") {
+  const std::string dir = test::test_plugin_dir() + "/crash";
+  const auto r = test::run_cli({"plugins", "--plugin-path", dir});
+  INFO(r.out << r.err);
+  CHECK(r.exit_code != 0);
+  CHECK(r.err.find("crashed while loading plugin " + dir + "/libhomesight_test_crash_on_load.so") != std::string::npos);
 }

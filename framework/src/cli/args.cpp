@@ -1,6 +1,8 @@
+#include <filesystem>
 #include <iostream>
 
 #include "cli.h"
+#include "executor/files.h"
 #include "homesight/error.h"
 
 namespace homesight::cli {
@@ -48,15 +50,35 @@ void read_execution_options(Args& args, RunOptions& opt) {
   std::string value;
   opt.threads = 0;
   if (args.option("--threads", value)) {
+    std::size_t used = 0;
+    long long n = 0;
     try {
-      opt.threads = std::stoi(value);
+      n = std::stoll(value, &used);
     } catch (const std::exception&) {
-      throw config_error("--threads expects a number, got '" + value + "'");
+      used = 0;
     }
-    if (opt.threads < 1) throw config_error("--threads must be at least 1");
+    if (used == 0 || used != value.size()) throw config_error("--threads expects a number, got '" + value + "'");
+    if (n < 1 || n > kMaxThreads)
+      throw config_error("--threads must be from 1 to " + std::to_string(kMaxThreads) + ", got " + value);
+    opt.threads = int(n);
   }
   args.option("--cache", opt.cache_dir);
   if (args.flag("--no-cache")) opt.use_cache = false;
+}
+
+void claim_run_dir(const std::string& out_dir, const Graph& g, bool force) {
+  namespace fs = std::filesystem;
+  std::string previous;
+  if (out_dir.empty() || !exec::read_file(out_dir + "/config.resolved.yaml", previous) || previous == g.resolved_yaml) return;
+  if (!force)
+    throw config_error("--out " + out_dir + " holds a run of a different pipeline or configuration (its " +
+                       "config.resolved.yaml differs from this one's); use another --out, or --force to replace that run");
+  std::error_code ec;
+  for (const char* name : {"state", "taps", "artifacts", "config.resolved.yaml", "plugins.json", "profile.json",
+                           "errors.json", "results.json", "INTERRUPTED"}) {
+    fs::remove_all(fs::path(out_dir) / name, ec);
+    if (ec) throw config_error("--force: cannot remove " + (fs::path(out_dir) / name).string() + ": " + ec.message());
+  }
 }
 
 void load_environment(Environment& env, const std::vector<std::string>& plugin_dirs) {

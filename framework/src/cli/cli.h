@@ -29,6 +29,12 @@ class Args {
 // --cache DIR, --no-cache.
 void read_execution_options(Args& args, RunOptions& opt);
 
+// Before a run writes into `out_dir`: a directory that holds a run of another pipeline or
+// configuration (its config.resolved.yaml differs from `g`'s) is refused, unless `force`, which
+// first removes that run's files (its state/ would otherwise be kept beside the new run's).
+// --resume is checked on its own (it must match).
+void claim_run_dir(const std::string& out_dir, const Graph& g, bool force);
+
 // A registry with every plugin on the search path (plus --plugin-path dirs) loaded.
 struct Environment {
   Registry registry;

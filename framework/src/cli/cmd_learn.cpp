@@ -39,6 +39,7 @@ an empty DIR, the stores are created from DATASET.
   --pipeline FILE     the learning pipeline (default DIR/learn.yaml; copied there when missing)
   --threads N         samples in parallel (default: the pipeline's settings.threads)
   --out RUNDIR        run directory (default runs/<pipeline>-learn-<timestamp>)
+  --force             replace a run of another pipeline or configuration in --out
   --set node.param=V  override a parameter (repeatable);  --var name=value  a pipeline variable
   --cache DIR | --no-cache   the output cache (default .homesight-cache)
 
@@ -91,6 +92,7 @@ int cmd_learn(Args& args, const std::vector<std::string>& plugin_dirs) {
   RunOptions opt;
   read_execution_options(args, opt);
   args.option("--out", opt.out_dir);
+  const bool force = args.flag("--force");
   LoadOptions load;
   load.sets = args.options("--set");
   load.vars = args.options("--var");
@@ -142,6 +144,7 @@ int cmd_learn(Args& args, const std::vector<std::string>& plugin_dirs) {
     if (!label.empty()) load.sets.push_back(n + ".label=" + yaml_string(label));
   }
   const Graph g = load_graph(pipeline, env.registry, load);
+  claim_run_dir(opt.out_dir, g, force);
   if (opt.out_dir.empty()) opt.out_dir = "runs/" + g.name + "-learn-" + timestamp();
   opt.plugins = env.plugins;
   opt.progress = isatty(STDERR_FILENO);

@@ -157,6 +157,8 @@ int cmd_run(Args& args, const std::vector<std::string>& plugin_dirs) {
                  "  --cache DIR             cache directory (default .homesight-cache)\n"
                  "  --no-cache              compute everything, read and write no cache\n"
                  "  --on-error skip|abort   per-sample failure policy (default: the pipeline's, skip)\n"
+                 "  --force                 replace the run in --out DIR even when it is another pipeline's\n"
+                 "                          or configuration's (refused otherwise)\n"
                  "  --resume                finish the run in --out DIR that was killed or interrupted: samples\n"
                  "                          computed before come from the cache; the results are those of an\n"
                  "                          uninterrupted run (nothing to do when DIR's run finished)\n"
@@ -184,6 +186,8 @@ int cmd_run(Args& args, const std::vector<std::string>& plugin_dirs) {
   }
   opt.taps = args.options("--tap");
   const bool resume = args.flag("--resume");
+  const bool force = args.flag("--force");
+  if (resume && force) throw config_error("--resume and --force contradict each other: --resume continues the run in --out, --force replaces it");
   SuperviseOptions supervision;
   bool isolate = args.flag("--isolate");
   if (args.option("--sample-timeout", value)) {
@@ -212,6 +216,7 @@ int cmd_run(Args& args, const std::vector<std::string>& plugin_dirs) {
       return failed ? kExitSamplesFailed : kExitOk;
     }
   }
+  if (!resume) claim_run_dir(opt.out_dir, g, force);
   if (opt.out_dir.empty()) opt.out_dir = default_run_dir(g);
   opt.plugins = env.plugins;
   opt.progress = isatty(STDERR_FILENO);

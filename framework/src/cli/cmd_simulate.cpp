@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <iostream>
 #include <sstream>
 
@@ -55,6 +56,7 @@ int parse_int(const std::string& option, const std::string& value, long long lo)
   }
   if (used != value.size() || value.empty()) throw config_error(option + " expects a whole number, got '" + value + "'");
   if (v < lo) throw config_error(option + " must be at least " + std::to_string(lo) + ", got " + value);
+  if (v > std::numeric_limits<int>::max()) throw config_error(option + " is too large: " + value);
   return static_cast<int>(v);
 }
 
@@ -159,7 +161,11 @@ int cmd_simulate(Args& args, const std::vector<std::string>& plugin_dirs) {
   if (args.option("--objects", value)) given["objects"] = parse_int("--objects", value, 1);
   if (args.option("--per-angle", value)) given["per_angle"] = parse_int("--per-angle", value, 1);
   if (args.option("--frames", value)) given["frames"] = parse_int("--frames", value, 1);
-  if (args.option("--threads", value)) threads = parse_int("--threads", value, 1);
+  if (args.option("--threads", value)) {
+    threads = parse_int("--threads", value, 1);
+    if (threads > kMaxThreads)
+      throw config_error("--threads must be from 1 to " + std::to_string(kMaxThreads) + ", got " + value);
+  }
   const bool rgbd = args.flag("--rgbd");
   for (const std::string& set : args.options("--set")) {
     const auto eq = set.find('=');

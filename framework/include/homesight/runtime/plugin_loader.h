@@ -19,7 +19,11 @@ struct PluginRecord {
 // plugins when installed), each entry of $HOMESIGHT_PLUGIN_PATH, then each --plugin-path.
 std::vector<std::string> plugin_search_path(const std::vector<std::string>& extra_dirs);
 
-// Load every plugin library (lib*.so) in `dirs` into `registry`. Refusals are recorded, not thrown.
+// Whether a directory entry is a plugin candidate: "libhomesight_*.so".
+bool is_plugin_file_name(const std::string& name);
+// Load every plugin library (libhomesight_*.so; other files are not opened) in `dirs` into
+// `registry`. Refusals (an entry that cannot be examined, a symlink loop) are recorded, not
+// thrown. A library that crashes while loading ends the process with a message naming it.
 std::vector<PluginRecord> load_plugins(Registry& registry, const std::vector<std::string>& dirs);
 // Load one library file.
 PluginRecord load_plugin_file(Registry& registry, const std::string& file);
