@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "cli.h"
+#include "config/yaml_tree.h"
 #include "homesight/error.h"
 #include "homesight/runtime/executor.h"
 #include "homesight/runtime/graph.h"
@@ -87,7 +88,13 @@ int cmd_learn(Args& args, const std::vector<std::string>& plugin_dirs) {
   std::string models, dataset, label, pipeline, value;
   if (!args.option("--models", models)) throw config_error("homesight learn needs --models DIR (see --help)");
   if (!args.option("--add", dataset)) throw config_error("homesight learn needs --add DATASET (see --help)");
-  args.option("--label", label);
+  if (args.option("--label", label)) {
+    // The label names the object in every model file and result: it must be a usable name.
+    if (label.find_first_not_of(" \t\r\n") == std::string::npos)
+      throw config_error("--label must name the object, not be empty");
+    if (config::invalid_utf8_at(label) != std::string::npos)
+      throw config_error("--label " + config::utf8_safe(label) + ": not valid UTF-8 text");
+  }
   const bool pipeline_given = args.option("--pipeline", pipeline);
   RunOptions opt;
   read_execution_options(args, opt);

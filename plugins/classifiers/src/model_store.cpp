@@ -1,6 +1,7 @@
 // The model store: node state and the model directory with its manifest.
 #include "model_store.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -40,6 +41,11 @@ RowMatrix read_matrix(std::istream& is, Eigen::Index rows, Eigen::Index cols, co
   } catch (const Error&) {
     throw data_error(what + ": truncated");
   }
+  // A NaN or infinite bin poisons every distance it enters, and was kept each time the store grew.
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw data_error(what + ": histogram " + std::to_string(i / std::size_t(cols)) + " has a non-finite value (" +
+                       (std::isnan(v[i]) ? "nan" : "inf") + ") in bin " + std::to_string(i % std::size_t(cols)));
   return Eigen::Map<const RowMatrix>(v.data(), rows, cols);
 }
 

@@ -167,3 +167,13 @@ TEST_CASE("homesight learn adds an object; the other objects' model files stay b
   CHECK(bad.exit_code != 0);
   CHECK(bad.err.find("knn_shape/objects/0001.bin") != std::string::npos);
 }
+
+TEST_CASE("homesight learn: an empty or non-UTF-8 --label is a config error") {
+  TempDir dir("homesight-learn-label");
+  for (const std::string& label : {std::string(""), std::string("  "), std::string("caf\xe9")}) {
+    const auto r = run_cli({"learn", "--models", dir / "models", "--add", dir.path(), "--label", label});
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("--label") != std::string::npos);
+  }
+}

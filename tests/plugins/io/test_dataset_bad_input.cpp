@@ -288,3 +288,22 @@ TEST_CASE("io.dataset_writer does not republish a cloud from outside the dataset
   CHECK_FALSE(fs::exists(tmp / "copy/cloud/x.pcd"));
   CHECK(test::read_file(tmp / "run/errors.json").find("index.jsonl:1") != std::string::npos);
 }
+
+TEST_CASE("a camera_pose that is not a rigid transform is that sample's data error") {
+  test::TempDir tmp("homesight-bad-dataset");
+  const std::string all = make_dataset(tmp);
+  const std::string dir = tmp / "ds";
+  fs::create_directories(dir + "/cloud");
+  fs::copy_file(all + "/cloud/s000.pcd", dir + "/cloud/x.pcd");
+  for (const char* pose : {"[[0,0,0,0],[0,0,0,0],[0,0,0,0],[0,0,0,0]]", "[[1,0,0,1e30],[0,1,0,0],[0,0,1,0],[0,0,0,1]]",
+                           "[[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]", "[[-1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"}) {
+    test::write_file(dir + "/index.jsonl", std::string("{\"id\":\"x\",\"cloud\":\"cloud/x.pcd\",\"camera_pose\":") + pose + "}\n");
+    const Error e = sample_error_of(dir);
+    INFO(pose << ": " << e.message());
+    CHECK(e.message().find("camera_pose is not a rigid transform") != std::string::npos);
+  }
+  test::write_file(dir + "/index.jsonl",
+                   "{\"id\":\"x\",\"cloud\":\"cloud/x.pcd\",\"camera_pose\":[[0,-1,0,2],[1,0,0,3],[0,0,1,0.5],[0,0,0,1]]}\n");
+  auto s = test::make_source("io.dataset", {{"path", dir}});
+  CHECK(s.frame(s.samples[0]).has_pose);
+}

@@ -212,6 +212,15 @@ Frame read_sample(const std::string& dir, const IndexEntry& e, bool allow_outsid
         throw sample_error(e, where(e), "camera_pose must be 4 rows of 4 numbers");
       for (int c = 0; c < 4; ++c) M(r, c) = rows[r][c].get<double>();
     }
+    // A pose is a rigid transform in metres: all zeros, 1e30 or NaN would silently place every
+    // point of the frame nowhere (or everywhere) on the map.
+    const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
+    if (!M.allFinite() || !M.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1)) ||
+        !(R.transpose() * R).isApprox(Eigen::Matrix3d::Identity(), 1e-4) || R.determinant() <= 0 ||
+        M.topRightCorner<3, 1>().norm() > 1e6)
+      throw sample_error(e, where(e),
+                         "camera_pose is not a rigid transform (finite, a rotation, a translation under 1e6 m, "
+                         "last row 0 0 0 1)");
     f.camera_pose.matrix() = M;
     f.has_pose = true;
   }
