@@ -8,6 +8,8 @@
   fuzz_rgbd_readers  mode byte + tests/fixtures/io PNGs (colour, 16-bit depth, masks), generated
                      8x6 PNGs, pose lines, 4x4 matrices, TUM lists, slambook pose files
   fuzz_model_store   mode byte + a knn state stream, an mlp state stream, a model store directory
+  fuzz_dataset       index.jsonl lines (good, escaping, hostile sizes) @@ a PCD @@ PNGs
+  fuzz_yaml_includes main.yaml @@ a.yaml @@ b.yaml with anchors, aliases and includes
 Usage: fuzz/make_seeds.py OUT
 """
 import glob
@@ -139,3 +141,27 @@ mlp += floats(inputs, 0.5) + floats(inputs, 2.0)
 mlp += struct.pack("<Q", 1) + struct.pack("<iiiii", 0, 0, inputs, hidden, outputs)
 mlp += floats(inputs * hidden + hidden + hidden * outputs + outputs, 0.1) + bstr('{"epochs":10}')
 put("fuzz_model_store", "mlp_state", b"\x01" + mlp)
+
+# --- io.dataset (index.jsonl @@ cloud/a.pcd @@ instance/a.png @@ class/a.png)
+good_pcd = pcd(["x", "y", "z", "rgba"], rgb, "binary", width=3, height=2)
+grey8 = png(3, 2, [bytes([0, 1, 2]), bytes([3, 4, 0])], 8, 0)
+for name, line in [
+        ("plain", {"id": "a", "cloud": "cloud/a.pcd", "width": 3, "height": 2}),
+        ("labels", {"id": "a", "cloud": "cloud/a.pcd", "class": "class/a.png", "width": 3, "height": 2,
+                    "camera_pose": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}),
+        ("escape", {"id": "a", "cloud": "../outside.pcd"}),
+        ("absolute", {"id": "a", "cloud": "/etc/passwd"}),
+        ("directory", {"id": "a", "cloud": "cloud"}),
+        ("device", {"id": "a", "cloud": "/dev/zero"})]:
+    put("fuzz_dataset", name, json.dumps(line).encode() + b"\n@@\n" + good_pcd + b"\n@@\n\n@@\n" + grey8)
+put("fuzz_dataset", "huge_header", json.dumps({"id": "a", "cloud": "cloud/a.pcd"}).encode() + b"\n@@\n" +
+    b"VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 65536\nHEIGHT 65536\nPOINTS 0\nDATA binary\n")
+
+# --- YAML aliases and includes (main.yaml @@ a.yaml @@ b.yaml)
+head = "sources:\n  test: {type: test.counter}\n"
+put("fuzz_yaml_includes", "aliases", "doc: &d [a, b]\nvars: {v: x}\n" + head + "nodes:\n  n: {type: test.noop, params: {}, inputs: {x: source.value}}\nextra: [*d, *d]\n@@\n@@\n")
+put("fuzz_yaml_includes", "laughs", "x0: &x0 [l, l, l]\nx1: &x1 [*x0, *x0, *x0]\nx2: &x2 [*x1, *x1, *x1]\n" + head + "@@\n@@\n")
+put("fuzz_yaml_includes", "includes", "include: [a.yaml, b.yaml]\n" + head + "@@\ninclude: b.yaml\nvars: {a: 1}\n@@\nvars: {b: \"${a}\"}\n")
+put("fuzz_yaml_includes", "diamond", "include: [a.yaml, a.yaml]\n" + head + "@@\ninclude: [b.yaml, b.yaml]\n@@\ndoc: leaf\n")
+put("fuzz_yaml_includes", "cycle", "include: a.yaml\n" + head + "@@\ninclude: main.yaml\n@@\n")
+put("fuzz_yaml_includes", "special", "include: /dev/zero\n" + head + "@@\n@@\n")

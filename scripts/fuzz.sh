@@ -17,7 +17,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 jobs="${FUZZ_JOBS:-2}"
 dir=build-fuzz
-targets="${FUZZ_TARGETS:-fuzz_graph_loader fuzz_pcd_reader fuzz_rgbd_readers fuzz_model_store}"
+targets="${FUZZ_TARGETS:-fuzz_graph_loader fuzz_pcd_reader fuzz_rgbd_readers fuzz_model_store fuzz_dataset fuzz_yaml_includes}"
 export CCACHE_BASEDIR="$PWD"
 export CCACHE_NOHASHDIR=1  # -g builds: the checkout path stays out of the hash
 
@@ -43,7 +43,7 @@ run_one() {
   local t="$1" corpus="$dir/corpus/$1" found="$dir/findings/$1"
   mkdir -p "$corpus" "$found"
   local dict=()
-  [ "$t" = fuzz_graph_loader ] && dict=(-dict=fuzz/yaml.dict)
+  [ "$t" = fuzz_graph_loader ] || [ "$t" = fuzz_yaml_includes ] && dict=(-dict=fuzz/yaml.dict)
   local seed=()
   [ -n "${FUZZ_SEED:-}" ] && seed=(-seed="$FUZZ_SEED")
   local budget=(-max_total_time="$seconds") runs
