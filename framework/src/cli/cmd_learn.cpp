@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "cli.h"
+#include "config/yaml_tree.h"
 #include "homesight/error.h"
 #include "homesight/runtime/executor.h"
 #include "homesight/runtime/graph.h"
@@ -39,6 +40,7 @@ an empty DIR, the stores are created from DATASET.
   --pipeline FILE     the learning pipeline (default DIR/learn.yaml; copied there when missing)
   --threads N         samples in parallel (default: the pipeline's settings.threads)
   --out RUNDIR        run directory (default runs/<pipeline>-learn-<timestamp>)
+  --force             replace a run of another pipeline or configuration in --out
   --set node.param=V  override a parameter (repeatable);  --var name=value  a pipeline variable
   --cache DIR | --no-cache   the output cache (default .homesight-cache)
 
@@ -86,11 +88,18 @@ int cmd_learn(Args& args, const std::vector<std::string>& plugin_dirs) {
   std::string models, dataset, label, pipeline, value;
   if (!args.option("--models", models)) throw config_error("homesight learn needs --models DIR (see --help)");
   if (!args.option("--add", dataset)) throw config_error("homesight learn needs --add DATASET (see --help)");
-  args.option("--label", label);
+  if (args.option("--label", label)) {
+    // The label names the object in every model file and result: it must be a usable name.
+    if (label.find_first_not_of(" \t\r\n") == std::string::npos)
+      throw config_error("--label must name the object, not be empty");
+    if (config::invalid_utf8_at(label) != std::string::npos)
+      throw config_error("--label " + config::utf8_safe(label) + ": not valid UTF-8 text");
+  }
   const bool pipeline_given = args.option("--pipeline", pipeline);
   RunOptions opt;
   read_execution_options(args, opt);
   args.option("--out", opt.out_dir);
+  const bool force = args.flag("--force");
   LoadOptions load;
   load.sets = args.options("--set");
   load.vars = args.options("--var");
@@ -142,6 +151,7 @@ int cmd_learn(Args& args, const std::vector<std::string>& plugin_dirs) {
     if (!label.empty()) load.sets.push_back(n + ".label=" + yaml_string(label));
   }
   const Graph g = load_graph(pipeline, env.registry, load);
+  claim_run_dir(opt.out_dir, g, force);
   if (opt.out_dir.empty()) opt.out_dir = "runs/" + g.name + "-learn-" + timestamp();
   opt.plugins = env.plugins;
   opt.progress = isatty(STDERR_FILENO);

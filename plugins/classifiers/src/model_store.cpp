@@ -1,10 +1,12 @@
 // The model store: node state and the model directory with its manifest.
 #include "model_store.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "homesight/atomic_file.h"
 #include "homesight/serialize.h"
 #include "state_io.h"
 
@@ -39,6 +41,11 @@ RowMatrix read_matrix(std::istream& is, Eigen::Index rows, Eigen::Index cols, co
   } catch (const Error&) {
     throw data_error(what + ": truncated");
   }
+  // A NaN or infinite bin poisons every distance it enters, and was kept each time the store grew.
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw data_error(what + ": histogram " + std::to_string(i / std::size_t(cols)) + " has a non-finite value (" +
+                       (std::isnan(v[i]) ? "nan" : "inf") + ") in bin " + std::to_string(i % std::size_t(cols)));
   return Eigen::Map<const RowMatrix>(v.data(), rows, cols);
 }
 
@@ -50,17 +57,7 @@ std::string object_bytes(const StoredObject& o) {
   return os.str();
 }
 
-void write_atomically(const fs::path& path, const std::string& bytes) {
-  fs::create_directories(path.parent_path());
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw data_error(tmp.string() + ": cannot write");
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!f) throw data_error(tmp.string() + ": write failed");
-  }
-  fs::rename(tmp, path);
-}
+void write_atomically(const fs::path& path, const std::string& bytes) { write_file_atomic(path.string(), bytes); }
 
 std::string read_bytes(const fs::path& path) {
   std::ifstream f(path, std::ios::binary);
