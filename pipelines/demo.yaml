@@ -10,7 +10,8 @@
 # copies of it cut by the image border, as the tour sees near objects) that answers only when
 # the nearest object is clearly nearer than the next (`scoring: ratio`); where shape cannot
 # decide (objects of one shape in several colours), opponent colour picks among shape's 3
-# nearest objects (figure 6-3's argument). Then the views of each object are fused by
+# nearest objects (figure 6-3's argument), unless shape finds the view unlike every object
+# (then unknown). Then the views of each object are fused by
 # sector around it (§6.3.4, figure 6-5). Not the thesis' majority of three features: measured on
 # this home (docs/recognition-quality.md), colour's own nearest neighbours are wrong on most tour
 # views (the tour's warm, dim, back-lit light moves them) and outvote shape; the thesis' online
@@ -80,10 +81,12 @@ nodes:
 
   # §6.2: nearest neighbour over every training view (squared chord); the answer is the nearest
   # view's object when the nearest view of any other object is at least 1/0.8 times farther
-  # (Lowe 2004's ratio). Its `nearest` output, from the same scan: shape's 3 nearest objects.
+  # (Lowe 2004's ratio). Its `nearest` output, from the same scan: shape's 3 nearest objects,
+  # when the same ratio sets a few nearest objects apart from the rest (`nearest_gap`); none
+  # for a view unlike every object, which then stays unknown.
   knn_sprh:
     type: classifiers.knn
-    params: {metric: squared_chord, selection: all, scoring: ratio, ratio: 0.8, nearest_labels: 3}
+    params: {metric: squared_chord, selection: all, scoring: ratio, ratio: 0.8, nearest_labels: 3, nearest_gap: 0.8}
     inputs: {histograms: sprh.histograms, frame: source.frame, segments: parts.segments}
 
   # Figure 6-3's argument: shape tells a chair from a sofa, colour a red chair from a blue one.

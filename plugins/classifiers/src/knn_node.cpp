@@ -92,9 +92,9 @@ class KnnNode : public Node {
                  "margin: those labels graded by 1 - d/threshold; ratio: the nearest model's label only, graded "
                  "by the distance ratio to the nearest model of another label; nearest_labels: the `nearest_labels` labels whose "
                  "nearest models are nearest, graded 1, (k-1)/k, ... (for fusion.veto) (docs/classifiers.md, \"Scoring\")");
-    c.param_float("nearest_gap", 0.0, "nearest output and scoring: nearest_labels — if > 0, only the labels before "
-                  "the first clear gap score: the first k (k ≤ nearest_labels) when the next label's nearest model "
-                  "is 1/nearest_gap times farther than the nearest label's; none when there is no such gap")
+    c.param_float("nearest_gap", 0.0, "nearest output and scoring: nearest_labels — if > 0, the labels score only "
+                  "when the n ≤ nearest_labels nearest are set apart: the next label's nearest model is 1/nearest_gap "
+                  "times farther than the nearest label's; else none (unknown)")
         .range(0.0, 1.0);
     c.param_int("nearest_labels", 3, "scoring: nearest_labels — how many labels, by their nearest model, score").range(1, 100000);
     c.param_float("ratio", 0.8, "scoring: ratio — the nearest label's score is 1 - (d1/d2)/ratio, unknown when "
@@ -346,10 +346,10 @@ class KnnNode : public Node {
   }
 
   // The labels ranked by their nearest model; the first k score (k - rank) / k. With a gap
-  // ratio, k is the smallest count (up to nearest_labels) whose next label is clearly farther,
-  // d1 / d(k+1) < gap — Lowe's ratio test over a group of labels: the view is one of these k
-  // objects (one shape in several colours) and no other. A view with no such gap — unlike every
-  // object, as background is — gets no labels.
+  // ratio they score only when some count n ≤ k of nearest labels is clearly nearer than the
+  // next, d1 / d(n+1) < gap — Lowe's ratio test over a group of labels: the view is one of a few
+  // objects (one shape in several colours), so another feature may choose among the k. A view
+  // with no such gap — unlike every object, as background is — gets no labels.
   void nearest_labels_score(const Eigen::VectorXf& nearest, Eigen::VectorXf& values) const {
     std::vector<Eigen::Index> order(static_cast<std::size_t>(nearest.size()));
     for (Eigen::Index l = 0; l < nearest.size(); ++l) order[static_cast<std::size_t>(l)] = l;
@@ -357,13 +357,12 @@ class KnnNode : public Node {
     int k = std::min<int>(nearest_k_, static_cast<int>(order.size()));
     if (nearest_gap_ > 0.0 && k > 0) {
       const float d1 = nearest[order[0]];
-      int group = 0;
-      for (int n = 1; n <= k && group == 0; ++n) {
-        if (std::size_t(n) >= order.size()) break;  // no label left to compare with
+      bool gap = false;
+      for (int n = 1; n <= k && !gap && std::size_t(n) < order.size(); ++n) {
         const float next = nearest[order[std::size_t(n)]];
-        if (std::isfinite(next) && next > 0.0f && d1 / next < float(nearest_gap_)) group = n;
+        gap = std::isfinite(next) && next > 0.0f && d1 / next < float(nearest_gap_);
       }
-      k = group;
+      if (!gap) k = 0;
     }
     for (int r = 0; r < k; ++r) {
       const Eigen::Index l = order[static_cast<std::size_t>(r)];

@@ -103,7 +103,7 @@ TEST_CASE("output nearest: the nearest_labels ranking from the same scan as the 
   CHECK_FALSE(admitted.process().has("nearest"));
 }
 
-TEST_CASE("nearest_gap: the nearest labels end at the first clear gap, none without one") {
+TEST_CASE("nearest_gap: the nearest labels score only when a few are set apart from the rest") {
   // Two chairs of one shape (0.10, 0.14), a sofa far off (0.80), a table farther (0.95).
   NodeHarness h(plugin_registry(), "classifiers.knn",
                 "metric: l2\nselection: all\nscoring: ratio\nnearest_labels: 3\nnearest_gap: 0.5");
@@ -117,12 +117,14 @@ TEST_CASE("nearest_gap: the nearest labels end at the first clear gap, none with
     h.input("histograms", Value::make(Histograms{histogram(vec({x, 0.5f}), "shape")}));
     return h.process().get<ScoresList>("nearest").at(0);
   };
-  // Between the chairs: d = 0.02, 0.02, 0.68 → the two chairs are the group (0.02/0.68 < 0.5).
+  // Between the chairs: d = 0.02, 0.02, 0.68 → the two chairs are set apart (0.02/0.68 < 0.5),
+  // so the 3 nearest labels score as without a gap ratio: which of them it is, another feature
+  // decides.
   Scores chairs = nearest(0.12f);
   REQUIRE(chairs.labels == std::vector<std::string>{"chair_blue", "chair_red", "sofa", "table"});
   CHECK(chairs.values[0] > 0.0f);
   CHECK(chairs.values[1] > 0.0f);
-  CHECK(chairs.values[2] == 0.0f);
+  CHECK(chairs.values[2] > 0.0f);
   CHECK(chairs.values[3] == 0.0f);
   // Unlike every object, far from all (d = 0.33, 0.33, 0.37, 0.48; no d1/d(k+1) < 0.5 for k ≤ 3):
   // no labels, so a colour pick among them answers unknown.
