@@ -220,6 +220,16 @@ TEST_CASE("a re-run resumes: finished points are skipped, the rest run, the tabl
   const auto other = test::run_cli(cli({"sweep", dir / "p.yaml", "--grid", "met.metric=absolute", "--out", dir / "S"}));
   CHECK(other.exit_code == 2);
   CHECK(other.err.find("holds a different sweep") != std::string::npos);
+
+  // The same sweep of an edited pipeline file is refused too: its finished points came from the
+  // old configuration.
+  std::string edited = kPipeline;
+  edited.replace(edited.find("count: 6"), 8, "count: 5");
+  test::write_file(dir / "p.yaml", edited);
+  const auto changed = test::run_cli(args);
+  CHECK(changed.exit_code == 2);
+  CHECK(changed.err.find("config_digest differs") != std::string::npos);
+  CHECK(test::read_file(dir / "S/table.csv") == table);
 }
 
 TEST_CASE("an invalid point stops the sweep before anything runs") {

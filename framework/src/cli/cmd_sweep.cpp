@@ -15,6 +15,7 @@
 
 #include "cli.h"
 #include "executor/files.h"
+#include "executor/hash.h"
 #include "homesight/runtime/executor.h"
 #include "sweep_batch.h"
 #include "sweep_dir.h"
@@ -117,10 +118,20 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
   }
   manifest["table_measures"] = table_measures;
   manifest["pipeline_file"] = path;
+  // The resolved configuration of every point, so that an edited pipeline file (or one of its
+  // includes) is not taken for the sweep whose points finished before.
+  exec::Hasher config;
+  for (const Graph& g : graphs) config.add(g.resolved_yaml);
+  manifest["config_digest"] = config.done().hex();
   const Json existing = read_json_file(out_dir + "/sweep.json");
   if (!existing.is_null() && manifest_identity(existing) != manifest_identity(manifest))
     throw config_error("'" + out_dir + "' holds a different sweep (its sweep.json differs in pipeline, axes, " +
                        "points, --set, --var or --measure); use another --out");
+  // Sweep directories written before the digest was recorded carry none: they resume as before.
+  if (!existing.is_null() && existing.contains("config_digest") && existing["config_digest"] != manifest["config_digest"])
+    throw config_error("'" + out_dir + "' holds this sweep run with another configuration (the pipeline file or "
+                       "an include changed since: sweep.json's config_digest differs); use another --out, or "
+                       "remove the directory to run every point again");
   std::error_code ec;
   fs::create_directories(out_dir + "/points", ec);
   if (ec) throw internal_error("cannot create the sweep directory '" + out_dir + "': " + ec.message());
