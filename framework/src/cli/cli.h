@@ -60,5 +60,7 @@ int cmd_learn(Args& args, const std::vector<std::string>& plugin_dirs);
 int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs);
 int cmd_merge(Args& args, const std::vector<std::string>& plugin_dirs);
 int cmd_report(Args& args, const std::vector<std::string>& plugin_dirs);
+// ROS 1 (plugins/ros/src/cli/); without ROS at build time they only say so.
+int cmd_bag(Args& args, const std::vector<std::string>& plugin_dirs);
 
 }  // namespace homesight::cli

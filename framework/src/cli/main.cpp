@@ -26,6 +26,7 @@ commands:
   sweep PIPELINE     run a pipeline over a grid of parameter values (--grid, --zip, --shard)
   merge DIR...       join a sweep's shard directories into table.csv and table.md
   report DIR         write DIR/report.html about a run or sweep directory (self-contained HTML)
+  bag BAG            list a ROS 1 bag's topics, types, counts and rates (builds with ROS only)
 
 Run `homesight <command> --help` for a command's options.
 exit codes: 0 ok, 2 config error (nothing ran), 3 some samples failed, 1 anything else
@@ -98,11 +99,12 @@ int main(int argc, char** argv) {
     if (command == "sweep") return cli::cmd_sweep(parsed, plugin_dirs);
     if (command == "merge") return cli::cmd_merge(parsed, plugin_dirs);
     if (command == "report") return cli::cmd_report(parsed, plugin_dirs);
+    if (command == "bag") return cli::cmd_bag(parsed, plugin_dirs);
   } catch (...) {
     return cli::report_exception(std::current_exception());
   }
   std::cerr << "error: unknown command '" << command << "'"
-            << did_you_mean(command, {"run", "validate", "inspect", "graph", "plugins", "simulate", "learn", "sweep", "merge", "report"}) << "\n"
+            << did_you_mean(command, {"run", "validate", "inspect", "graph", "plugins", "simulate", "learn", "sweep", "merge", "report", "bag"}) << "\n"
             << kUsage;
   return cli::kExitConfig;
 }
