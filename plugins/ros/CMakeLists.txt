@@ -1,6 +1,11 @@
 # The ros plugin (io.rosbag) and the `homesight bag` / `homesight ros` commands, built only when
 # Debian's ROS 1 packages are installed (scripts/setup.sh installs them). Without them the rest of
 # homesight builds as before, and the ROS tests skip.
+option(HOMESIGHT_ROS "Build the ROS 1 plugin and commands when the packages are found" ON)
+if(NOT HOMESIGHT_ROS)
+  message(STATUS "homesight: ROS 1 support off (HOMESIGHT_ROS=OFF); io.rosbag and `homesight bag` are not built")
+  return()
+endif()
 find_package(PkgConfig QUIET)
 set(homesight_ros_missing "")
 if(PkgConfig_FOUND)
