@@ -10,6 +10,7 @@ TEST_CASE("io.rosbag (skipped: built without ROS 1)") {
 }
 #else
 #include <cmath>
+#include <opencv2/core.hpp>
 
 #include "bag/bag_source.h"
 
@@ -202,5 +203,118 @@ TEST_CASE("homesight bag lists topics, types, counts and rates") {
   const auto missing = homesight::test::run_cli({"bag", tmp / "nothing.bag"});
   CHECK(missing.exit_code == 2);
   CHECK(contains(missing.err, "nothing.bag does not exist"));
+}
+#endif
+
+#ifdef HOMESIGHT_WITH_ROS
+#include <nav_msgs/Odometry.h>
+#include <pcl_conversions/pcl_conversions.h>
+
+namespace {
+
+// A 4x3 frame at t = 1.25 s between two poses (t = 1.0 s at the origin, t = 1.5 s 1 m along x,
+// turned 90° about z) on /tf and on /odom, and the same points as an organized PointCloud2.
+void write_small_bag(const std::string& path) {
+  rosbag::Bag bag(path, rosbag::bagmode::Write);
+  const ros::Time t(1, 250000000);
+  cv::Mat color(3, 4, CV_8UC3, cv::Scalar(10, 20, 30));
+  cv::Mat depth(3, 4, CV_16UC1, cv::Scalar(1500));
+  bag.write(kColor, t, image_msg(color, "bgr8", t));
+  bag.write(kDepth, t, image_msg(depth, "16UC1", t));
+  sensor_msgs::CameraInfo info;
+  info.header.stamp = t;
+  info.width = 4, info.height = 3;
+  info.K = {2.0, 0, 1.5, 0, 2.0, 1.0, 0, 0, 1};
+  bag.write(kInfo, t, info);
+  for (int i = 0; i < 2; ++i) {
+    const ros::Time ti(1, i ? 500000000 : 0);
+    const double s = std::sin(i * M_PI / 4), c = std::cos(i * M_PI / 4);  // half of 90° about z
+    tf2_msgs::TFMessage tf;
+    geometry_msgs::TransformStamped ts;
+    ts.header.stamp = ti;
+    ts.header.frame_id = "map";
+    ts.child_frame_id = kCameraFrame;
+    ts.transform.translation.x = i;
+    ts.transform.rotation.z = s, ts.transform.rotation.w = c;
+    tf.transforms.push_back(ts);
+    bag.write("/tf", ti, tf);
+    nav_msgs::Odometry odom;
+    odom.header.stamp = ti;
+    odom.header.frame_id = "odom";
+    odom.pose.pose.position.x = i;
+    odom.pose.pose.orientation.z = s, odom.pose.pose.orientation.w = c;
+    bag.write("/odom", ti, odom);
+  }
+  pcl::PointCloud<pcl::PointXYZRGB> pc(4, 3);
+  for (std::size_t i = 0; i < pc.size(); ++i) {
+    pc[i].x = float(i), pc[i].y = 0.5f, pc[i].z = 2.0f;
+    pc[i].r = 200, pc[i].g = 100, pc[i].b = std::uint8_t(i);
+  }
+  sensor_msgs::PointCloud2 msg;
+  pcl::toROSMsg(pc, msg);
+  msg.header.stamp = t;
+  bag.write("/camera/points", t, msg);
+  bag.close();
+}
+
+}  // namespace
+
+TEST_CASE("io.rosbag interpolates /tf and odometry at the image stamp; PointCloud2 topics") {
+  homesight::test::TempDir tmp("homesight-rosbag-small");
+  const std::string bag = tmp / "small.bag";
+  write_small_bag(bag);
+  const std::string images = std::string("path: '") + bag + "', color_topic: " + kColor + ", depth_topic: " + kDepth +
+                             ", info_topic: " + kInfo;
+  // Halfway in time: halfway along x, 45° about z.
+  const Eigen::AngleAxisd half(M_PI / 4, Eigen::Vector3d::UnitZ());
+  {
+    NodeHarness r(registry(), "io.rosbag", "{" + images + ", world_frame: map}");
+    const auto s = enumerate(r);
+    REQUIRE(s.size() == 1);
+    CHECK(s[0].id == "1.250000000");
+    const Frame f = read_one(r, s[0]);
+    REQUIRE(f.has_pose);
+    CHECK(f.camera_pose.translation().x() == doctest::Approx(0.5));
+    CHECK((f.camera_pose.linear() - half.toRotationMatrix()).cwiseAbs().maxCoeff() < 1e-9);
+    CHECK(f.intrinsics.fx == 2.0);
+    CHECK(f.intrinsics.cx == 1.5);
+    const auto& p = (*f.cloud)[0];  // u = 0, v = 0, z = 1.5 m
+    CHECK(p.z == doctest::Approx(1.5));
+    CHECK(p.x == doctest::Approx((0 - 1.5) * 1.5 / 2.0));
+    CHECK(p.r == 30);
+    CHECK(p.b == 10);
+  }
+  {
+    // The camera 0.3 m above the base, looking along the base's x axis.
+    NodeHarness r(registry(), "io.rosbag", "{" + images + ", odom_topic: /odom, mounting: [0, 0, 0.3, -0.5, 0.5, -0.5, 0.5]}");
+    const auto s = enumerate(r);
+    const Frame f = read_one(r, s[0]);
+    REQUIRE(f.has_pose);
+    Eigen::Isometry3d mount = Eigen::Isometry3d::Identity();
+    mount.translation() = Eigen::Vector3d(0, 0, 0.3);
+    mount.linear() = Eigen::Quaterniond(0.5, -0.5, 0.5, -0.5).toRotationMatrix();
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+    base.translation() = Eigen::Vector3d(0.5, 0, 0);
+    base.linear() = half.toRotationMatrix();
+    CHECK(((base * mount).matrix() - f.camera_pose.matrix()).cwiseAbs().maxCoeff() < 1e-9);
+    // The optical axis (camera z) points along the base's heading (45° in the world).
+    const Eigen::Vector3d z = f.camera_pose.linear().col(2);
+    CHECK(z.x() == doctest::Approx(std::cos(M_PI / 4)));
+    CHECK(z.y() == doctest::Approx(std::sin(M_PI / 4)));
+  }
+  {
+    NodeHarness r(registry(), "io.rosbag", std::string("{path: '") + bag + "', cloud_topic: /camera/points, info_topic: " + kInfo + "}");
+    const auto s = enumerate(r);
+    REQUIRE(s.size() == 1);
+    const Frame f = read_one(r, s[0]);
+    CHECK_FALSE(f.has_pose);
+    REQUIRE(f.organized());
+    CHECK(f.cloud->width == 4);
+    CHECK(f.intrinsics.fx == 2.0);
+    CHECK((*f.cloud)[5].x == 5.0f);
+    CHECK((*f.cloud)[5].z == 2.0f);
+    CHECK((*f.cloud)[5].r == 200);
+    CHECK((*f.cloud)[5].b == 5);
+  }
 }
 #endif
