@@ -12,6 +12,8 @@ namespace homesight::classifiers {
 namespace {
 const Magic kMlpMagic{'H', 'S', 'M', 'L', 'P', 0, 0, 0};
 constexpr std::uint32_t kMlpVersion = 1;
+const Magic kSetMagic{'H', 'S', 'M', 'L', 'P', 'S', 'E', 'T'};
+constexpr std::uint32_t kSetVersion = 1;
 }  // namespace
 
 std::string MlpModel::layout_text() const {
@@ -135,6 +137,86 @@ MlpModel MlpModel::read_unchecked(std::istream& is, int hidden, const std::strin
     m.networks.push_back(std::move(t));
   }
   if (is.peek() != std::char_traits<char>::eof()) throw data_error(what + ": unexpected bytes after the last network");
+  return m;
+}
+
+void MlpTrainingSet::write(std::ostream& os) const {
+  write_header(os, kSetMagic, kSetVersion);
+  bin::write<std::uint64_t>(os, labels.size());
+  for (const auto& l : labels) bin::write_string(os, l);
+  bin::write<std::uint64_t>(os, blocks.size());
+  for (const auto& b : blocks) {
+    bin::write_string(os, b.feature);
+    bin::write<std::int32_t>(os, b.bins);
+  }
+  bin::write<std::uint64_t>(os, static_cast<std::uint64_t>(x.rows()));
+  bin::write<std::uint64_t>(os, static_cast<std::uint64_t>(x.cols()));
+  bin::write_vector(os, y);
+  os.write(reinterpret_cast<const char*>(x.data()), static_cast<std::streamsize>(x.size() * sizeof(float)));
+}
+
+MlpTrainingSet MlpTrainingSet::read(std::istream& is, const std::string& what) {
+  return reading(what, [&] {
+    read_header(is, kSetMagic, kSetVersion, what);
+    MlpTrainingSet s;
+    const auto nl = bin::read<std::uint64_t>(is);
+    if (nl > bin::kMaxElements) throw data_error(what + ": corrupt label count");
+    for (std::uint64_t i = 0; i < nl; ++i) s.labels.push_back(bin::read_string(is));
+    const auto nb = bin::read<std::uint64_t>(is);
+    if (nb > bin::kMaxElements) throw data_error(what + ": corrupt input layout");
+    std::uint64_t total = 0;
+    for (std::uint64_t i = 0; i < nb; ++i) {
+      InputBlock b;
+      b.feature = bin::read_string(is);
+      b.bins = bin::read<std::int32_t>(is);
+      if (b.bins <= 0) throw data_error(what + ": corrupt input layout");
+      total += static_cast<std::uint64_t>(b.bins);
+      s.blocks.push_back(b);
+    }
+    const auto rows = bin::read<std::uint64_t>(is), cols = bin::read<std::uint64_t>(is);
+    if (cols != total || rows > bin::kMaxElements) throw data_error(what + ": corrupt matrix shape");
+    s.y = bin::read_vector<int>(is);
+    if (s.y.size() != rows) throw data_error(what + ": " + std::to_string(s.y.size()) + " labels for " + std::to_string(rows) + " rows");
+    for (int l : s.y)
+      if (l < 0 || static_cast<std::uint64_t>(l) >= nl) throw data_error(what + ": label index out of range");
+    s.x.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
+    if (!is.read(reinterpret_cast<char*>(s.x.data()), static_cast<std::streamsize>(s.x.size() * sizeof(float))))
+      throw data_error(what + ": truncated binary data");
+    return s;
+  });
+}
+
+MlpModel train_mlp_model(MlpTrainingSet set, int folds, int inits, std::uint64_t seed, const MlpTrainSettings& settings) {
+  MlpModel m;
+  m.labels = std::move(set.labels);
+  m.blocks = std::move(set.blocks);
+  RowMatrix& x = set.x;
+  const std::vector<int>& y = set.y;
+  m.fit_standardisation(x);
+  m.standardise_rows(x);
+  const int classes = static_cast<int>(m.labels.size());
+  for (int f = 0; f < folds; ++f) {
+    const Split split = split_fold(y, classes, settings.validation_fraction, mix_seed(seed, 1, static_cast<std::uint64_t>(f)));
+    for (int i = 0; i < inits; ++i) {
+      MlpTrainResult r = train_mlp(x, y, classes, split, mix_seed(seed, 2, static_cast<std::uint64_t>(i)), settings);
+      TrainedNetwork t;
+      t.fold = f, t.init = i;
+      t.summary = {{"fold", f},
+                   {"init", i},
+                   {"epochs", r.epochs},
+                   {"best_epoch", r.best_epoch},
+                   {"stop", r.stop},
+                   {"train_samples", r.train_count},
+                   {"validation_samples", r.validation_count},
+                   {"train_mse", r.train_mse},
+                   {"validation_mse", r.validation_mse},
+                   {"train_accuracy", r.train_accuracy},
+                   {"validation_accuracy", r.validation_accuracy}};
+      t.train_ms = r.ms;
+      t.net = std::move(r.network);
+      m.networks.push_back(std::move(t));
+    }
+  }
   return m;
 }
 

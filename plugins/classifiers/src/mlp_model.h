@@ -8,6 +8,7 @@
 
 #include "homesight/json.h"
 #include "mlp_network.h"
+#include "mlp_training.h"
 
 namespace homesight::classifiers {
 
@@ -52,5 +53,25 @@ struct MlpModel {
  private:
   static MlpModel read_unchecked(std::istream& is, int hidden, const std::string& what);
 };
+
+// What classifiers.mlp gathered from its training set: one row of raw (not yet standardised)
+// concatenated inputs per training view, its label index, the labels and the input layout. The
+// node can write it (param `export`), so that training can be measured and repeated on the
+// full-scale features without rendering and describing the training set again (bench/mlp).
+struct MlpTrainingSet {
+  std::vector<std::string> labels;  // sorted; y indexes them
+  std::vector<InputBlock> blocks;
+  RowMatrix x;
+  std::vector<int> y;
+
+  void write(std::ostream& os) const;
+  static MlpTrainingSet read(std::istream& is, const std::string& what);
+};
+
+// The §5.6 protocol on a training set: the standardisation from its rows, then `folds` random
+// 90/10 splits × `inits` initialisations, one network each (fold-major order). The networks are
+// independent, so they train side by side on `settings.threads` threads; each is the same
+// whatever the thread count.
+MlpModel train_mlp_model(MlpTrainingSet set, int folds, int inits, std::uint64_t seed, const MlpTrainSettings& settings);
 
 }  // namespace homesight::classifiers

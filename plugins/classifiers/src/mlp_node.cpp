@@ -1,5 +1,6 @@
 // classifiers.mlp: the feed-forward network classifier (thesis §5.4, §5.6).
 #include <algorithm>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <set>
@@ -86,6 +87,10 @@ class MlpNode : public Node {
     c.param_float("delta_min", 1e-6, "Rprop smallest step Δmin").min(0.0);
     c.param_float("delta_max", 50.0, "Rprop largest step Δmax").min(0.0);
     c.param_string("label", "", "if set, every training view is labelled this (instead of its ground truth)");
+    c.param_string("export", "",
+                   "if set, the gathered training rows (raw concatenated inputs and labels) are also written to "
+                   "this file, and the labelled run views' rows appended to <file>.test, to measure training "
+                   "alone on them (bench/mlp)");
     c.param_int("threads", 2, "threads for training (the result is the same for any number)").range(1, 256);
     c.trainable();
   }
@@ -108,6 +113,7 @@ class MlpNode : public Node {
     inits_ = static_cast<int>(p.integer("inits"));
     seed_ = static_cast<std::uint64_t>(p.integer("seed"));
     label_ = p.string("label");
+    export_ = p.string("export");
   }
 
   // The fit streams (Node::fit_streams): a training sample leaves only its view's concatenated
@@ -165,44 +171,25 @@ class MlpNode : public Node {
                        " samples): a classifier needs at least 2")
           .node(name_);
 
-    MlpModel m;
-    m.labels.assign(distinct.begin(), distinct.end());
-    m.blocks = blocks;
+    MlpTrainingSet set;
+    set.labels.assign(distinct.begin(), distinct.end());
+    set.blocks = blocks;
     std::map<std::string, int> index;
-    for (std::size_t i = 0; i < m.labels.size(); ++i) index[m.labels[i]] = static_cast<int>(i);
-    RowMatrix x(static_cast<Eigen::Index>(rows.size()), rows.front().size());
-    std::vector<int> y(rows.size());
+    for (std::size_t i = 0; i < set.labels.size(); ++i) index[set.labels[i]] = static_cast<int>(i);
+    set.x.resize(static_cast<Eigen::Index>(rows.size()), rows.front().size());
+    set.y.resize(rows.size());
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      x.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
-      y[i] = index[view_labels[i]];
+      set.x.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
+      set.y[i] = index[view_labels[i]];
     }
     rows.clear();
-    m.fit_standardisation(x);
-    m.standardise_rows(x);
-
-    const int classes = static_cast<int>(m.labels.size());
-    for (int f = 0; f < folds_; ++f) {
-      const Split split = split_fold(y, classes, settings_.validation_fraction, mix_seed(seed_, 1, static_cast<std::uint64_t>(f)));
-      for (int i = 0; i < inits_; ++i) {
-        MlpTrainResult r = train_mlp(x, y, classes, split, mix_seed(seed_, 2, static_cast<std::uint64_t>(i)), settings_);
-        TrainedNetwork t;
-        t.fold = f, t.init = i;
-        t.summary = {{"fold", f},
-                     {"init", i},
-                     {"epochs", r.epochs},
-                     {"best_epoch", r.best_epoch},
-                     {"stop", r.stop},
-                     {"train_samples", r.train_count},
-                     {"validation_samples", r.validation_count},
-                     {"train_mse", r.train_mse},
-                     {"validation_mse", r.validation_mse},
-                     {"train_accuracy", r.train_accuracy},
-                     {"validation_accuracy", r.validation_accuracy}};
-        t.train_ms = r.ms;
-        t.net = std::move(r.network);
-        m.networks.push_back(std::move(t));
-      }
+    if (!export_.empty()) {
+      std::ofstream os(export_, std::ios::binary);
+      if (os) set.write(os);
+      if (!os) throw data_error("cannot write the training set to " + export_).node(name_).param("export");
+      std::ofstream(export_ + ".test", std::ios::binary | std::ios::trunc);  // this fit's run views follow
     }
+    MlpModel m = train_mlp_model(std::move(set), folds_, inits_, seed_, settings_);
     m.networks.front().summary["skipped_samples"] = skipped_;
     model_ = std::move(m);
     trained_ = true;
@@ -255,7 +242,10 @@ class MlpNode : public Node {
       s.labels = model_.labels;
       s.values = model_.predict(x, truth_segment == k ? &each : nullptr);
       s.confidence = s.values.size() ? s.values.maxCoeff() : 0.0f;
-      if (truth_segment == k) count_run_answer(frame->object_label, each);
+      if (truth_segment == k) {
+        count_run_answer(frame->object_label, each);
+        if (!export_.empty()) export_test_row(frame->object_label, lists, k);
+      }
       out.push_back(std::move(s));
     }
     ctx.out("scores", std::move(out));
@@ -330,11 +320,25 @@ class MlpNode : public Node {
     run_ensemble_right_ += best == want;
   }
 
+  // With `export`: a labelled run view's raw row, appended to `<export>.test` as its label index
+  // (int32, -1 for a label never learnt) and the row's floats, for bench/mlp's test recall.
+  void export_test_row(const std::string& label, const std::vector<const Histograms*>& lists, std::size_t segment) {
+    const auto it = std::find(model_.labels.begin(), model_.labels.end(), label);
+    const std::int32_t index = it == model_.labels.end() ? -1 : static_cast<std::int32_t>(it - model_.labels.begin());
+    Eigen::VectorXf x(model_.inputs());
+    concatenate(lists, segment, x);
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::ofstream os(export_ + ".test", std::ios::binary | std::ios::app);
+    os.write(reinterpret_cast<const char*>(&index), sizeof index);
+    os.write(reinterpret_cast<const char*>(x.data()), static_cast<std::streamsize>(x.size() * sizeof(float)));
+    if (!os) throw data_error("cannot write the test rows to " + export_ + ".test").node(name_).param("export");
+  }
+
   std::string name_ = kType;
   MlpTrainSettings settings_;
   int folds_ = 1, inits_ = 1;
   std::uint64_t seed_ = 1;
-  std::string label_;
+  std::string label_, export_;
   MlpModel model_;
   bool trained_ = false;
   std::size_t skipped_ = 0;

@@ -1,6 +1,9 @@
 // classifiers.mlp as a node: concatenated features, training views, persistence, the §5.6
 // protocol.
+#include <fstream>
+
 #include "classifier_fixtures.h"
+#include "mlp_model.h"
 
 using namespace homesight;
 using namespace homesight::test;
@@ -164,4 +167,34 @@ TEST_CASE("corrupt or mismatched network state is a clear error") {
     same.push_back(sample_of(single, t, "x" + std::to_string(i)));
   }
   CHECK_THROWS_WITH_AS(single.fit(same), doctest::Contains("at least 2"), Error);
+}
+
+TEST_CASE("export writes the rows the networks learnt, and the run views' rows") {
+  TempDir dir("homesight-mlp-export");
+  const std::string path = dir.path() + "/set.bin";
+  const auto views = toy_views(30, 9);
+  NodeHarness h(plugin_registry(), "classifiers.mlp",
+                "hidden: 6\nfolds: 2\ninits: 2\nmax_epochs: 40\nseed: 3\nexport: " + path);
+  h.fit(training_set(h, views));
+  std::ifstream is(path, std::ios::binary);
+  classifiers::MlpTrainingSet set = classifiers::MlpTrainingSet::read(is, path);
+  REQUIRE(set.x.rows() == 90);
+  CHECK(set.x.cols() == 10);
+  CHECK(set.labels == std::vector<std::string>{"chair", "lamp", "sofa"});
+  REQUIRE(set.blocks.size() == 2);
+  CHECK(set.blocks[1].feature == "colour");
+  CHECK(set.x.row(4).head(6) == views[4].shape.transpose());
+  CHECK(set.y[4] == 1);  // lamp
+  // Training the exported rows as the node does gives the node's networks, byte for byte.
+  classifiers::MlpTrainSettings settings;
+  settings.hidden = 6;
+  settings.max_epochs = 40;
+  classifiers::MlpModel m = classifiers::train_mlp_model(std::move(set), 2, 2, 3, settings);
+  m.networks.front().summary["skipped_samples"] = 0;
+  std::ostringstream os;
+  m.write(os);
+  CHECK(os.str() == state_of(h));
+  // Each labelled run view appends its label index and raw row.
+  for (int i = 0; i < 3; ++i) predict(h, views[static_cast<std::size_t>(i)]);
+  CHECK(std::filesystem::file_size(path + ".test") == 3 * (sizeof(std::int32_t) + 10 * sizeof(float)));
 }
