@@ -1,10 +1,12 @@
 // The trained classifiers.mlp ensemble: standardisation, prediction, versioned persistence.
 #include "mlp_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "homesight/serialize.h"
+#include "parallel.h"
 #include "state_io.h"
 
 namespace homesight::classifiers {
@@ -195,27 +197,39 @@ MlpModel train_mlp_model(MlpTrainingSet set, int folds, int inits, std::uint64_t
   m.fit_standardisation(x);
   m.standardise_rows(x);
   const int classes = static_cast<int>(m.labels.size());
-  for (int f = 0; f < folds; ++f) {
-    const Split split = split_fold(y, classes, settings.validation_fraction, mix_seed(seed, 1, static_cast<std::uint64_t>(f)));
-    for (int i = 0; i < inits; ++i) {
-      MlpTrainResult r = train_mlp(x, y, classes, split, mix_seed(seed, 2, static_cast<std::uint64_t>(i)), settings);
-      TrainedNetwork t;
-      t.fold = f, t.init = i;
-      t.summary = {{"fold", f},
-                   {"init", i},
-                   {"epochs", r.epochs},
-                   {"best_epoch", r.best_epoch},
-                   {"stop", r.stop},
-                   {"train_samples", r.train_count},
-                   {"validation_samples", r.validation_count},
-                   {"train_mse", r.train_mse},
-                   {"validation_mse", r.validation_mse},
-                   {"train_accuracy", r.train_accuracy},
-                   {"validation_accuracy", r.validation_accuracy}};
-      t.train_ms = r.ms;
-      t.net = std::move(r.network);
-      m.networks.push_back(std::move(t));
-    }
+  std::vector<Split> splits;
+  for (int f = 0; f < folds; ++f)
+    splits.push_back(split_fold(y, classes, settings.validation_fraction, mix_seed(seed, 1, static_cast<std::uint64_t>(f))));
+  // One network per thread, side by side: no synchronisation per epoch, so two threads train
+  // two networks in about the time of one. Leftover threads split each network's batch.
+  const int count = folds * inits;
+  const int side_by_side = std::max(1, std::min(settings.threads, count));
+  MlpTrainSettings each = settings;
+  each.threads = std::max(1, settings.threads / side_by_side);
+  std::vector<MlpTrainResult> results(static_cast<std::size_t>(count));
+  parallel_for(results.size(), side_by_side, [&](std::size_t k) {
+    const int f = static_cast<int>(k) / inits, i = static_cast<int>(k) % inits;
+    results[k] = train_mlp(x, y, classes, splits[static_cast<std::size_t>(f)], mix_seed(seed, 2, static_cast<std::uint64_t>(i)), each);
+  });
+  for (int k = 0; k < count; ++k) {
+    MlpTrainResult& r = results[static_cast<std::size_t>(k)];
+    const int f = k / inits, i = k % inits;
+    TrainedNetwork t;
+    t.fold = f, t.init = i;
+    t.summary = {{"fold", f},
+                 {"init", i},
+                 {"epochs", r.epochs},
+                 {"best_epoch", r.best_epoch},
+                 {"stop", r.stop},
+                 {"train_samples", r.train_count},
+                 {"validation_samples", r.validation_count},
+                 {"train_mse", r.train_mse},
+                 {"validation_mse", r.validation_mse},
+                 {"train_accuracy", r.train_accuracy},
+                 {"validation_accuracy", r.validation_accuracy}};
+    t.train_ms = r.ms;
+    t.net = std::move(r.network);
+    m.networks.push_back(std::move(t));
   }
   return m;
 }

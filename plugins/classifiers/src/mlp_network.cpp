@@ -9,7 +9,8 @@ namespace homesight::classifiers {
 namespace {
 
 // Numerically safe softmax of every row, in place.
-void softmax_rows(RowMatrix& a) {
+template <class M>
+void softmax_rows(M&& a) {
   for (Eigen::Index r = 0; r < a.rows(); ++r) {
     auto row = a.row(r).array();
     row = (row - row.maxCoeff()).exp();
@@ -41,14 +42,22 @@ void Mlp::initialise(std::uint64_t seed) {
 }
 
 // The three-layer network of thesis §5.4: sigmoid hidden units, softmax outputs, bias units.
+void Mlp::forward(const Eigen::Ref<const RowMatrix>& x, MlpWorkspace& ws) const {
+  // resize() keeps the buffer when the size is unchanged, so an epoch's batches reuse it.
+  ws.h.resize(x.rows(), shape_.hidden);
+  ws.h.noalias() = x * w1(theta_);
+  ws.h.rowwise() += b1(theta_);
+  sigmoid_in_place(ws.h);
+  ws.y.resize(x.rows(), shape_.outputs);
+  ws.y.noalias() = ws.h * w2(theta_);
+  ws.y.rowwise() += b2(theta_);
+  softmax_rows(ws.y);
+}
+
 RowMatrix Mlp::forward(const Eigen::Ref<const RowMatrix>& x) const {
-  RowMatrix h = x * w1(theta_);
-  h.rowwise() += b1(theta_);
-  sigmoid_in_place(h);
-  RowMatrix y = h * w2(theta_);
-  y.rowwise() += b2(theta_);
-  softmax_rows(y);
-  return y;
+  MlpWorkspace ws;
+  forward(x, ws);
+  return std::move(ws.y);
 }
 
 Eigen::VectorXf Mlp::forward_one(const Eigen::Ref<const Eigen::VectorXf>& x) const {
@@ -60,16 +69,17 @@ Eigen::VectorXf Mlp::forward_one(const Eigen::Ref<const Eigen::VectorXf>& x) con
   return y;
 }
 
-// Back-propagation (thesis §5.4.1) of the softmax cross-entropy.
 double Mlp::accumulate_gradient(const Eigen::Ref<const RowMatrix>& x, const int* labels,
                                 Eigen::Ref<Eigen::VectorXf> gradient) const {
-  // Forward.
-  RowMatrix h = x * w1(theta_);
-  h.rowwise() += b1(theta_);
-  sigmoid_in_place(h);
-  RowMatrix y = h * w2(theta_);
-  y.rowwise() += b2(theta_);
-  softmax_rows(y);
+  MlpWorkspace ws;
+  return accumulate_gradient(x, labels, gradient, ws);
+}
+
+// Back-propagation (thesis §5.4.1) of the softmax cross-entropy.
+double Mlp::accumulate_gradient(const Eigen::Ref<const RowMatrix>& x, const int* labels,
+                                Eigen::Ref<Eigen::VectorXf> gradient, MlpWorkspace& ws) const {
+  forward(x, ws);
+  RowMatrix& y = ws.y;
   // Softmax with cross-entropy: the output error is y − t.
   double loss = 0.0;
   for (Eigen::Index r = 0; r < y.rows(); ++r) {
@@ -77,17 +87,19 @@ double Mlp::accumulate_gradient(const Eigen::Ref<const RowMatrix>& x, const int*
     y(r, labels[r]) -= 1.0f;
   }
   const RowMatrix& d2 = y;
+  const RowMatrix& h = ws.h;
   Map gw2(gradient.data() + offset_w2(), shape_.hidden, shape_.outputs);
   RowMap gb2(gradient.data() + offset_b2(), shape_.outputs);
   gw2.noalias() += h.transpose() * d2;
   gb2 += d2.colwise().sum();
   // Back through the sigmoid: σ' = σ (1 − σ).
-  RowMatrix d1 = d2 * w2(theta_).transpose();
-  d1.array() *= h.array() * (1.0f - h.array());
+  ws.d1.resize(x.rows(), shape_.hidden);
+  ws.d1.noalias() = d2 * w2(theta_).transpose();
+  ws.d1.array() *= h.array() * (1.0f - h.array());
   Map gw1(gradient.data(), shape_.inputs, shape_.hidden);
   RowMap gb1(gradient.data() + offset_b1(), shape_.hidden);
-  gw1.noalias() += x.transpose() * d1;
-  gb1 += d1.colwise().sum();
+  gw1.noalias() += x.transpose() * ws.d1;
+  gb1 += ws.d1.colwise().sum();
   return loss;
 }
 

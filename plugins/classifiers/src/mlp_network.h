@@ -17,6 +17,12 @@ struct MlpShape {
   bool operator==(const MlpShape& o) const { return inputs == o.inputs && hidden == o.hidden && outputs == o.outputs; }
 };
 
+// Scratch matrices of a batch's forward and backward pass, kept between calls so that an epoch
+// allocates nothing (a matrix only grows, to the largest batch it has seen).
+struct MlpWorkspace {
+  RowMatrix h, y, d1;
+};
+
 class Mlp {
  public:
   using Map = Eigen::Map<Eigen::MatrixXf>;
@@ -36,6 +42,8 @@ class Mlp {
 
   // Softmax outputs for every row of x (rows = samples): returns rows × outputs.
   RowMatrix forward(const Eigen::Ref<const RowMatrix>& x) const;
+  // The same into ws.y (ws.h: the hidden activations), without allocating once ws is large enough.
+  void forward(const Eigen::Ref<const RowMatrix>& x, MlpWorkspace& ws) const;
   // One sample, without allocating a batch.
   Eigen::VectorXf forward_one(const Eigen::Ref<const Eigen::VectorXf>& x) const;
 
@@ -43,6 +51,8 @@ class Mlp {
   // of rows x with one-hot targets `labels` (output indices); returns that summed cross-entropy.
   double accumulate_gradient(const Eigen::Ref<const RowMatrix>& x, const int* labels,
                              Eigen::Ref<Eigen::VectorXf> gradient) const;
+  double accumulate_gradient(const Eigen::Ref<const RowMatrix>& x, const int* labels,
+                             Eigen::Ref<Eigen::VectorXf> gradient, MlpWorkspace& ws) const;
 
   // Views of the layers inside a parameter vector of this shape.
   ConstMap w1(const Eigen::VectorXf& p) const { return ConstMap(p.data(), shape_.inputs, shape_.hidden); }

@@ -30,28 +30,57 @@ std::vector<int> gather_labels(const std::vector<int>& labels, const std::vector
   return out;
 }
 
-// The full-batch gradient of the mean cross-entropy, summed chunk by chunk in chunk order.
-double batch_gradient(const Mlp& net, const RowMatrix& x, const std::vector<int>& labels, int threads,
-                      Eigen::VectorXf& gradient) {
-  const Eigen::Index n = x.rows();
-  const std::size_t chunks = static_cast<std::size_t>((n + kChunkRows - 1) / kChunkRows);
-  std::vector<Eigen::VectorXf> parts(chunks);
-  std::vector<double> losses(chunks, 0.0);
-  parallel_for(chunks, threads, [&](std::size_t c) {
-    const Eigen::Index r0 = static_cast<Eigen::Index>(c) * kChunkRows;
-    const Eigen::Index rows = std::min(kChunkRows, n - r0);
-    parts[c] = Eigen::VectorXf::Zero(net.shape().parameters());
-    losses[c] = net.accumulate_gradient(x.middleRows(r0, rows), labels.data() + r0, parts[c]);
-  });
-  gradient.setZero(net.shape().parameters());
-  double loss = 0.0;
-  for (std::size_t c = 0; c < chunks; ++c) {
-    gradient += parts[c];
-    loss += losses[c];
+// The full-batch gradient of the mean cross-entropy, summed chunk by chunk in chunk order. The
+// buffers live as long as a training, so that an epoch allocates nothing on one thread.
+class BatchGradient {
+ public:
+  BatchGradient(const Mlp& net, const RowMatrix& x, const std::vector<int>& labels, int threads)
+      : net_(net), x_(x), labels_(labels), threads_(threads),
+        chunks_(static_cast<std::size_t>((x.rows() + kChunkRows - 1) / kChunkRows)) {
+    const Eigen::Index p = net.shape().parameters();
+    parts_.assign(threads_ > 1 ? chunks_ : 1, Eigen::VectorXf(p));
+    losses_.assign(chunks_, 0.0);
+    if (threads_ > 1) workspaces_.resize(chunks_);
   }
-  if (n > 0) gradient /= static_cast<float>(n);
-  return n > 0 ? loss / static_cast<double>(n) : 0.0;
-}
+
+  double operator()(Eigen::VectorXf& gradient) {
+    const Eigen::Index n = x_.rows();
+    gradient.setZero(net_.shape().parameters());
+    if (threads_ <= 1) {
+      // Each chunk's gradient apart, then added: the same sums as the threaded order below.
+      for (std::size_t c = 0; c < chunks_; ++c) {
+        chunk(c, parts_[0], ws_);
+        gradient += parts_[0];
+      }
+    } else {
+      // Chunks run in any order on any thread, each into its own part; summed in chunk order.
+      parallel_for(chunks_, threads_, [&](std::size_t c) { chunk(c, parts_[c], workspaces_[c]); });
+      for (std::size_t c = 0; c < chunks_; ++c) gradient += parts_[c];
+    }
+    double loss = 0.0;
+    for (std::size_t c = 0; c < chunks_; ++c) loss += losses_[c];
+    if (n > 0) gradient /= static_cast<float>(n);
+    return n > 0 ? loss / static_cast<double>(n) : 0.0;
+  }
+
+ private:
+  void chunk(std::size_t c, Eigen::VectorXf& part, MlpWorkspace& ws) {
+    const Eigen::Index r0 = static_cast<Eigen::Index>(c) * kChunkRows;
+    const Eigen::Index rows = std::min(kChunkRows, x_.rows() - r0);
+    part.setZero();
+    losses_[c] = net_.accumulate_gradient(x_.middleRows(r0, rows), labels_.data() + r0, part, ws);
+  }
+
+  const Mlp& net_;
+  const RowMatrix& x_;
+  const std::vector<int>& labels_;
+  const int threads_;
+  const std::size_t chunks_;
+  std::vector<Eigen::VectorXf> parts_;
+  std::vector<double> losses_;
+  MlpWorkspace ws_;
+  std::vector<MlpWorkspace> workspaces_;
+};
 
 }  // namespace
 
@@ -83,9 +112,15 @@ Split split_fold(const std::vector<int>& labels, int classes, double validation_
 }
 
 Fit evaluate(const Mlp& net, const RowMatrix& x, const std::vector<int>& labels) {
+  MlpWorkspace ws;
+  return evaluate(net, x, labels, ws);
+}
+
+Fit evaluate(const Mlp& net, const RowMatrix& x, const std::vector<int>& labels, MlpWorkspace& ws) {
   Fit f;
   if (x.rows() == 0) return f;
-  const RowMatrix y = net.forward(x);
+  net.forward(x, ws);
+  const RowMatrix& y = ws.y;
   double se = 0.0;
   std::size_t right = 0;
   for (Eigen::Index r = 0; r < y.rows(); ++r) {
@@ -117,11 +152,13 @@ MlpTrainResult train_mlp(const RowMatrix& x, const std::vector<int>& labels, int
   net.initialise(init_seed);
   Rprop rprop(net.shape().parameters(), settings.rprop);
   Eigen::VectorXf gradient, best = net.parameters();
+  BatchGradient batch_gradient(net, xt, lt, settings.threads);
+  MlpWorkspace validation;
   double best_mse = std::numeric_limits<double>::infinity(), previous = best_mse;
   int rises = 0;
   r.stop = "max_epochs";
   for (int epoch = 1; epoch <= settings.max_epochs; ++epoch) {
-    const double loss = batch_gradient(net, xt, lt, settings.threads, gradient);
+    const double loss = batch_gradient(gradient);
     if (loss < 1e-7) {  // nothing left to learn: every training sample is right with certainty
       r.stop = "converged";
       if (xv.rows() == 0) best = net.parameters(), r.best_epoch = epoch - 1;
@@ -134,9 +171,9 @@ MlpTrainResult train_mlp(const RowMatrix& x, const std::vector<int>& labels, int
       r.best_epoch = epoch;
       continue;
     }
-    const double mse = evaluate(net, xv, lv).mse;
+    const double mse = evaluate(net, xv, lv, validation).mse;
     r.validation_curve.push_back(mse);
-    if (mse < best_mse) best_mse = mse, best = net.parameters(), r.best_epoch = epoch;
+    if (mse < best_mse) best_mse = mse, best = net.parameters(), r.best_epoch = epoch;  // a copy, no allocation
     rises = mse > previous ? rises + 1 : 0;
     previous = mse;
     if (rises >= settings.patience) {

@@ -48,6 +48,7 @@ struct Fit {
   double mse = 0, accuracy = 0;
 };
 Fit evaluate(const Mlp& net, const RowMatrix& x, const std::vector<int>& labels);
+Fit evaluate(const Mlp& net, const RowMatrix& x, const std::vector<int>& labels, MlpWorkspace& ws);
 
 // A well-mixed seed from a base seed and a purpose (fold k, initialisation k, ...).
 std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t purpose, std::uint64_t k);

@@ -198,3 +198,15 @@ TEST_CASE("export writes the rows the networks learnt, and the run views' rows")
   for (int i = 0; i < 3; ++i) predict(h, views[static_cast<std::size_t>(i)]);
   CHECK(std::filesystem::file_size(path + ".test") == 3 * (sizeof(std::int32_t) + 10 * sizeof(float)));
 }
+
+TEST_CASE("the protocol's networks trained side by side are those trained one after another") {
+  const auto views = toy_views(30, 11);
+  std::vector<std::string> states;
+  for (const char* threads : {"1", "2", "3", "5"}) {
+    NodeHarness h(plugin_registry(), "classifiers.mlp",
+                  std::string("hidden: 6\nfolds: 2\ninits: 2\nmax_epochs: 30\nthreads: ") + threads);
+    h.fit(training_set(h, views));
+    states.push_back(state_of(h));
+  }
+  for (const auto& s : states) CHECK(s == states.front());
+}
