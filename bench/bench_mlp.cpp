@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 
 #include "mlp_model.h"
 
@@ -29,17 +30,16 @@ std::string env(const char* name, const std::string& otherwise) {
   return v && *v ? v : otherwise;
 }
 
-const MlpTrainingSet& training_set() {
-  static const MlpTrainingSet set = [] {
-    const std::string path = env("HOMESIGHT_BENCH_MLP_SET", "out/bench-mlp/training_set.bin");
-    std::ifstream is(path, std::ios::binary);
-    if (!is) {
-      std::cerr << "bench_mlp: no training set at " << path << " (bench/mlp/run.sh writes it)\n";
-      std::exit(2);
-    }
-    return MlpTrainingSet::read(is, path);
+std::string set_path() { return env("HOMESIGHT_BENCH_MLP_SET", "out/bench-mlp/training_set.bin"); }
+
+// Null when there is no capture yet (scripts/bench.sh runs every bench: this one then skips).
+const MlpTrainingSet* training_set() {
+  static const std::unique_ptr<MlpTrainingSet> set = []() -> std::unique_ptr<MlpTrainingSet> {
+    std::ifstream is(set_path(), std::ios::binary);
+    if (!is) return nullptr;
+    return std::make_unique<MlpTrainingSet>(MlpTrainingSet::read(is, set_path()));
   }();
-  return set;
+  return set.get();
 }
 
 // The offline test's labelled views: label index (−1: never learnt) and raw row, one after another.
@@ -50,7 +50,7 @@ struct TestSet {
 
 TestSet test_set(Eigen::Index cols) {
   TestSet t;
-  std::ifstream is(env("HOMESIGHT_BENCH_MLP_SET", "out/bench-mlp/training_set.bin") + ".test", std::ios::binary);
+  std::ifstream is(set_path() + ".test", std::ios::binary);
   std::vector<float> data;
   std::int32_t label;
   Eigen::VectorXf row(cols);
@@ -64,7 +64,11 @@ TestSet test_set(Eigen::Index cols) {
 }
 
 void mlp_protocol(benchmark::State& state) {
-  const MlpTrainingSet& set = training_set();
+  if (!training_set()) {
+    state.SkipWithError(("no training set at " + set_path() + " (bench/mlp/run.sh captures it)").c_str());
+    return;
+  }
+  const MlpTrainingSet& set = *training_set();
   MlpTrainSettings settings;
   settings.threads = std::atoi(env("HOMESIGHT_BENCH_THREADS", "2").c_str());
   MlpModel model;
