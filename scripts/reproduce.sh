@@ -109,7 +109,11 @@ mkdir -p "$out/sweeps"
 
 py=python3
 tables="$here/reproduce_tables.py"
-measures() { "$py" "$tables" measures "$1" | sed 's/^/--measure\n/'; }
+measures() {  # NAME: its --measure options, one word a line
+  local list
+  list=$("$py" "$tables" measures "$1") || return 1
+  sed 's/^/--measure\n/' <<< "$list"
+}
 start=$(date +%s)
 count_points() { find "$out/sweeps" -name point.json 2>/dev/null | wc -l; }
 points_before=$(count_points)
@@ -117,9 +121,12 @@ points_before=$(count_points)
 sweep() {  # NAME PIPELINE (under pipelines/) ARGS...
   local name="$1" pipeline="$2"; shift 2
   if [ -n "$only" ] && [ "$only" != "$name" ]; then return 0; fi
-  local m=() g=()
-  mapfile -t m < <(measures "$name")
-  mapfile -t g < <("$py" "$tables" grid "$name")
+  local m=() g=() text
+  # Not `mapfile < <(...)`: a failing reproduce_tables.py must stop here, not sweep without axes.
+  text=$(measures "$name") || { echo "reproduce.sh: reproduce_tables.py measures $name failed" >&2; exit 1; }
+  [ -z "$text" ] || mapfile -t m <<< "$text"
+  text=$("$py" "$tables" grid "$name") || { echo "reproduce.sh: reproduce_tables.py grid $name failed" >&2; exit 1; }
+  [ -z "$text" ] || mapfile -t g <<< "$text"
   echo "== $name: homesight sweep $pipeline ${g[*]} $* (scale $scale)" >&2
   local t0=$(date +%s)
   set +e

@@ -724,7 +724,8 @@ def build(out, thesis):
                  ("single_view_object_recall", "object_recall")])
     cross_check(cmp, {k: v for (kind, k), v in appendix.items() if kind == "multi"},
                 [("multi_view_recall_pct", "recall_pct"), ("multi_view_correct_objects", "correct_objects")])
-    cmp.extra = demo_section(read_optional_sweep(out, "demo"), thesis, th_on_obj)
+    cmp.demo_row = read_optional_sweep(out, "demo")
+    cmp.extra = demo_section(cmp.demo_row, thesis, th_on_obj)
     cmps["6_3"] = cmp
 
     for tid, c in cmps.items():
@@ -882,6 +883,62 @@ def row_name(r):
     return "/".join(r.key)
 
 
+def headline_block(by, meta, thesis):
+    """The summary's lead: per headline figure of the thesis, ours, the thesis' and the difference."""
+    def best(tid, key, thesis_col):
+        rows = [r for r in by[tid].rows if r.ours is not None and r.ours.get(key) is not None]
+        ours = max((r.ours[key] for r in rows), default=None)
+        th = max((tnum(r.thesis.get(thesis_col, "")) or -1 for r in by[tid].rows if r.thesis is not None),
+                 default=None)
+        return ours, (None if th is None or th < 0 else th)
+
+    def line(what, ours, th, unit="%", fmt="%.1f", note=""):
+        d = None if ours is None or th is None else ours - th
+        return "| %s | %s | %s | %s | %s |" % (
+            what, "—" if ours is None else fmt_num(ours, fmt) + (" " + unit if unit else ""),
+            "—" if th is None else fmt_num(th, fmt) + (" " + unit if unit else ""),
+            "—" if d is None else fmt_delta(d), note)
+    s = ["## Headline: ours, the thesis', the difference\n",
+         "| figure | ours | thesis | Δ | how |", "|---|---|---|---|---|"]
+    geo = [r for r in by["4_2"].rows if r.key == ("Geometric",) and r.ours is not None]
+    if geo:
+        r = geo[0]
+        th = tnum((r.thesis or {}).get("recall_object_pct", "")) if r.thesis else None
+        s.append(line("segmentation, object recall (geometric)", r.ours.get("recall_object"), th, note=(
+            "Table 4.2; ours pixel-wise over every measured pixel, only kept candidates count")))
+        _, th_ms = by["4_2"].thesis_value([m for m in by["4_2"].measures if m.name == "ms_per_frame"][0], r)
+        s.append(line("segmentation, time per frame (geometric)", r.ours.get("ms_per_frame"), th_ms, "ms", "%.0f",
+                      "Table 4.2; the segmentation node alone, on this run's machine and load"))
+    for key, col, what in [("offline", "offline_pct", "network, offline (best combination)"),
+                           ("single_view_online", "single_view_online_pct", "network, single view online (best)"),
+                           ("multi_view_online", "multi_view_online_pct", "network, multi-view online (best)")]:
+        o, t = best("5_1", key, col)
+        s.append(line(what, o, t, note="Table 5.1, the best row of each side"))
+    th_obj = thesis.headline("online_objects") or 20
+    knn_best = max((r.ours.get("correct_objects") for tid in A_MULTI.values() for r in by[tid].rows
+                    if r.ours is not None and r.ours.get("correct_objects") is not None), default=None)
+    th_knn = max((tnum(r.thesis.get("correct_objects", "")) or -1 for tid in A_MULTI.values() for r in by[tid].rows
+                  if r.thesis is not None), default=None)
+    s.append(line("nearest neighbour (thesis' algorithm), objects labelled right on the map (best)", knn_best,
+                  None if th_knn is None or th_knn < 0 else th_knn, "", "%.0f",
+                  "Tables A.9–A.12 (of the thesis' %d objects); ours: map objects right" % th_obj))
+    demo = getattr(by["6_3"], "demo_row", None)
+    if demo is not None:
+        seen, rec = num(demo.get("recognition.true_objects")), num(demo.get("recognition.map_recall"))
+        right = None if seen is None or rec is None else round(rec * seen)
+        s.append(line("our classifier (pipelines/demo.yaml), objects labelled right on the map", right,
+                      None if th_knn is None or th_knn < 0 else th_knn, "", "%.0f",
+                      "below Table 6.3: of the %s objects the tour sees (the thesis: of %d)" % (
+                          fmt_num(seen, "%.0f"), th_obj)))
+    if meta.get("seconds") is not None:
+        s.append("| the whole reproduction, wall time | %s s on %s thread(s) | — | — | the thesis trained one network "
+                 "in about a day on one core (§5.6.4) |" % (meta.get("seconds"), meta.get("threads")))
+    s.append("| online pipeline, time per frame | — | 500 ms | — | not measured by the sweeps: "
+             "`bench/pipeline/run.sh --pipeline demo` (BENCHMARKS.md); the thesis §7.7 |")
+    s.append("")
+    return s
+
+
 def headline(cmps):
     """The summary's first block: per thesis table, how many of our recall-type cells are within
     5 points of the thesis or above, and the worst gaps."""
@@ -933,6 +990,7 @@ def summary(cmps, meta, sweeps, thesis):
     else:
         s.append("Per-table details (every row of ours beside the thesis' row of the same configuration) in "
                  "`table_*.md`. Thesis values: `%s`.\n" % thesis.path)
+    s += headline_block(by, meta, thesis)
     s += headline(cmps)
 
     # ---- our observations, with the thesis' equivalent computed from its tables ---------------
