@@ -92,6 +92,25 @@ Frustum tile_frustum(const Mat3& Rc, const Vec3& oc, float x0, float y0, float x
   return f;
 }
 
+// The depth beyond which a surface stays farther than max_depth whatever its noise, so its
+// depth is NaN: the Gaussian part is bounded (gauss_from_hash lies within ±2√3) and
+// quantisation moves the disparity by q/2 at most, so d < fb / z + 3.5·σ + q stays below
+// fb / max_depth. Pass 1 skips such a pixel's dropout probability and pass 2 its hashes and
+// divisions (the rooms' far walls and floor: a third of an offline frame's pixels) without
+// changing a byte; the 1 % slack and the whole q cover float rounding. No random stream is
+// shared between pixels, so skipping one shifts nothing else. The σ is pass 2's.
+float beyond_range_depth(const SensorModel& sensor) {
+  const float fb = static_cast<float>(sensor.disparity_focal * sensor.baseline);
+  const float q = static_cast<float>(sensor.subpixel);
+  const float sigma_d = static_cast<float>(sensor.noise_coefficient) * fb;
+  const float sigma_g =
+      sensor.quantise ? std::sqrt(std::max(0.0f, sigma_d * sigma_d - q * q / 12.0f)) : sigma_d;
+  const double reach = 3.5 * std::abs(static_cast<double>(sigma_g)) + (sensor.quantise ? q : 0.0);
+  const double d_max = 0.99 * static_cast<double>(fb) / sensor.max_depth - reach;
+  if (!(sensor.max_depth > 0.0) || !std::isfinite(sensor.max_depth) || !(fb > 0.0f) || !(d_max > 0.0)) return kInf;
+  return static_cast<float>(static_cast<double>(fb) / d_max);
+}
+
 // Irradiance, highlights and dropout probability at a visible surface point.
 struct Shading {
   Vec3 radiance;
@@ -99,8 +118,9 @@ struct Shading {
   float pdrop;
 };
 
+// pdrop is left at 1 (never read) when z > z_far (see beyond_range_depth).
 Shading shade(const Scene& scene, const SensorModel& sensor, const Primitive& prim, const Vec3& local,
-              const Vec3& world, Vec3 normal, const Vec3& view, float z) {
+              const Vec3& world, Vec3 normal, const Vec3& view, float z, float z_far) {
   const Material& m = scene.materials[prim.material];
   const Lighting& L = scene.light;
   if (normal.dot(view) < 0.0f) normal = -normal;  // thin parts seen from behind
@@ -148,7 +168,7 @@ Shading shade(const Scene& scene, const SensorModel& sensor, const Primitive& pr
   out.radiance = albedo.cwiseProduct(irradiance) + highlight + m.emission;
   out.irradiance = irradiance;
   // Depth dropout (see SensorModel).
-  if (m.no_depth) {
+  if (m.no_depth || z > z_far) {
     out.pdrop = 1.0f;
     return out;
   }
@@ -175,7 +195,7 @@ Shading shade(const Scene& scene, const SensorModel& sensor, const Primitive& pr
 // Pass 1: nearest hit per pixel, tile by tile (frustum-culled BVH candidates, nearest first).
 template <bool kShade>
 void trace(const Scene& scene, const Mat3& Rc, const Vec3& oc, const Intrinsics& K, const SensorModel* sensor,
-           Scratch& s) {
+           float z_far, Scratch& s) {
   const int W = K.width, H = K.height;
   setup_rays(scene, Rc, oc, s.rays);
   const float fx = static_cast<float>(K.fx), fy = static_cast<float>(K.fy);
@@ -219,7 +239,7 @@ void trace(const Scene& scene, const Mat3& Rc, const Vec3& oc, const Intrinsics&
             const Vec3 dw = Rc * dc;
             const Vec3 world = oc + best * dw;
             const Vec3 normal = p.R * local_normal(p.shape, p.size, local);
-            const Shading sh = shade(scene, *sensor, p, local, world, normal, -dw / dn, best);
+            const Shading sh = shade(scene, *sensor, p, local, world, normal, -dw / dn, best, z_far);
             rad[0] = sh.radiance[0], rad[1] = sh.radiance[1], rad[2] = sh.radiance[2];
             s.irradiance[0] += sh.irradiance[0], s.irradiance[1] += sh.irradiance[1], s.irradiance[2] += sh.irradiance[2];
             s.pdrop[idx] = sh.pdrop;
@@ -267,7 +287,8 @@ void cast_depth(const Scene& scene, const Eigen::Isometry3d& camera_to_map, cons
   const std::size_t n = static_cast<std::size_t>(K.width) * K.height;
   s.z.resize(n);
   s.prim.resize(n);
-  trace<false>(scene, camera_to_map.linear().cast<float>(), camera_to_map.translation().cast<float>(), K, nullptr, s);
+  trace<false>(scene, camera_to_map.linear().cast<float>(), camera_to_map.translation().cast<float>(), K, nullptr,
+               kInf, s);
   z = s.z;
   prim = s.prim;
 }
@@ -290,7 +311,8 @@ void render_frame(const Scene& scene, const Eigen::Isometry3d& camera_to_map, co
 
   // ---- Pass 1: geometry and shading.
   s.irradiance[0] = s.irradiance[1] = s.irradiance[2] = 0.0;
-  trace<true>(scene, Rc, oc, K, &sensor, s);
+  const float z_far = beyond_range_depth(sensor);
+  trace<true>(scene, Rc, oc, K, &sensor, z_far, s);
 
   const std::uint64_t seed = request.seed;
   const float fx = static_cast<float>(K.fx);
@@ -335,7 +357,7 @@ void render_frame(const Scene& scene, const Eigen::Isometry3d& camera_to_map, co
       const int idx = v * W + u;
       const float z = s.z[idx];
       s.znoisy[idx] = nan;
-      if (s.prim[idx] < 0 || shadowed[idx]) continue;
+      if (s.prim[idx] < 0 || shadowed[idx] || z > z_far) continue;
       const std::uint64_t key = pixel_key(seed, idx);
       const std::uint64_t h2 = stream(key, 2);
       // Discontinuity: a 4-neighbour more than edge_thr·z away (or a miss).
