@@ -16,6 +16,38 @@ const Magic kMlpMagic{'H', 'S', 'M', 'L', 'P', 0, 0, 0};
 constexpr std::uint32_t kMlpVersion = 1;
 const Magic kSetMagic{'H', 'S', 'M', 'L', 'P', 'S', 'E', 'T'};
 constexpr std::uint32_t kSetVersion = 1;
+
+// The labels and the input layout, which the model and the exported training set both start with.
+void write_layout(std::ostream& os, const std::vector<std::string>& labels, const std::vector<InputBlock>& blocks) {
+  bin::write<std::uint64_t>(os, labels.size());
+  for (const auto& l : labels) bin::write_string(os, l);
+  bin::write<std::uint64_t>(os, blocks.size());
+  for (const auto& b : blocks) {
+    bin::write_string(os, b.feature);
+    bin::write<std::int32_t>(os, b.bins);
+  }
+}
+
+// Reads what write_layout wrote; returns the layout's total number of inputs.
+int read_layout(std::istream& is, const std::string& what, std::vector<std::string>& labels,
+                std::vector<InputBlock>& blocks) {
+  const auto nl = bin::read<std::uint64_t>(is);
+  if (nl > bin::kMaxElements) throw data_error(what + ": corrupt label count");
+  for (std::uint64_t i = 0; i < nl; ++i) labels.push_back(bin::read_string(is));
+  const auto nb = bin::read<std::uint64_t>(is);
+  if (nb > bin::kMaxElements) throw data_error(what + ": corrupt input layout");
+  int total = 0;
+  for (std::uint64_t i = 0; i < nb; ++i) {
+    InputBlock b;
+    b.feature = bin::read_string(is);
+    b.bins = bin::read<std::int32_t>(is);
+    if (b.bins <= 0 || b.bins > std::numeric_limits<int>::max() - total)
+      throw data_error(what + ": corrupt input layout (block of " + std::to_string(b.bins) + " bins)");
+    total += b.bins;
+    blocks.push_back(b);
+  }
+  return total;
+}
 }  // namespace
 
 std::string MlpModel::layout_text() const {
@@ -58,13 +90,7 @@ Eigen::VectorXf MlpModel::predict(const Eigen::Ref<const Eigen::VectorXf>& x, st
 
 void MlpModel::write(std::ostream& os) const {
   write_header(os, kMlpMagic, kMlpVersion);
-  bin::write<std::uint64_t>(os, labels.size());
-  for (const auto& l : labels) bin::write_string(os, l);
-  bin::write<std::uint64_t>(os, blocks.size());
-  for (const auto& b : blocks) {
-    bin::write_string(os, b.feature);
-    bin::write<std::int32_t>(os, b.bins);
-  }
+  write_layout(os, labels, blocks);
   bin::write_vector(os, std::vector<float>(mean.data(), mean.data() + mean.size()));
   bin::write_vector(os, std::vector<float>(inv_std.data(), inv_std.data() + inv_std.size()));
   bin::write<std::uint64_t>(os, networks.size());
@@ -87,21 +113,7 @@ MlpModel MlpModel::read(std::istream& is, int hidden, const std::string& what) {
 MlpModel MlpModel::read_unchecked(std::istream& is, int hidden, const std::string& what) {
   read_header(is, kMlpMagic, kMlpVersion, what);
   MlpModel m;
-  const auto nl = bin::read<std::uint64_t>(is);
-  if (nl > bin::kMaxElements) throw data_error(what + ": corrupt label count");
-  for (std::uint64_t i = 0; i < nl; ++i) m.labels.push_back(bin::read_string(is));
-  const auto nb = bin::read<std::uint64_t>(is);
-  if (nb > bin::kMaxElements) throw data_error(what + ": corrupt input layout");
-  int total = 0;
-  for (std::uint64_t i = 0; i < nb; ++i) {
-    InputBlock b;
-    b.feature = bin::read_string(is);
-    b.bins = bin::read<std::int32_t>(is);
-    if (b.bins <= 0 || b.bins > std::numeric_limits<int>::max() - total)
-      throw data_error(what + ": corrupt input layout (block of " + std::to_string(b.bins) + " bins)");
-    total += b.bins;
-    m.blocks.push_back(b);
-  }
+  const int total = read_layout(is, what, m.labels, m.blocks);
   const auto mean = bin::read_vector<float>(is), inv = bin::read_vector<float>(is);
   if (static_cast<int>(mean.size()) != total || inv.size() != mean.size())
     throw data_error(what + ": corrupt standardisation (" + std::to_string(mean.size()) + " inputs for a layout of " +
@@ -144,13 +156,7 @@ MlpModel MlpModel::read_unchecked(std::istream& is, int hidden, const std::strin
 
 void MlpTrainingSet::write(std::ostream& os) const {
   write_header(os, kSetMagic, kSetVersion);
-  bin::write<std::uint64_t>(os, labels.size());
-  for (const auto& l : labels) bin::write_string(os, l);
-  bin::write<std::uint64_t>(os, blocks.size());
-  for (const auto& b : blocks) {
-    bin::write_string(os, b.feature);
-    bin::write<std::int32_t>(os, b.bins);
-  }
+  write_layout(os, labels, blocks);
   bin::write<std::uint64_t>(os, static_cast<std::uint64_t>(x.rows()));
   bin::write<std::uint64_t>(os, static_cast<std::uint64_t>(x.cols()));
   bin::write_vector(os, y);
@@ -161,26 +167,13 @@ MlpTrainingSet MlpTrainingSet::read(std::istream& is, const std::string& what) {
   return reading(what, [&] {
     read_header(is, kSetMagic, kSetVersion, what);
     MlpTrainingSet s;
-    const auto nl = bin::read<std::uint64_t>(is);
-    if (nl > bin::kMaxElements) throw data_error(what + ": corrupt label count");
-    for (std::uint64_t i = 0; i < nl; ++i) s.labels.push_back(bin::read_string(is));
-    const auto nb = bin::read<std::uint64_t>(is);
-    if (nb > bin::kMaxElements) throw data_error(what + ": corrupt input layout");
-    std::uint64_t total = 0;
-    for (std::uint64_t i = 0; i < nb; ++i) {
-      InputBlock b;
-      b.feature = bin::read_string(is);
-      b.bins = bin::read<std::int32_t>(is);
-      if (b.bins <= 0) throw data_error(what + ": corrupt input layout");
-      total += static_cast<std::uint64_t>(b.bins);
-      s.blocks.push_back(b);
-    }
+    const auto total = static_cast<std::uint64_t>(read_layout(is, what, s.labels, s.blocks));
     const auto rows = bin::read<std::uint64_t>(is), cols = bin::read<std::uint64_t>(is);
     if (cols != total || rows > bin::kMaxElements) throw data_error(what + ": corrupt matrix shape");
     s.y = bin::read_vector<int>(is);
     if (s.y.size() != rows) throw data_error(what + ": " + std::to_string(s.y.size()) + " labels for " + std::to_string(rows) + " rows");
     for (int l : s.y)
-      if (l < 0 || static_cast<std::uint64_t>(l) >= nl) throw data_error(what + ": label index out of range");
+      if (l < 0 || static_cast<std::uint64_t>(l) >= s.labels.size()) throw data_error(what + ": label index out of range");
     s.x.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
     if (!is.read(reinterpret_cast<char*>(s.x.data()), static_cast<std::streamsize>(s.x.size() * sizeof(float))))
       throw data_error(what + ": truncated binary data");
