@@ -80,7 +80,8 @@ for t in $targets; do
   if [ "$findings" -gt 0 ] || [ "$rc" != 0 ]; then
     status=1
     echo "fuzz: $t found something (exit $rc); the report, from $log:"
-    grep -E '==[0-9]+==|SUMMARY|fuzz check failed|runtime error|Test unit written' "$log" | head -20 || true
+    grep -E '==[0-9]+==|SUMMARY|fuzz check failed|runtime error|Test unit written|ParseDictionaryFile|ERROR' "$log" | head -20 ||
+      tail -5 "$log"  # no sanitizer report: libFuzzer refused to start (a bad flag or dictionary)
     find "$dir/findings/$t" -type f | sed 's/^/  input: /'
   fi
 done
