@@ -61,3 +61,36 @@ TEST_CASE("a truncated binary value is a data error, not garbage") {
   std::stringstream ss("\x05\x00", std::ios::in | std::ios::binary);
   CHECK_THROWS_AS(r.find_type("Histogram")->read(ss), Error);
 }
+
+TEST_CASE("segment indices are stored as runs: compact for row spans, exact in any order") {
+  Registry r;
+  const TypeOps* ops = r.find_type("Segments");
+  REQUIRE(ops);
+  Segments segs(2);
+  // 100 rows of a 640-wide image, 200 pixels each: 20,000 indices in 100 runs.
+  for (int row = 0; row < 100; ++row)
+    for (int col = 100; col < 300; ++col) segs[0].indices.push_back(row * 640 + col);
+  segs[1].indices = {9, 3, 4, 5, 0, 0, 8, 7, 2147483647};  // unsorted, repeated, the largest int
+  std::stringstream ss;
+  ops->write(Value::make(segs), ss);
+  CHECK(ss.str().size() < 2000);  // raw: 80,000 bytes for the first segment alone
+  const Value value = ops->read(ss);
+  const auto& back = value.get<Segments>();
+  REQUIRE(back.size() == 2);
+  CHECK(back[0].indices == segs[0].indices);
+  CHECK(back[1].indices == segs[1].indices);
+}
+
+TEST_CASE("a segment whose index runs disagree with its count is a data error") {
+  Registry r;
+  const TypeOps* ops = r.find_type("Segments");
+  Segments segs(1);
+  segs[0].indices = {4, 5, 6};
+  std::stringstream ss;
+  ops->write(Value::make(segs), ss);
+  std::string bytes = ss.str();
+  // Layout: list length (8), index count (8), run vector length (8), then start, length (4 + 4).
+  bytes[8] = 2;  // claims 2 indices, the run holds 3
+  std::stringstream bad(bytes);
+  CHECK_THROWS_AS(ops->read(bad), Error);
+}

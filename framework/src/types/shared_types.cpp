@@ -2,6 +2,7 @@
 #include "shared_types.h"
 
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "homesight/serialize.h"
@@ -90,15 +91,44 @@ Scores read_scores(std::istream& is) {
 }
 
 // --- Segment
+// Indices as runs of consecutive values (start, length): a candidate is a few hundred row spans
+// of the image, so the cache holds ~2 % of the raw list; any order round-trips exactly.
+void write_indices(std::ostream& os, const std::vector<int>& indices) {
+  std::vector<std::int32_t> runs;  // start, length, start, length, ...
+  for (const int i : indices) {
+    if (!runs.empty() && std::int64_t(runs[runs.size() - 2]) + runs.back() == i)
+      ++runs.back();
+    else
+      runs.insert(runs.end(), {i, 1});
+  }
+  bin::write<std::uint64_t>(os, indices.size());
+  bin::write_vector(os, runs);
+}
+std::vector<int> read_indices(std::istream& is) {
+  const auto n = bin::read<std::uint64_t>(is);
+  const auto runs = bin::read_vector<std::int32_t>(is);
+  if (n > bin::kMaxElements || runs.size() % 2 != 0) throw data_error("corrupt binary data: segment indices");
+  std::vector<int> indices;
+  indices.reserve(n);
+  for (std::size_t r = 0; r < runs.size(); r += 2) {
+    if (runs[r] < 0 || runs[r + 1] <= 0 || runs[r + 1] > static_cast<std::int64_t>(n - indices.size()) ||
+        runs[r] > std::numeric_limits<std::int32_t>::max() - (runs[r + 1] - 1))
+      throw data_error("corrupt binary data: segment index run");
+    for (std::int32_t k = 0; k < runs[r + 1]; ++k) indices.push_back(runs[r] + k);
+  }
+  if (indices.size() != n) throw data_error("corrupt binary data: segment index count");
+  return indices;
+}
+
 void write_segment(const Segment& s, std::ostream& os) {
-  bin::write_vector(os, s.indices);
+  write_indices(os, s.indices);
   bin::write(os, s.centroid.x()), bin::write(os, s.centroid.y()), bin::write(os, s.centroid.z());
   bin::write(os, s.bbox);
   bin::write(os, std::int32_t(s.part_of));
 }
 Segment read_segment(std::istream& is) {
   Segment s;
-  s.indices = bin::read_vector<int>(is);
+  s.indices = read_indices(is);
   float x = bin::read<float>(is), y = bin::read<float>(is), z = bin::read<float>(is);
   s.centroid = Eigen::Vector3f(x, y, z);
   s.bbox = bin::read<BoundingBox>(is);
