@@ -108,6 +108,8 @@ mkdir -p "$out/sweeps"
 [ -x "$bin" ] || { echo "reproduce.sh: no homesight binary at $bin (build first: scripts/test.sh)" >&2; exit 2; }
 
 py=python3
+# A bar on a terminal; in a log (nohup, Slurm) a line every 30 s with the batch, phase and ETA.
+if [ -t 2 ]; then progress=auto; else progress=log; fi
 tables="$here/reproduce_tables.py"
 measures() {  # NAME: its --measure options, one word a line
   local list
@@ -131,7 +133,7 @@ sweep() {  # NAME PIPELINE (under pipelines/) ARGS...
   local t0=$(date +%s)
   set +e
   "$bin" sweep "$root/pipelines/$pipeline" --var scale="$sim" "${g[@]}" "$@" "${m[@]}" \
-      --out "$out/sweeps/$name" --threads "$threads" --cache "$out/cache"
+      --out "$out/sweeps/$name" --threads "$threads" --cache "$out/cache" --progress "$progress"
   local rc=$?
   set -e
   # 3 = some samples failed (recorded per point in errors.json): the tables are still made.

@@ -118,6 +118,28 @@ TEST_CASE("--threads out of range or not a number is a config error, not an abor
   CHECK(r.err.find("settings.threads must be an int from 1 to 256") != std::string::npos);
 }
 
+TEST_CASE("--progress log prints whole lines naming the phase, the count and an ETA") {
+  test::TempDir tmp("homesight-cli-progress");
+  test::write_file(tmp / "p.yaml", "pipeline: p\nsources:\n  test: {type: test.counter, params: {count: 6}}\n"
+                                   "nodes:\n  wait: {type: test.slow, params: {ms: 40}, inputs: {x: source.value}}\n");
+  auto r = test::run_cli({"run", tmp / "p.yaml", "--out", tmp / "run", "--no-cache", "--progress", "log:0.05",
+                          "--plugin-path", test::test_plugin_dir()});
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.find("homesight: run: ") != std::string::npos);
+  CHECK(r.err.find("/6 samples (") != std::string::npos);
+  CHECK(r.err.find("ETA ") != std::string::npos);
+  CHECK(r.err.find("homesight: run: 6/6 samples in ") != std::string::npos);
+  CHECK(r.err.find('\r') == std::string::npos);  // no bar: a log keeps every line
+  for (const char* bad : {"loud", "log:", "log:-1", "log:2x"}) {
+    auto b = test::run_cli({"run", tmp / "p.yaml", "--out", tmp / "bad", "--progress", bad, "--plugin-path",
+                            test::test_plugin_dir()});
+    INFO(bad);
+    CHECK(b.exit_code == 2);
+    CHECK(b.err.find("--progress must be") != std::string::npos);
+  }
+}
+
 TEST_CASE("--out refuses the run directory of another pipeline or configuration without --force") {
   test::TempDir tmp("homesight-cli-out");
   const std::string pipe = "pipeline: p\nsources:\n  test: {type: test.counter, params: {count: 3}}\n"

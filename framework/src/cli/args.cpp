@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
 
@@ -46,6 +48,18 @@ std::vector<std::string> Args::positional() {
   return args_;
 }
 
+namespace {
+bool parse_seconds(const std::string& text, double& seconds) {
+  std::size_t used = 0;
+  try {
+    seconds = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return used == text.size() && seconds > 0 && seconds < 1e6;
+}
+}  // namespace
+
 void read_execution_options(Args& args, RunOptions& opt) {
   std::string value;
   opt.threads = 0;
@@ -64,6 +78,20 @@ void read_execution_options(Args& args, RunOptions& opt) {
   }
   args.option("--cache", opt.cache_dir);
   if (args.flag("--no-cache")) opt.use_cache = false;
+  // A bar needs a terminal; a log (a batch job's, reproduce.sh > file) keeps a line every 30 s.
+  std::string progress = "auto";
+  args.option("--progress", progress);
+  opt.progress_log_seconds = 0;
+  if (progress == "auto")
+    opt.progress = isatty(STDERR_FILENO);
+  else if (progress == "bar" || progress == "off")
+    opt.progress = progress == "bar";
+  else if (progress == "log")
+    opt.progress = false, opt.progress_log_seconds = 30;
+  else if (progress.rfind("log:", 0) == 0 && parse_seconds(progress.substr(4), opt.progress_log_seconds))
+    opt.progress = false;
+  else
+    throw config_error("--progress must be auto, bar, log, log:SECONDS or off, got '" + progress + "'");
 }
 
 void claim_run_dir(const std::string& out_dir, const Graph& g, bool force) {

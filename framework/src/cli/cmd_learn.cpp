@@ -43,6 +43,7 @@ an empty DIR, the stores are created from DATASET.
   --force             replace a run of another pipeline or configuration in --out
   --set node.param=V  override a parameter (repeatable);  --var name=value  a pipeline variable
   --cache DIR | --no-cache   the output cache (default .homesight-cache)
+  --progress auto|bar|log|off   progress on stderr (log: a line every 30 s)
 
 Exit 0 ok, 2 config error (nothing learnt), 3 some samples failed, 1 otherwise.
 )";
@@ -154,7 +155,6 @@ int cmd_learn(Args& args, const std::vector<std::string>& plugin_dirs) {
   claim_run_dir(opt.out_dir, g, force);
   if (opt.out_dir.empty()) opt.out_dir = "runs/" + g.name + "-learn-" + timestamp();
   opt.plugins = env.plugins;
-  opt.progress = isatty(STDERR_FILENO);
   fs::create_directories(dir);
   RunSummary s;
   try {

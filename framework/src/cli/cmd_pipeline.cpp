@@ -156,6 +156,8 @@ int cmd_run(Args& args, const std::vector<std::string>& plugin_dirs) {
                  "  --tap NODE.PORT         write every value of a port to DIR/taps/NODE.PORT.jsonl (repeatable)\n"
                  "  --cache DIR             cache directory (default .homesight-cache)\n"
                  "  --no-cache              compute everything, read and write no cache\n"
+                 "  --progress MODE         auto (a bar on a terminal, else nothing), bar, log (a line every\n"
+                 "                          30 s, or log:SECONDS: phase, samples, rate, ETA) or off\n"
                  "  --on-error skip|abort   per-sample failure policy (default: the pipeline's, skip)\n"
                  "  --force                 replace the run in --out DIR even when it is another pipeline's\n"
                  "                          or configuration's (refused otherwise)\n"
@@ -219,7 +221,6 @@ int cmd_run(Args& args, const std::vector<std::string>& plugin_dirs) {
   if (!resume) claim_run_dir(opt.out_dir, g, force);
   if (opt.out_dir.empty()) opt.out_dir = default_run_dir(g);
   opt.plugins = env.plugins;
-  opt.progress = isatty(STDERR_FILENO);
   opt.stop = &g_stop;
   auto execute = [&](const Isolation* isolation) {
     RunOptions o = opt;

@@ -57,6 +57,7 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
            "                           their results but timings), or every node's when the pipeline has no eval node\n"
            "  --set, --var             as for `run`, applied to every point (before the point's own values)\n"
            "  --cache DIR | --no-cache the cache the points share (default .homesight-cache)\n"
+           "  --progress MODE          auto, bar, log (a line every 30 s: batch or point, phase, samples, ETA) or off\n"
            "  --on-error skip|abort    per-sample failure policy\n"
            "  --resume                 finish a sweep that was killed or interrupted (what re-running into the same\n"
            "                           DIR does anyway; each point's samples computed before come from the cache)\n"
@@ -139,7 +140,7 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
 
   const std::vector<std::size_t> mine =
       sharded ? shard_points(points.size(), shard, shards) : shard_points(points.size(), 0, 1);
-  const bool tty = isatty(STDERR_FILENO);
+  const bool tty = base.progress;  // a bar is drawn: the point's head line goes above it
   std::cerr << "homesight: sweep of " << points.size() << " point" << (points.size() == 1 ? "" : "s");
   if (sharded) std::cerr << "; shard " << shard << "/" << shards << " runs " << mine.size();
   std::cerr << "\n";
@@ -165,7 +166,6 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
   }
   RunOptions common = base;
   common.plugins = env.plugins;
-  common.progress = tty;
   common.timing_table = false;
   common.stop = &g_sweep_stop;
   auto report = [&](std::size_t n, const Json& record) {
@@ -186,6 +186,8 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
     if (tty) std::cerr << head_of(n) << "\n";
     RunOptions opt = common;
     opt.out_dir = point_dir(out_dir, p);
+    opt.progress_context = "point " + std::to_string(p.index) + " (" + std::to_string(n + 1) + "/" +
+                           std::to_string(mine.size()) + ")";
     Json record{{"index", p.index}, {"id", p.id}, {"params", p.params_json()}};
     const auto t0 = std::chrono::steady_clock::now();
     try {
@@ -227,6 +229,8 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
     std::cerr << " (" << batch.points.size() << ") run as one plan of " << batch.graph.nodes.size() << " nodes\n";
     RunOptions opt = common;
     opt.out_dir = batch_dir;
+    opt.progress_context = "batch " + std::to_string(b + 1) + "/" + std::to_string(batches.size()) + " (" +
+                           std::to_string(batch.points.size()) + " points)";
     const auto t0 = std::chrono::steady_clock::now();
     RunSummary s;
     bool whole = false;

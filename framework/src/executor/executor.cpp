@@ -238,7 +238,9 @@ StreamOutcome Executor::execute_pass(const PhasePlan& plan, Instance& source, co
   std::vector<std::unique_ptr<SampleEvaluator>> evaluators;
   for (std::size_t w = 0; w < threads_; ++w)
     evaluators.push_back(std::make_unique<SampleEvaluator>(shared, stats_[w], w));
-  ProgressBar bar(options_.progress, plan.label, source.samples.size());
+  const std::string label =
+      options_.progress_context.empty() ? plan.label : options_.progress_context + ", " + plan.label;
+  ProgressBar bar(options_.progress, label, source.samples.size(), options_.progress_log_seconds);
   std::size_t done = 0, ran = 0;
   auto evaluate = [&](std::size_t worker, const SampleInfo& s, SampleResult& r) { evaluators[worker]->evaluate(s, r); };
   auto complete = [&](SampleResult& r) {

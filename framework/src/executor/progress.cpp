@@ -19,9 +19,9 @@ std::string format_duration(double seconds) {
 }
 }  // namespace
 
-ProgressBar::ProgressBar(bool enabled, std::string label, std::size_t total)
-    : enabled_(enabled && total > 0), label_(std::move(label)), total_(total),
-      start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+ProgressBar::ProgressBar(bool enabled, std::string label, std::size_t total, double log_seconds)
+    : enabled_((enabled || log_seconds > 0) && total > 0), log_seconds_(log_seconds), label_(std::move(label)),
+      total_(total), start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
 
 ProgressBar::~ProgressBar() { finish(); }
 
@@ -29,6 +29,13 @@ void ProgressBar::update(std::size_t done) {
   done_ = done;
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
+  if (log_seconds_ > 0) {
+    if (done < total_ && now - last_draw_ >= std::chrono::duration<double>(log_seconds_)) {
+      last_draw_ = now;
+      log_line(done, false);
+    }
+    return;
+  }
   if (drawn_ && done < total_ && now - last_draw_ < std::chrono::milliseconds(100)) return;
   last_draw_ = now;
   draw(done);
@@ -48,9 +55,27 @@ void ProgressBar::draw(std::size_t done) {
   drawn_ = true;
 }
 
+// A whole line: a log keeps every one, so each says what it is about on its own.
+void ProgressBar::log_line(std::size_t done, bool last) {
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double rate = elapsed > 0 ? done / elapsed : 0;
+  if (last)
+    std::fprintf(stderr, "homesight: %s: %zu/%zu samples in %s (%.1f samples/s)\n", label_.c_str(), done, total_,
+                 format_duration(elapsed).c_str(), rate);
+  else
+    std::fprintf(stderr, "homesight: %s: %zu/%zu samples (%.0f %%), %.1f samples/s, ETA %s\n", label_.c_str(), done,
+                 total_, 100.0 * done / total_, rate, format_duration(rate > 0 ? (total_ - done) / rate : -1).c_str());
+  std::fflush(stderr);
+  ++log_lines_;
+}
+
 void ProgressBar::finish() {
   if (!enabled_ || finished_) return;
   finished_ = true;
+  if (log_seconds_ > 0) {
+    if (log_lines_ > 0) log_line(done_, true);  // a pass too short for a line stays quiet
+    return;
+  }
   draw(done_);
   std::fputc('\n', stderr);
 }

@@ -18,6 +18,9 @@ struct RunOptions {
   std::vector<std::string> taps;  // "node.port"
   int on_error = -1;      // -1: the pipeline's setting; else OnError
   bool progress = false;  // draw a progress bar on stderr
+  // > 0: instead of the bar, a progress line every so many seconds (logs, batch jobs).
+  double progress_log_seconds = 0;
+  std::string progress_context;  // heads every progress line, e.g. a sweep's "batch 1/2"
   bool timing_table = true;  // print the per-node timing table to stderr after the run
   std::vector<PluginRecord> plugins;  // written to plugins.json
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop taking new samples
