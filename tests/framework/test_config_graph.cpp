@@ -134,6 +134,23 @@ TEST_CASE("every source must provide each source port the nodes read, with the s
         "'label'; its outputs are: value");
 }
 
+TEST_CASE("fit_every: an int >= 1 on trainable nodes only, kept in the resolved pipeline") {
+  auto errors = config_errors(with_source(
+      "nodes:\n"                                                                   // 3
+      "  a: {type: test.noop, inputs: {x: source.value}, fit_every: 2}\n"           // 4
+      "  m: {type: test.mean_model, inputs: {x: source.value}, fit_every: 0}\n"     // 5
+      "  n: {type: test.mean_model, inputs: {x: source.value}, fit_every: often}\n"  // 6
+      "settings: {fit_source: test}\n"));
+  REQUIRE(errors.size() == 3);
+  CHECK(errors[0] == "pipe.yaml:4:62: error: node 'a': 'fit_every' applies to trainable nodes, and test.noop is not");
+  CHECK(errors[1] == "pipe.yaml:5:68: error: node 'm': 'fit_every' is an int from 1 to 1000000, not int 0");
+  CHECK(errors[2] == "pipe.yaml:6:68: error: node 'n': 'fit_every' is an int from 1 to 1000000, not string \"often\"");
+  const Graph g = load_text(with_source("nodes:\n  m: {type: test.mean_model, inputs: {x: source.value}, fit_every: 10}\n"
+                                   "settings: {fit_source: test}\n"));
+  CHECK(g.nodes[0].fit_every == 10);
+  CHECK(g.resolved_yaml.find("fit_every: 10") != std::string::npos);
+}
+
 TEST_CASE("settings: values checked, unknown keys, sources to run and fit") {
   SUBCASE("bad values and keys") {
     auto errors = config_errors(with_source(

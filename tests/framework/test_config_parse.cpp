@@ -101,7 +101,7 @@ TEST_CASE("node stanza: unknown key, missing type, unknown type, source type use
   CHECK(errors[0] == "pipe.yaml:4:3: error: node 'a' (test.noop): required input 'x' (Number) is not connected");
   CHECK(errors[1] ==
         "pipe.yaml:6:5: error: node 'a': unknown key 'input' (did you mean 'inputs'?); valid keys: type, params, "
-        "inputs, cache, doc");
+        "inputs, cache, fit_every, doc");
   CHECK(errors[2] == "pipe.yaml:7:3: error: node 'b' has no 'type'");
   CHECK(errors[3] == "pipe.yaml:9:13: error: node 'c': unknown node type 'test.scal' (did you mean 'test.scale'?)");
   CHECK(errors[4] ==

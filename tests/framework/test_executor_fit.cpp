@@ -240,6 +240,50 @@ nodes:
   CHECK(t.results["nodes"]["after_a"]["mean"].get<double>() == doctest::Approx(0.0));
 }
 
+TEST_CASE("fit_every: a node fits on every N-th training sample; full fits wait for the full pass") {
+  // `vocab` learns from samples 0, 4, 8; `after` needs its output on every sample; `beside` could
+  // fit in the first pass but waits for the second, so the first produces only 3 samples.
+  const std::string yaml = R"(
+pipeline: fit_every
+sources:
+  train: {type: test.counter, params: {count: 12}}
+  test: {type: test.counter, params: {count: 2}}
+nodes:
+  vocab: {type: test.streaming_mean, fit_every: 4, inputs: {x: source.value}}
+  words: {type: test.scale, params: {factor: 1}, inputs: {x: vocab.y}}
+  after: {type: test.streaming_mean, inputs: {x: words.y}}
+  beside: {type: test.mean_model, inputs: {x: source.value}}
+  sum: {type: test.add, inputs: {a: after.y, b: beside.y}}
+  collect: {type: test.collect, inputs: {x: sum.sum}}
+)";
+  for (int threads : {1, 2}) {
+    CAPTURE(threads);
+    TempDir tmp("homesight-exec-fit-every");
+    RunOptions o = quiet_options(tmp / "run", tmp / "cache", threads);
+    o.use_cache = false;
+    const RunSummary s = run(pipeline(yaml), test_registry(), o);
+    const Json& nodes = s.results["nodes"];
+    CHECK(nodes["vocab"]["samples"] == 3);
+    CHECK(nodes["vocab"]["mean"].get<double>() == doctest::Approx(4.0));  // (0 + 4 + 8) / 3
+    CHECK(nodes["vocab"]["in_order"] == true);
+    CHECK(nodes["after"]["samples"] == 12);
+    CHECK(nodes["after"]["mean"].get<double>() == doctest::Approx(1.5));  // mean of 0..11, minus 4
+    CHECK(nodes["beside"]["mean"].get<double>() == doctest::Approx(5.5));
+    CHECK(calls(tmp / "run", "train") == 3 + 12);  // without the deferral: 12 + 12
+  }
+  // The subset is part of the state's identity: another fit_every is another model.
+  TempDir tmp("homesight-exec-fit-every-key");
+  RunOptions a = quiet_options(tmp / "a", tmp / "cache", 1);
+  CHECK(run(pipeline(yaml), test_registry(), a).results["nodes"]["vocab"]["mean"].get<double>() == doctest::Approx(4.0));
+  std::string other = yaml;
+  other.replace(other.find("fit_every: 4"), 12, "fit_every: 3");
+  RunOptions b = quiet_options(tmp / "b", tmp / "cache", 1);
+  const RunSummary t = run(pipeline(other), test_registry(), b);
+  CHECK(profile_row(tmp / "b", "vocab")["state"] == "fit");
+  CHECK(t.results["nodes"]["vocab"]["mean"].get<double>() == doctest::Approx(4.5));  // (0 + 3 + 6 + 9) / 4
+  CHECK(profile_row(tmp / "b", "beside")["state"] == "cache");
+}
+
 TEST_CASE("a fit pass stops early once every streaming node has enough samples") {
   const std::string yaml = R"(
 pipeline: fit_enough

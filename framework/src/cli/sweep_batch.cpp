@@ -28,7 +28,7 @@ std::string batch_key(const Graph& g) {
   return k.dump();
 }
 
-// A node's identity in the merged graph: its type, parameters, cache setting and where each
+// A node's identity in the merged graph: its type, parameters, cache and fit_every settings and where each
 // input comes from (already in merged names). Equal identities compute equal values.
 std::string node_key(const NodeConfig& n, const std::map<std::string, std::string>& names) {
   Json in = Json::array();
@@ -37,7 +37,7 @@ std::string node_key(const NodeConfig& n, const std::map<std::string, std::strin
     for (const auto& r : b.from) from.push_back(Json::array({r.node == kSourceRef ? r.node : names.at(r.node), r.port}));
     in.push_back(Json::array({b.port, from}));
   }
-  return Json::array({n.type, canonical(n.params), n.cache, in}).dump();
+  return Json::array({n.type, canonical(n.params), n.cache, n.fit_every, in}).dump();
 }
 
 Json read_rows(const std::string& path) {

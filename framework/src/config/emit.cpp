@@ -128,6 +128,10 @@ std::string emit_resolved(const Graph& g) {
       emit_key(out, "cache");
       out << (n.cache ? "true" : "false");
     }
+    if (n.fit_every != 1) {
+      emit_key(out, "fit_every");
+      out << std::to_string(n.fit_every);
+    }
     out << YAML::EndMap;
   }
   out << YAML::EndMap;

@@ -13,7 +13,7 @@ namespace homesight::config {
 namespace {
 
 const std::vector<std::string> kSourceKeys{"type", "params", "doc"};
-const std::vector<std::string> kNodeKeys{"type", "params", "inputs", "cache", "doc"};
+const std::vector<std::string> kNodeKeys{"type", "params", "inputs", "cache", "fit_every", "doc"};
 
 std::string join(const std::vector<std::string>& v) {
   std::string s;
@@ -84,6 +84,15 @@ void Loader::validate(Graph& g) {
       Json j = to_json(*c);
       if (j.is_boolean()) n.cache = j.get<bool>() ? 1 : 0;
       else error(c->loc, "node '" + s.name + "': 'cache' is true or false, not " + describe(*c));
+    }
+    if (const YNode* f = s.body.find("fit_every"); f && !f->is_null()) {
+      const Json j = to_json(*f);
+      if (!j.is_number_integer() || j.get<long long>() < 1 || j.get<long long>() > 1000000)
+        error(f->loc, "node '" + s.name + "': 'fit_every' is an int from 1 to 1000000, not " + describe(*f));
+      else if (n.node_type && !n.node_type->contract.is_trainable())
+        error(f->loc, "node '" + s.name + "': 'fit_every' applies to trainable nodes, and " + n.type + " is not");
+      else
+        n.fit_every = int(j.get<long long>());
     }
     check_inputs(s, n, wires.back());
     nodes.push_back(std::move(n));

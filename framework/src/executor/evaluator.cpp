@@ -281,6 +281,10 @@ void SampleEvaluator::collect_training() {
   result_->has_training.assign(targets, 0);
   for (std::size_t t = 0; t < targets && !stop_sample_; ++t) {
     const std::size_t unit = plan_.fit_targets[t];
+    // Not one of the samples this node fits on: nothing of it is computed for the node (and when
+    // no target of the wave wants the sample, the source does not produce it at all).
+    const NodeConfig* cfg = plan_.units[unit].inst->config;
+    if (cfg && cfg->fit_every > 1 && sample_->index % std::size_t(cfg->fit_every) != 0) continue;
     TrainingSample& ts = result_->training[t];
     ts.info = *sample_;
     ts.inputs = PortValues(&plan_.units[unit].inst->contract->inputs());

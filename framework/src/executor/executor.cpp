@@ -265,7 +265,10 @@ StreamOutcome Executor::execute_pass(const PhasePlan& plan, Instance& source, co
 
 // Trainable nodes are fitted in waves: every node whose upstream trainable nodes are all fitted
 // joins the wave, and one pass over the fit source feeds all of them (three classifiers on the
-// same features read the training set once, not three times).
+// same features read the training set once, not three times). A wave holding a node that fits on
+// a subset (`fit_every` > 1) defers the nodes that need every sample to a later wave when they
+// can wait: the subset's pass then produces only the subset (a vocabulary learnt from every 10th
+// view, then the classifiers on its words and the others in one full pass, not two).
 void Executor::fit_phase() {
   const std::size_t n = nodes_.size();
   std::map<std::string, std::size_t> index_of;
@@ -293,15 +296,32 @@ void Executor::fit_phase() {
         }
     }
   }
-  for (;;) {
+  // Earliest wave of each node (its deepest chain of trainable nodes upstream) and the latest its
+  // trainable dependents allow; `upstream` is in graph order, and a node reads only earlier ones.
+  std::map<std::size_t, std::size_t> wave_of, latest;
+  std::size_t last = 0;
+  for (const auto& [k, feeds] : upstream) {
+    std::size_t w = 0;
+    for (std::size_t j : feeds) w = std::max(w, wave_of[j] + 1);
+    wave_of[k] = w;
+    last = std::max(last, w);
+  }
+  for (const auto& [k, w] : wave_of) latest[k] = last;
+  for (auto it = upstream.rbegin(); it != upstream.rend(); ++it)
+    for (std::size_t j : it->second) latest[j] = std::min(latest[j], latest[it->first] - 1);
+  auto subset = [&](std::size_t k) { return graph_.nodes[k].fit_every > 1; };
+  for (std::size_t w = 0; w < last; ++w) {
+    bool has_subset = false;
+    for (const auto& [k, at] : wave_of) has_subset = has_subset || (at == w && subset(k));
+    if (!has_subset) continue;
+    for (auto& [k, at] : wave_of)
+      if (at == w && !subset(k) && latest[k] > w) at = latest[k];
+  }
+  for (std::size_t w = 0; w <= last && !wave_of.empty(); ++w) {
     std::vector<std::size_t> wave;
-    for (const auto& [k, feeds] : upstream) {
-      if (nodes_[k].trained) continue;
-      bool ready = true;
-      for (std::size_t j : feeds) ready = ready && nodes_[j].trained;
-      if (ready) wave.push_back(k);
-    }
-    if (wave.empty()) return;
+    for (const auto& [k, at] : wave_of)
+      if (at == w && !nodes_[k].trained) wave.push_back(k);
+    if (wave.empty()) continue;
     fit_wave(wave);
     if (interrupted_ || abort_error_) return;
   }
@@ -324,7 +344,10 @@ void Executor::fit_wave(const std::vector<std::size_t>& wave) {
   std::vector<std::size_t> to_fit;
   for (std::size_t k : wave) {
     Instance& node = nodes_[k];
-    node.state_key = Hasher().add("state").add(keys.units[k + 1].static_key).add(identity).done();
+    Hasher state_key;
+    state_key.add("state").add(keys.units[k + 1].static_key).add(identity);
+    if (graph_.nodes[k].fit_every > 1) state_key.add("fit_every").add_u64(std::uint64_t(graph_.nodes[k].fit_every));
+    node.state_key = state_key.done();
     std::string state;
     if (use_cache_ && cache_.load_state(node.state_key, node.type, state)) {
       try {

@@ -39,6 +39,7 @@ struct NodeConfig {
   std::map<std::string, SourceLocation> param_locations;
   std::vector<InputBinding> inputs;  // in contract order, connected ports only
   int cache = -1;                    // -1 = contract default, 0 = off, 1 = on
+  int fit_every = 1;                 // trainable nodes: fit on every N-th sample of the fit source
   SourceLocation location;           // of the node's key
 };
 
