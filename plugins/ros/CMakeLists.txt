@@ -9,10 +9,10 @@ endif()
 find_package(PkgConfig QUIET)
 set(homesight_ros_missing "")
 if(PkgConfig_FOUND)
-  pkg_check_modules(HOMESIGHT_ROS QUIET IMPORTED_TARGET roscpp tf2 rostime roscpp_serialization console_bridge)
+  pkg_check_modules(HOMESIGHT_ROS QUIET IMPORTED_TARGET roscpp tf2 tf2_ros rostime roscpp_serialization console_bridge)
 endif()
 if(NOT HOMESIGHT_ROS_FOUND)
-  list(APPEND homesight_ros_missing "roscpp/tf2 (pkg-config: ros-core-dev, libtf2-dev)")
+  list(APPEND homesight_ros_missing "roscpp/tf2/tf2_ros (pkg-config: ros-core-dev, libtf2-dev, libtf2-ros-dev)")
 endif()
 find_library(HOMESIGHT_ROSBAG_STORAGE_LIB rosbag_storage)
 find_library(HOMESIGHT_ROSLZ4_LIB roslz4)
@@ -56,10 +56,10 @@ endif()
 message(STATUS "homesight: ROS 1 found; building io.rosbag, `homesight bag` and `homesight ros`")
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
-# Bag reading, message conversion and the tf lookups as a static library: the plugin, the CLI
-# commands and the tests link it. It reuses the io plugin's back-projection and pose helpers
+# Bag reading, message conversion, the tf lookups and the live node's subscriptions and messages
+# (src/live/) as a static library: the plugin, the CLI commands and the tests link it. It reuses the io plugin's back-projection and pose helpers
 # (homesight_io_internals, a static library), so a bag frame is built exactly as io.rgbd builds one.
-file(GLOB ros_internal_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/bag/*.cpp)
+file(GLOB ros_internal_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/bag/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/live/*.cpp)
 homesight_add_plugin_internals(ros SOURCES ${ros_internal_sources}
   LIBS homesight_io_internals PkgConfig::HOMESIGHT_ROS ${HOMESIGHT_ROSBAG_STORAGE_LIB} ${HOMESIGHT_ROSLZ4_LIB} ${OpenCV_LIBS})
 target_include_directories(homesight_ros_internals SYSTEM PUBLIC ${HOMESIGHT_ROSBAG_INCLUDE} ${homesight_ros_nested_includes}

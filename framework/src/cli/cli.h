@@ -41,6 +41,12 @@ struct Environment {
   std::vector<PluginRecord> plugins;
 };
 void load_environment(Environment& env, const std::vector<std::string>& plugin_dirs);
+// Prints a warning for each plugin the loader refused.
+void warn_refused(const Environment& env);
+// runs/<pipeline>-<timestamp>, where `run` writes when --out is not given.
+std::string default_run_dir(const Graph& g);
+// Prints what the eval nodes found (stdout) and a one-line summary (stderr); returns the exit code.
+int report_run(const RunSummary& s);
 
 // Exit codes (DESIGN.md): 0 ok, 2 config error (nothing ran), 3 some samples failed, 1 otherwise.
 constexpr int kExitOk = 0, kExitFailure = 1, kExitConfig = 2, kExitSamplesFailed = 3;
@@ -62,5 +68,6 @@ int cmd_merge(Args& args, const std::vector<std::string>& plugin_dirs);
 int cmd_report(Args& args, const std::vector<std::string>& plugin_dirs);
 // ROS 1 (plugins/ros/src/cli/); without ROS at build time they only say so.
 int cmd_bag(Args& args, const std::vector<std::string>& plugin_dirs);
+int cmd_ros(Args& args, const std::vector<std::string>& plugin_dirs);
 
 }  // namespace homesight::cli

@@ -41,17 +41,7 @@ std::string take_pipeline(Args& args, const char* command) {
   return pos[0];
 }
 
-void warn_refused(const Environment& env) {
-  for (const auto& p : env.plugins)
-    if (!p.loaded) std::cerr << "warning: plugin refused: " << p.reason << "\n";
-}
 
-std::string default_run_dir(const Graph& g) {
-  std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&t));
-  return "runs/" + g.name + "-" + buf;
-}
 
 // "2048" (MB), "512M", "2G", "1.5G" → bytes.
 std::uint64_t parse_memory(const std::string& text) {
@@ -102,7 +92,21 @@ Json finished_run(const Graph& g, const RunOptions& opt) {
   return results;
 }
 
-// Prints what the eval nodes found (stdout) and a one-line summary (stderr).
+
+}  // namespace
+
+void warn_refused(const Environment& env) {
+  for (const auto& p : env.plugins)
+    if (!p.loaded) std::cerr << "warning: plugin refused: " << p.reason << "\n";
+}
+
+std::string default_run_dir(const Graph& g) {
+  std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&t));
+  return "runs/" + g.name + "-" + buf;
+}
+
 int report_run(const RunSummary& s) {
   // What the eval nodes found goes to stdout (the run directory has it all as JSON).
   if (s.results.contains("nodes") && !s.results["nodes"].empty()) std::cout << s.results["nodes"].dump(2, ' ', false, Json::error_handler_t::replace) << "\n";
@@ -110,8 +114,6 @@ int report_run(const RunSummary& s) {
             << "; run directory " << s.out_dir << "\n";
   return s.exit_code();
 }
-
-}  // namespace
 
 int cmd_validate(Args& args, const std::vector<std::string>& plugin_dirs) {
   if (args.help()) {
@@ -153,6 +155,8 @@ int cmd_run(Args& args, const std::vector<std::string>& plugin_dirs) {
                  "  --var name=value        override a pipeline variable (repeatable)\n"
                  "  --out DIR               run directory (default runs/<pipeline>-<timestamp>)\n"
                  "  --threads N             samples in parallel (default: the pipeline's settings.threads)\n"
+                 "  --state DIR             trained state from DIR/<node>.bin or DIR/state/<node>.bin (a run\n"
+                 "                          directory) instead of the cache or a fit; the fit source is not read\n"
                  "  --tap NODE.PORT         write every value of a port to DIR/taps/NODE.PORT.jsonl (repeatable)\n"
                  "  --cache DIR             cache directory (default .homesight-cache)\n"
                  "  --no-cache              compute everything, read and write no cache\n"
@@ -179,6 +183,7 @@ int cmd_run(Args& args, const std::vector<std::string>& plugin_dirs) {
   std::string value;
   read_execution_options(args, opt);
   args.option("--out", opt.out_dir);
+  args.option("--state", opt.state_dir);
   if (args.option("--on-error", value)) {
     if (value == "skip") opt.on_error = int(OnError::Skip);
     else if (value == "abort") opt.on_error = int(OnError::Abort);

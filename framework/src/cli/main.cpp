@@ -27,6 +27,7 @@ commands:
   merge DIR...       join a sweep's shard directories into table.csv and table.md
   report DIR         write DIR/report.html about a run or sweep directory (self-contained HTML)
   bag BAG            list a ROS 1 bag's topics, types, counts and rates (builds with ROS only)
+  ros PIPELINE       run a pipeline as a live ROS 1 node on its io.rosbag source's topics (ROS only)
 
 Run `homesight <command> --help` for a command's options.
 exit codes: 0 ok, 2 config error (nothing ran), 3 some samples failed, 1 anything else
@@ -100,11 +101,12 @@ int main(int argc, char** argv) {
     if (command == "merge") return cli::cmd_merge(parsed, plugin_dirs);
     if (command == "report") return cli::cmd_report(parsed, plugin_dirs);
     if (command == "bag") return cli::cmd_bag(parsed, plugin_dirs);
+    if (command == "ros") return cli::cmd_ros(parsed, plugin_dirs);
   } catch (...) {
     return cli::report_exception(std::current_exception());
   }
   std::cerr << "error: unknown command '" << command << "'"
-            << did_you_mean(command, {"run", "validate", "inspect", "graph", "plugins", "simulate", "learn", "sweep", "merge", "report", "bag"}) << "\n"
+            << did_you_mean(command, {"run", "validate", "inspect", "graph", "plugins", "simulate", "learn", "sweep", "merge", "report", "bag", "ros"}) << "\n"
             << kUsage;
   return cli::kExitConfig;
 }

@@ -93,6 +93,7 @@ void SampleEvaluator::evaluate(const SampleInfo& sample, SampleResult& result) {
           if (stop_sample_) break;
         }
         if (shared_.taps && !stop_sample_) write_taps();
+        if (shared_.observe) keep_observed();
       }
     }
   } catch (...) {
@@ -272,6 +273,17 @@ void SampleEvaluator::write_taps() {
       lines.clear();
       fail(tap.unit, data_error(std::string("tap '") + tap.name + "': " + e.what()));
     }
+  }
+}
+
+void SampleEvaluator::keep_observed() {
+  const auto& observe = *shared_.observe;
+  result_->observed.assign(observe.size(), Value());
+  for (std::size_t k = 0; k < observe.size(); ++k) {
+    const TapPlan& o = observe[k];
+    if (status_[o.unit] != Ok) continue;
+    const auto& values = outputs_[o.unit].slot_values(o.port);
+    if (!values.empty()) result_->observed[k] = values.front();
   }
 }
 

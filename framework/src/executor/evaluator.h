@@ -26,6 +26,7 @@ class SampleEvaluator {
   void check_outputs(std::size_t unit) const;
   const Hash128& sample_key();
   void write_taps();
+  void keep_observed();
   void collect_training();
   void check_finite(std::size_t unit) const;
 

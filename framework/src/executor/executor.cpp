@@ -10,10 +10,12 @@
 #include <atomic>
 #include <chrono>
 #include <ctime>
+#include <deque>
 #include <exception>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 
@@ -80,7 +82,9 @@ class Executor {
   void run_phase();
   StreamOutcome execute_pass(const PhasePlan& plan, Instance& source, const std::vector<TapPlan>* taps,
                              const std::function<void(SampleResult&)>& on_result,
-                             const std::atomic<bool>* enough = nullptr);
+                             const std::atomic<bool>* enough = nullptr, bool live = false);
+  bool load_given_state(const std::vector<std::size_t>& wave);
+  const SampleInfo* live_sample(std::size_t index);
   RunSummary finish();
 
   const Graph& graph_;
@@ -95,6 +99,10 @@ class Executor {
   const SourceConfig* run_source_cfg_ = nullptr;
   const SourceConfig* fit_source_cfg_ = nullptr;
   std::vector<TapPlan> taps_;
+  std::vector<TapPlan> observe_;
+  // A live run's samples as they arrived (a deque: workers hold references while it grows).
+  std::deque<SampleInfo> live_samples_;
+  std::mutex live_mutex_;
   std::vector<Instance> sources_;  // in graph.sources order, only those a phase streams
   std::vector<Instance> nodes_;    // graph.nodes order
   Instance* run_source_ = nullptr;
@@ -131,12 +139,16 @@ RunSummary Executor::run() {
   }
   if (trainable) fit_source_cfg_ = &find_source(graph_.settings.fit_source, "fit");
   taps_ = resolve_taps(options_.taps, graph_, *run_source_cfg_, registry_);
+  observe_ = resolve_taps(options_.observe, graph_, *run_source_cfg_, registry_);
+  const bool live = bool(options_.live_next);
+  if (live && fit_source_cfg_ == run_source_cfg_)
+    throw config_error("a live run needs a fit source other than its run source '" + run_source_cfg_->name + "'");
 
   prepare_run_dir();
   instantiate();
   try {
-    enumerate(*run_source_);
-    if (fit_source_) enumerate(*fit_source_);
+    if (!live) enumerate(*run_source_);
+    if (fit_source_ && options_.state_dir.empty()) enumerate(*fit_source_);
     const auto t0 = std::chrono::steady_clock::now();
     fit_phase();
     const auto t1 = std::chrono::steady_clock::now();
@@ -229,10 +241,20 @@ void Executor::reset_all() {
   for (auto& n : nodes_) as_node_error(n.name, [&] { n.node->reset(); });
 }
 
+const SampleInfo* Executor::live_sample(std::size_t index) {
+  SampleInfo s;
+  if (!options_.live_next(index, s)) return nullptr;
+  s.index = index;
+  std::lock_guard<std::mutex> lock(live_mutex_);
+  live_samples_.push_back(std::move(s));
+  return &live_samples_.back();
+}
+
 StreamOutcome Executor::execute_pass(const PhasePlan& plan, Instance& source, const std::vector<TapPlan>* taps,
                                      const std::function<void(SampleResult&)>& on_result,
-                                     const std::atomic<bool>* enough) {
-  PassShared shared(plan, use_cache_ ? &cache_ : nullptr, policy_, taps);
+                                     const std::atomic<bool>* enough, bool live) {
+  PassShared shared(plan, use_cache_ && !live ? &cache_ : nullptr, policy_, taps);
+  if (!plan.is_fit() && !observe_.empty()) shared.observe = &observe_;
   shared.isolation = options_.isolation;
   shared.pass = plan.is_fit() ? PassKind::Fit : PassKind::Run;
   std::vector<std::unique_ptr<SampleEvaluator>> evaluators;
@@ -252,8 +274,12 @@ StreamOutcome Executor::execute_pass(const PhasePlan& plan, Instance& source, co
     }
     bar.update(++done);
   };
-  StreamOutcome outcome =
-      stream_samples(source.samples, threads_, options_.stop, shared.abort, evaluate, complete, enough);
+  const std::vector<SampleInfo>& samples = source.samples;
+  auto sample_at = [&](std::size_t i) -> const SampleInfo* {
+    if (live) return live_sample(i);
+    return i < samples.size() ? &samples[i] : nullptr;
+  };
+  StreamOutcome outcome = stream_samples(sample_at, threads_, options_.stop, shared.abort, evaluate, complete, enough);
   outcome.completed = ran;  // not those an abort skipped
   bar.finish();
   if (outcome.interrupted) interrupted_ = true;
@@ -305,7 +331,37 @@ void Executor::fit_phase() {
   }
 }
 
+// RunOptions::state_dir: every node of the wave from its file there, or a config error.
+bool Executor::load_given_state(const std::vector<std::size_t>& wave) {
+  if (options_.state_dir.empty()) return false;
+  for (std::size_t k : wave) {
+    Instance& node = nodes_[k];
+    std::string state;
+    const std::string a = options_.state_dir + "/" + node.name + ".bin", b = options_.state_dir + "/state/" + node.name + ".bin";
+    std::string file = a;
+    if (!read_file(a, state)) {
+      file = b;
+      if (!read_file(b, state))
+        throw config_error("--state " + options_.state_dir + ": no state for trainable node '" + node.name + "' (looked for " +
+                           a + " and " + b + ")")
+            .node(node.name);
+    }
+    try {
+      std::istringstream is(state);
+      node.node->load_state(is);
+    } catch (const std::exception& e) {
+      throw config_error("--state: " + file + " does not load into node '" + node.name + "' (" + node.type + "): " + e.what())
+          .node(node.name);
+    }
+    node.trained = true;
+    node.state_origin = "state_dir";
+    write_file_atomic(out_dir_ + "/state/" + node.name + ".bin", state);
+  }
+  return true;
+}
+
 void Executor::fit_wave(const std::vector<std::size_t>& wave) {
+  if (load_given_state(wave)) return;
   const PhasePlan keys = build_plan(graph_, nodes_, *fit_source_, wave, {}, use_cache_);
   // A state depends on the node, everything upstream of it (including the states of earlier
   // trainable nodes) and every sample of the fit source.
@@ -405,7 +461,9 @@ void Executor::fit_wave(const std::vector<std::size_t>& wave) {
 void Executor::run_phase() {
   std::vector<std::size_t> tapped;
   for (const auto& t : taps_) tapped.push_back(t.unit);
-  const PhasePlan plan = build_plan(graph_, nodes_, *run_source_, {}, tapped, use_cache_);
+  for (const auto& t : observe_) tapped.push_back(t.unit);
+  const bool live = bool(options_.live_next);
+  const PhasePlan plan = build_plan(graph_, nodes_, *run_source_, {}, tapped, use_cache_ && !live);
   reset_all();
   tap_files_ = std::make_unique<TapFiles>(out_dir_, taps_);
   run_sample_ms_.clear();
@@ -413,7 +471,18 @@ void Executor::run_phase() {
   const StreamOutcome outcome = execute_pass(plan, *run_source_, &taps_, [&](SampleResult& r) {
     tap_files_->append(r);
     run_sample_ms_.push_back(r.node_ms);
-  });
+    if (options_.on_sample) {
+      const SampleInfo* info = nullptr;
+      if (live) {
+        std::lock_guard<std::mutex> lock(live_mutex_);
+        for (auto it = live_samples_.rbegin(); it != live_samples_.rend() && !info; ++it)
+          if (it->index == r.index) info = &*it;
+      } else {
+        info = &run_source_->samples[r.index];
+      }
+      if (info) options_.on_sample(*info, r.observed, !r.errors.empty());
+    }
+  }, nullptr, live);
   samples_ = outcome.completed;
 }
 

@@ -36,6 +36,7 @@ struct SampleResult {
   bool ran = false;  // false: skipped because the run is aborting
   std::vector<SampleError> errors;
   std::vector<std::string> tap_lines;  // per tap: this sample's JSON lines
+  std::vector<Value> observed;  // per RunOptions::observe entry (empty: not produced)
   double node_ms = 0;  // time in the nodes' process() for this sample (the source not counted)
   // Fit passes, per plan.fit_targets entry: whether the sample reached that target, and its inputs.
   std::vector<char> has_training;
@@ -62,6 +63,7 @@ struct PassShared {
   const CacheStore* cache;  // null: caching is off
   OnError on_error;
   const std::vector<TapPlan>* taps;  // null: no taps in this pass
+  const std::vector<TapPlan>* observe = nullptr;  // outputs copied into SampleResult::observed
   // A supervised worker's board and the samples its supervisor took out (null: not supervised).
   const Isolation* isolation = nullptr;
   PassKind pass = PassKind::Run;

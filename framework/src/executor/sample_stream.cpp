@@ -69,22 +69,23 @@ class Reorderer {
 
 }  // namespace
 
-StreamOutcome stream_samples(const std::vector<SampleInfo>& samples, std::size_t threads,
+StreamOutcome stream_samples(const SampleAtFn& sample_at, std::size_t threads,
                              const std::atomic<bool>* stop, const std::atomic<bool>& abort,
                              const EvaluateFn& evaluate, const CompleteFn& complete,
                              const std::atomic<bool>* enough) {
   StreamOutcome outcome;
-  const std::size_t n = samples.size();
   if (threads <= 1) {
     SampleResult r;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0;; ++i) {
       if (stopped(stop)) {
         outcome.interrupted = true;
         break;
       }
       if (abort.load() || stopped(enough)) break;
+      const SampleInfo* sample = sample_at(i);
+      if (!sample) break;
       r = SampleResult();
-      evaluate(0, samples[i], r);
+      evaluate(0, *sample, r);
       complete(r);
       ++outcome.completed;
     }
@@ -93,7 +94,7 @@ StreamOutcome stream_samples(const std::vector<SampleInfo>& samples, std::size_t
 
   Reorderer order(4 * threads, complete);
   std::atomic<std::size_t> next{0};
-  std::atomic<bool> interrupted{false};
+  std::atomic<bool> interrupted{false}, exhausted{false};
   std::exception_ptr worker_error;
   std::mutex error_mutex;
   auto work = [&](std::size_t worker) {
@@ -107,11 +108,17 @@ StreamOutcome stream_samples(const std::vector<SampleInfo>& samples, std::size_t
       }
       if (abort.load() || stopped(enough)) return;
       const std::size_t i = next.fetch_add(1);
-      if (i >= n) return;
       order.wait_for_room(i);
+      // Past the last sample no index is delivered: the reorderer and the ordered gates only
+      // wait for indices below the first missing one, and every one of those is claimed.
+      const SampleInfo* sample = sample_at(i);
+      if (!sample) {
+        exhausted = true;
+        return;
+      }
       r = SampleResult();
       try {
-        evaluate(worker, samples[i], r);
+        evaluate(worker, *sample, r);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!worker_error) worker_error = std::current_exception();
@@ -127,7 +134,7 @@ StreamOutcome stream_samples(const std::vector<SampleInfo>& samples, std::size_t
   if (worker_error) std::rethrow_exception(worker_error);
   if (auto e = order.error()) std::rethrow_exception(e);
   outcome.completed = order.done();
-  outcome.interrupted = interrupted && outcome.completed < n && !stopped(enough);
+  outcome.interrupted = interrupted && !exhausted && !stopped(enough);
   return outcome;
 }
 

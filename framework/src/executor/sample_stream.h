@@ -16,10 +16,12 @@ struct StreamOutcome {
   bool interrupted = false;   // the stop flag ended the pass early
 };
 
+// The sample at an index, or null past the last one; may block until it is there (a live source).
+using SampleAtFn = std::function<const SampleInfo*(std::size_t index)>;
 using EvaluateFn = std::function<void(std::size_t worker, const SampleInfo&, SampleResult&)>;
 using CompleteFn = std::function<void(SampleResult&)>;
 
-StreamOutcome stream_samples(const std::vector<SampleInfo>& samples, std::size_t threads,
+StreamOutcome stream_samples(const SampleAtFn& sample_at, std::size_t threads,
                              const std::atomic<bool>* stop, const std::atomic<bool>& abort,
                              const EvaluateFn& evaluate, const CompleteFn& complete,
                              const std::atomic<bool>* enough = nullptr);

@@ -1,5 +1,6 @@
 #pragma once
 #include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,19 @@ struct RunOptions {
   // Set in a worker of `run --isolate`: samples its supervisor took out, and the board where the
   // worker's threads say what they run.
   const Isolation* isolation = nullptr;
+  // Each trainable node's state from DIR/<node>.bin (a run directory's state/, or the run
+  // directory itself) instead of the cache or a fit: the fit source is not read at all.
+  std::string state_dir;
+  // A live run (homesight ros): the run source's samples arrive while the run goes on.
+  // live_next(i, s) blocks until sample i has arrived, fills `s` and returns true, or returns
+  // false when no more will come (shutdown); the run source's enumerate() is not called and the
+  // run phase neither reads nor writes the cache (a live frame is never seen twice).
+  std::function<bool(std::size_t index, SampleInfo& sample)> live_next;
+  // Outputs to hand to on_sample after each run sample, in sample order: "node.port" as for
+  // taps (`source.frame` is the run source's). values[k] is empty when observe[k] gave nothing
+  // (the node failed or was not reached). on_sample runs on a worker thread, one call at a time.
+  std::vector<std::string> observe;
+  std::function<void(const SampleInfo& sample, const std::vector<Value>& values, bool failed)> on_sample;
 };
 
 struct NodeProfile {

@@ -12,8 +12,8 @@
 #include <filesystem>
 #include <map>
 
+#include "bag/poses.h"
 #include "formats/files.h"
-#include "formats/poses.h"
 #include "homesight/error.h"
 
 namespace homesight::rosio {
@@ -30,14 +30,6 @@ void open_bag(rosbag::Bag& bag, const std::string& path) {
   } catch (const std::exception& e) {
     throw config_error("cannot read bag " + path + ": " + e.what());
   }
-}
-
-Eigen::Isometry3d to_isometry(const geometry_msgs::Transform& t) {
-  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-  p.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
-  Eigen::Quaterniond q(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z);
-  p.linear() = q.normalized().toRotationMatrix();
-  return p;
 }
 
 Eigen::Isometry3d to_isometry(const geometry_msgs::Pose& t) {
@@ -100,7 +92,7 @@ BagSource::~BagSource() = default;
 std::string BagSource::bag_name() const { return base_name(config_.path); }
 
 std::string BagSource::where(const std::string& topic, std::uint32_t sec, std::uint32_t nsec) const {
-  return bag_name() + ": topic " + topic + " at stamp " + stamp_id(sec, nsec);
+  return message_place(bag_name(), topic, sec, nsec);
 }
 
 std::vector<BagSample> BagSource::enumerate() {
@@ -198,7 +190,7 @@ std::vector<BagSample> BagSource::enumerate() {
   // Poses: every /tf and /tf_static transform in one tf2 buffer whose cache spans the bag, so
   // lookups anywhere in it interpolate between the transforms around the stamp.
   std::unique_ptr<tf2::BufferCore> tf;
-  std::vector<std::pair<double, Eigen::Isometry3d>> odom;
+  std::vector<StampedPose> odom;
   if (pose == "tf") {
     tf = std::make_unique<tf2::BufferCore>(ros::Duration(std::max(10.0, info_.end - info_.start + 10.0)));
     for (const char* topic : {"/tf", "/tf_static"}) {
@@ -262,33 +254,13 @@ std::vector<BagSample> BagSource::enumerate() {
     }
     if (s.error.empty() && tf) {
       const std::string camera = c.camera_frame.empty() ? p.frame_id : c.camera_frame;
-      try {
-        // Camera-to-world: maps points in the camera frame into the world frame.
-        const auto t = tf->lookupTransform(c.world_frame, camera, ros::Time(p.sec, p.nsec));
-        s.pose = to_isometry(t.transform), s.has_pose = true;
-      } catch (const tf2::TransformException& e) {
-        s.error = where("/tf", p.sec, p.nsec) + ": no transform from " + (camera.empty() ? "''" : camera) + " to " +
-                  c.world_frame + ": " + e.what();
-      }
-    } else if (s.error.empty() && !odom.empty()) {
-      auto hi = std::lower_bound(odom.begin(), odom.end(), p.stamp, [](const auto& a, double t) { return a.first < t; });
-      if (hi != odom.end() && hi->first == p.stamp) {
-        s.pose = hi->second * c.mounting, s.has_pose = true;
-      } else if (hi != odom.begin() && hi != odom.end()) {
-        const auto lo = hi - 1;
-        const double f = (p.stamp - lo->first) / (hi->first - lo->first);
-        s.pose = io::poses::interpolate(lo->second, hi->second, f) * c.mounting, s.has_pose = true;
-      } else {
-        const auto& near = hi == odom.end() ? odom.back() : odom.front();
-        if (std::abs(near.first - p.stamp) <= c.sync_tolerance) {
-          s.pose = near.second * c.mounting, s.has_pose = true;
-        } else {
-          s.error = where(c.odom_topic, p.sec, p.nsec) + ": no odometry around this stamp (odometry spans " +
-                    std::to_string(odom.front().first) + " to " + std::to_string(odom.back().first) + " s)";
-        }
-      }
+      const std::string why = tf_pose(*tf, c.world_frame, camera, ros::Time(p.sec, p.nsec), s.pose);
+      s.has_pose = why.empty();
+      if (!why.empty()) s.error = where("/tf", p.sec, p.nsec) + ": " + why;
     } else if (s.error.empty() && pose == "odometry") {
-      s.error = where(c.odom_topic, p.sec, p.nsec) + ": no odometry messages";
+      const std::string why = odometry_pose(odom, p.stamp, c.mounting, c.sync_tolerance, s.pose);
+      s.has_pose = why.empty();
+      if (!why.empty()) s.error = where(c.odom_topic, p.sec, p.nsec) + ": " + why;
     }
     out.push_back(std::move(s));
   }
@@ -326,38 +298,52 @@ boost::shared_ptr<M> BagSource::fetch(const std::string& topic, ros::Time bag_ti
 Frame BagSource::read(const BagSample& s) {
   if (!s.error.empty()) throw data_error(s.error);
   const BagSourceConfig& c = config_;
-  Frame f;
+  FrameMessages m;
   if (!c.cloud_topic.empty()) {
-    auto msg = fetch<sensor_msgs::PointCloud2>(c.cloud_topic, s.color_time, s.sec, s.nsec);
-    Intrinsics k = c.default_intrinsics;
-    try {
-      if (s.info >= 0) k = intrinsics_from(infos_[std::size_t(s.info)]);
-      f = frame_from_cloud(*msg, k);
-    } catch (Error& e) {
-      throw data_error(where(c.cloud_topic, s.sec, s.nsec) + ": " + e.what());
-    }
+    m.cloud = fetch<sensor_msgs::PointCloud2>(c.cloud_topic, s.color_time, s.sec, s.nsec);
   } else {
-    auto color = fetch<sensor_msgs::Image>(c.color_topic, s.color_time, s.sec, s.nsec);
-    auto depth = fetch<sensor_msgs::Image>(c.depth_topic, s.depth_time, s.depth_sec, s.depth_nsec);
-    if (s.info < 0) throw data_error(where(c.info_topic, s.sec, s.nsec) + ": no CameraInfo");
-    const auto& info = infos_[std::size_t(s.info)];
-    try {
-      intrinsics_from(info);
-    } catch (Error& e) {
-      throw data_error(where(c.info_topic, info.header.stamp.sec, info.header.stamp.nsec) + ": " + e.what());
-    }
-    try {
-      f = frame_from_images(*color, *depth, info, c.depth);
-    } catch (Error& e) {
-      const std::string what = e.what();
-      const bool depth_fault = what.rfind("depth", 0) == 0;
-      throw data_error(depth_fault ? where(c.depth_topic, s.depth_sec, s.depth_nsec) + ": " + what
-                                   : where(c.color_topic, s.sec, s.nsec) + ": " + what);
-    }
+    m.color = fetch<sensor_msgs::Image>(c.color_topic, s.color_time, s.sec, s.nsec);
+    m.depth = fetch<sensor_msgs::Image>(c.depth_topic, s.depth_time, s.depth_sec, s.depth_nsec);
   }
+  if (s.info >= 0) m.info = &infos_[std::size_t(s.info)];
+  Frame f = frame_from_messages(m, c, bag_name());
   f.camera_pose = s.pose;
   f.has_pose = s.has_pose;
   f.timestamp = s.stamp;
+  return f;
+}
+
+// The conversion io.rosbag and the live node share: errors name the message at fault.
+Frame frame_from_messages(const FrameMessages& m, const BagSourceConfig& c, const std::string& origin) {
+  Frame f;
+  if (m.cloud) {
+    const auto& st = m.cloud->header.stamp;
+    Intrinsics k = c.default_intrinsics;
+    try {
+      if (m.info) k = intrinsics_from(*m.info);
+      f = frame_from_cloud(*m.cloud, k);
+    } catch (Error& e) {
+      throw data_error(message_place(origin, c.cloud_topic, st.sec, st.nsec) + ": " + e.what());
+    }
+    return f;
+  }
+  if (!m.color || !m.depth) throw internal_error(origin + ": a frame without its colour or depth image");
+  const auto& st = m.color->header.stamp;
+  const auto& dt = m.depth->header.stamp;
+  if (!m.info) throw data_error(message_place(origin, c.info_topic, st.sec, st.nsec) + ": no CameraInfo");
+  try {
+    intrinsics_from(*m.info);
+  } catch (Error& e) {
+    throw data_error(message_place(origin, c.info_topic, m.info->header.stamp.sec, m.info->header.stamp.nsec) + ": " + e.what());
+  }
+  try {
+    f = frame_from_images(*m.color, *m.depth, *m.info, c.depth);
+  } catch (Error& e) {
+    const std::string what = e.what();
+    const bool depth_fault = what.rfind("depth", 0) == 0;
+    throw data_error(depth_fault ? message_place(origin, c.depth_topic, dt.sec, dt.nsec) + ": " + what
+                                 : message_place(origin, c.color_topic, st.sec, st.nsec) + ": " + what);
+  }
   return f;
 }
 

@@ -65,6 +65,16 @@ struct BagSample {
   std::string error;  // a data error found while enumerating (no depth partner, no pose)
 };
 
+// One frame's messages as they came, from a bag or from live topics.
+struct FrameMessages {
+  sensor_msgs::ImageConstPtr color, depth;   // images mode
+  sensor_msgs::PointCloud2ConstPtr cloud;    // cloud mode (config.cloud_topic set)
+  const sensor_msgs::CameraInfo* info = nullptr;  // required for images, optional for clouds
+};
+// Their Frame (cloud, intrinsics, timestamp; no pose), converted as config `c` says. Data Errors
+// read "<origin>: topic T at stamp S: what is wrong", naming the message at fault.
+Frame frame_from_messages(const FrameMessages& m, const BagSourceConfig& c, const std::string& origin);
+
 class BagSource {
  public:
   explicit BagSource(BagSourceConfig config);

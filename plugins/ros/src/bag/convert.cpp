@@ -56,6 +56,10 @@ std::string stamp_id(std::uint32_t sec, std::uint32_t nsec) {
   return buf;
 }
 
+std::string message_place(const std::string& origin, const std::string& topic, std::uint32_t sec, std::uint32_t nsec) {
+  return origin + ": topic " + topic + " at stamp " + stamp_id(sec, nsec);
+}
+
 Intrinsics intrinsics_from(const sensor_msgs::CameraInfo& info) {
   Intrinsics k;
   k.fx = info.K[0], k.cx = info.K[2], k.fy = info.K[4], k.cy = info.K[5];

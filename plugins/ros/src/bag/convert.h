@@ -33,5 +33,7 @@ Frame frame_from_cloud(const sensor_msgs::PointCloud2& msg, const Intrinsics& k)
 
 // "1305031102.175304000": seconds and nanoseconds, the sample id of a message.
 std::string stamp_id(std::uint32_t sec, std::uint32_t nsec);
+// "<origin>: topic T at stamp S", how errors about one message begin.
+std::string message_place(const std::string& origin, const std::string& topic, std::uint32_t sec, std::uint32_t nsec);
 
 }  // namespace homesight::rosio
