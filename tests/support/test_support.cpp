@@ -73,6 +73,8 @@ static std::string shell_quote(const std::string& s) {
   return out + "'";
 }
 
+std::string cli_path() { return HOMESIGHT_CLI; }
+
 CliResult run_cli(const std::vector<std::string>& args, const std::string& env_prefix) {
   TempDir tmp("homesight-cli");
   std::string cmd = env_prefix + " " + shell_quote(HOMESIGHT_CLI);

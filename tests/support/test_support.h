@@ -42,6 +42,8 @@ struct CliResult {
   std::string out, err;
 };
 CliResult run_cli(const std::vector<std::string>& args, const std::string& env_prefix = "");
+// The homesight program this build made (for tests that start it themselves).
+std::string cli_path();
 
 std::string read_file(const std::string& path);
 void write_file(const std::string& path, const std::string& text);

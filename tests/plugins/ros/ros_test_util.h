@@ -113,6 +113,19 @@ inline std::string bag_params(const std::string& bag, const std::string& extra =
          ", world_frame: world" + (extra.empty() ? "" : ", " + extra) + "}";
 }
 
+// pipelines/real_livingroom.yaml with its io.rgbd source replaced by io.rosbag on `bag`
+// (everything after the source untouched), written to `yaml_path`.
+inline void write_livingroom_bag_pipeline(const std::string& bag, const std::string& yaml_path) {
+  std::string yaml = homesight::test::read_file(homesight::test::source_dir() + "/pipelines/real_livingroom.yaml");
+  const std::string type_line = "    type: io.rgbd\n";
+  const auto at = yaml.find(type_line);
+  REQUIRE(at != std::string::npos);
+  const auto params_end = yaml.find('\n', yaml.find("    params:", at));
+  REQUIRE(params_end != std::string::npos);
+  yaml.replace(at, params_end + 1 - at, "    type: io.rosbag\n    params: " + bag_params(bag) + "\n");
+  homesight::test::write_file(yaml_path, yaml);
+}
+
 inline std::vector<SampleInfo> enumerate(NodeHarness& h) { return dynamic_cast<homesight::SourceNode&>(h.node()).enumerate(); }
 
 inline Frame read_one(NodeHarness& h, const SampleInfo& s) {

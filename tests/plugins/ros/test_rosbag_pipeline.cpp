@@ -40,14 +40,7 @@ TEST_CASE("real_livingroom.yaml reading a bag of the views makes the folder's ma
   write_joinmap_bag(bag);
 
   // The same pipeline with the source swapped: everything after the source is untouched.
-  std::string yaml = test::read_file(test::source_dir() + "/pipelines/real_livingroom.yaml");
-  const std::string type_line = "    type: io.rgbd\n";
-  const auto at = yaml.find(type_line);
-  REQUIRE(at != std::string::npos);
-  const auto params_end = yaml.find('\n', yaml.find("    params:", at));
-  REQUIRE(params_end != std::string::npos);
-  yaml.replace(at, params_end + 1 - at, "    type: io.rosbag\n    params: " + bag_params(bag) + "\n");
-  test::write_file(tmp / "livingroom_bag.yaml", yaml);
+  write_livingroom_bag_pipeline(bag, tmp / "livingroom_bag.yaml");
 
   const RunSummary folder = run_pipeline(test::source_dir() + "/pipelines/real_livingroom.yaml", tmp / "folder");
   const RunSummary from_bag = run_pipeline(tmp / "livingroom_bag.yaml", tmp / "bag");
