@@ -40,7 +40,7 @@ Json profile_json(const std::vector<NodeProfile>& profile, const std::vector<con
                 {"p95_ms", p.p95_ms}};
     if (inst.is_source) row["source"] = true;
     if (inst.contract->is_trainable() && inst.trained) {
-      row["state"] = inst.state_origin;  // "fit" or "cache"
+      row["state"] = inst.state_origin;  // "fit", "cache" or "state_dir" (--state DIR)
       row["fit_ms"] = inst.fit_ms;
     }
     out.push_back(std::move(row));
