@@ -3,7 +3,7 @@
 # homesight builds as before, and the ROS tests skip.
 option(HOMESIGHT_ROS "Build the ROS 1 plugin and commands when the packages are found" ON)
 if(NOT HOMESIGHT_ROS)
-  message(STATUS "homesight: ROS 1 support off (HOMESIGHT_ROS=OFF); io.rosbag and `homesight bag` are not built")
+  message(STATUS "homesight: ROS 1 support off (HOMESIGHT_ROS=OFF); io.rosbag, `homesight bag` and `homesight ros` are not built")
   return()
 endif()
 find_package(PkgConfig QUIET)

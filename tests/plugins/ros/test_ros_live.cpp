@@ -65,6 +65,23 @@ std::vector<const visualization_msgs::Marker*> of_ns(const visualization_msgs::M
 
 }  // namespace
 
+TEST_CASE("homesight ros refuses a pipeline without an io.rosbag run source, and says when there is no master") {
+  const auto folder = test::run_cli({"ros", test::source_dir() + "/pipelines/real_livingroom.yaml"});
+  CHECK(folder.exit_code == 2);
+  CHECK(contains(folder.err, "real_livingroom.yaml:"));
+  CHECK(contains(folder.err, "needs an io.rosbag run source"));
+  CHECK(contains(folder.err, "'test' is io.rgbd"));
+  if (joinmap().empty()) return;
+  test::TempDir tmp("homesight-ros-nomaster");
+  write_joinmap_bag(tmp / "joinMap.bag");
+  write_livingroom_bag_pipeline(tmp / "joinMap.bag", tmp / "p.yaml");
+  // Nobody listens on this port: the node must say so, not hang.
+  const std::string env = "ROS_MASTER_URI=http://127.0.0.1:" + std::to_string(free_port()) + " ROS_LOG_DIR='" + (tmp / "log") + "'";
+  const auto none = test::run_cli({"ros", tmp / "p.yaml", "--out", tmp / "out"}, env);
+  CHECK(none.exit_code == 1);
+  CHECK(contains(none.err, "no ROS master at http://127.0.0.1:"));
+}
+
 TEST_CASE("homesight ros publishes, per frame of a replayed bag, the offline run's candidates and map") {
   if (joinmap().empty()) {
     MESSAGE("real data not found; skipping");

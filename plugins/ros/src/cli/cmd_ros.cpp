@@ -152,9 +152,9 @@ int cmd_ros(Args& args, const std::vector<std::string>& plugin_dirs) {
   // The run source names the topics; the live source takes its place (a copy, so a fit source
   // of the same name still reads its bag).
   const SourceConfig* bag_source = g.find_source(g.settings.run_source);
-  if (!bag_source) throw config_error(pos[0] + ": no run source '" + g.settings.run_source + "'");
+  if (!bag_source) throw config_error("no run source '" + g.settings.run_source + "' in " + pos[0]);
   if (bag_source->type != "io.rosbag")
-    throw config_error(pos[0] + ": homesight ros needs an io.rosbag run source (its parameters name the topics to subscribe to); '" +
+    throw config_error("homesight ros needs an io.rosbag run source (its parameters name the topics to subscribe to); '" +
                        bag_source->name + "' is " + bag_source->type)
         .at(bag_source->location);
   SourceConfig live = *bag_source;
@@ -175,7 +175,8 @@ int cmd_ros(Args& args, const std::vector<std::string>& plugin_dirs) {
   const std::string detections = pick_port(g, detections_flag, "Detections", "", true);
   const std::string map_port = pick_port(g, map_flag, "SemanticMap", "", true);
   if (candidates.empty())
-    throw config_error(pos[0] + ": no node output of type Segments named segments to publish; name one with --candidates NODE.PORT");
+    throw config_error("no node output of type Segments named segments to publish in " + pos[0] +
+                       "; name one with --candidates NODE.PORT");
   opt.observe = {std::string(kSourceRef) + ".frame", candidates};
   if (!detections.empty()) opt.observe.push_back(detections);
   if (!map_port.empty()) opt.observe.push_back(map_port);
