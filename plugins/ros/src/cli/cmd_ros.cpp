@@ -203,9 +203,14 @@ int cmd_ros(Args& args, const std::vector<std::string>& plugin_dirs) {
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   std::atomic<bool> done{false};
+  // A stop before the first live frame was asked for stops the fit (the run is then interrupted);
+  // after it, stopping is how a live run ends: the frames in flight finish.
+  std::atomic<bool> live_started{false}, stop_fit{false};
+  opt.stop = &stop_fit;
   std::thread watcher([&] {
     while (!done.load()) {
       if (g_stop.load()) {
+        if (!live_started.load()) stop_fit = true;
         feed.shutdown();
         return;
       }
@@ -215,7 +220,10 @@ int cmd_ros(Args& args, const std::vector<std::string>& plugin_dirs) {
 
   std::vector<double> latency_ms;
   std::size_t published = 0;
-  opt.live_next = [&](std::size_t i, SampleInfo& s) { return feed.next(i, s); };
+  opt.live_next = [&](std::size_t i, SampleInfo& s) {
+    live_started = true;
+    return !stop_fit.load() && feed.next(i, s);
+  };
   opt.on_sample = [&](const SampleInfo& s, const std::vector<Value>& v, bool /*failed*/) {
     const ros::Time receipt = feed.receipt(s.index);
     std_msgs::Header camera, world;
@@ -275,8 +283,8 @@ int cmd_ros(Args& args, const std::vector<std::string>& plugin_dirs) {
   std::cerr << "homesight ros: " << st.received << " frames received, " << summary.samples << " processed, " << st.dropped
             << " dropped (pipeline behind), " << st.unpaired << " without a depth partner; latency median "
             << percentile(latency_ms, 0.5) << " ms, p95 " << percentile(latency_ms, 0.95) << " ms\n";
-  // Stopping is how a live run ends: not an interruption.
-  summary.interrupted = false;
+  // Stopping is how a live run ends: not an interruption (unless it stopped the fit).
+  if (!stop_fit.load()) summary.interrupted = false;
   return report_run(summary);
 }
 
