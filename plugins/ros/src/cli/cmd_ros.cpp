@@ -111,6 +111,7 @@ int cmd_ros(Args& args, const std::vector<std::string>& plugin_dirs) {
   load.vars = args.options("--var");
   RunOptions opt;
   read_execution_options(args, opt);
+  opt.progress = false;  // a live run has no known length to draw a bar of
   args.option("--out", opt.out_dir);
   args.option("--state", opt.state_dir);
   std::string value, map_frame, sequence = "live", candidates_flag, detections_flag, map_flag;
