@@ -28,6 +28,8 @@ foreach(src ${fixture_plugins})
     set(out_dir ${HOMESIGHT_TEST_PLUGIN_DIR})
   elseif(stem STREQUAL "crash_on_load")
     set(out_dir ${HOMESIGHT_TEST_PLUGIN_DIR}/crash)  # loading it ends the process
+  elseif(stem STREQUAL "hang_on_load")
+    set(out_dir ${HOMESIGHT_TEST_PLUGIN_DIR}/hang)  # loading it never returns
   endif()
   set_target_properties(homesight_test_${stem} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${out_dir})
   list(APPEND test_plugin_targets homesight_test_${stem})

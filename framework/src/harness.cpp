@@ -43,7 +43,14 @@ PortValues NodeHarness::process() {
     NodeHarness& h;
     ~ClearInputs() { h.inputs_ = PortValues(&h.contract_->inputs()); }
   } clear{*this};
-  node_->process(ctx);
+  // As the executor does: the sample's share of the report reaches the node, also on a throw.
+  try {
+    node_->process(ctx);
+  } catch (...) {
+    if (!ctx.report().is_null()) node_->add_to_report(sample_, ctx.report());
+    throw;
+  }
+  if (!ctx.report().is_null()) node_->add_to_report(sample_, ctx.report());
   return out;
 }
 

@@ -57,6 +57,8 @@ void Node::fit_finish() {}
 void Node::save_state(std::ostream&) const {}
 void Node::load_state(std::istream&) {}
 void Node::reset() {}
+void Node::add_to_report(const SampleInfo&, const Json&) {}
+Json Node::fit_report() const { return nullptr; }
 Json Node::report() { return nullptr; }
 void Node::write_artifacts(const std::string&) {}
 

@@ -3,13 +3,17 @@
 
 #include <dlfcn.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <boost/dll/shared_library.hpp>
+#include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
 
 #include "homesight/plugin.h"
 
@@ -42,8 +46,10 @@ void add_unique(std::vector<std::string>& v, const std::string& dir) {
 const char* g_loading = nullptr;
 constexpr int kFatalSignals[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
 
+bool g_quiet_crash = false;  // in a probe child: the parent names the file
+
 extern "C" void on_fatal_while_loading(int sig) {
-  if (const char* f = g_loading) {
+  if (const char* f = g_loading; f && !g_quiet_crash) {
     const char head[] = "homesight: crashed while loading plugin ";
     [[maybe_unused]] ssize_t n = ::write(STDERR_FILENO, head, sizeof head - 1);
     n = ::write(STDERR_FILENO, f, std::strlen(f));
@@ -154,7 +160,41 @@ PluginRecord load_plugin_file(Registry& registry, const std::string& file) {
   return rec;
 }
 
-std::vector<PluginRecord> load_plugins(Registry& registry, const std::vector<std::string>& dirs) {
+std::string probe_plugin_file(const std::string& file, double timeout_s) {
+  const pid_t pid = ::fork();
+  if (pid < 0) return "";  // no child: load it here, as without isolation
+  if (pid == 0) {
+    g_quiet_crash = true;
+    Registry scratch;
+    const PluginRecord rec = load_plugin_file(scratch, file);
+    ::_exit(rec.loaded ? 0 : 1);  // no atexit handlers or static destructors of the parent's
+  }
+  // Polled, so that an initialiser that never returns is stopped.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  int status = 0;
+  for (;;) {
+    const pid_t r = ::waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (r < 0 && errno != EINTR) return "";
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      std::ostringstream limit;
+      limit << timeout_s;
+      return file + " did not finish loading within " + limit.str() +
+             " s in a child process (--isolate-plugins): not loaded";
+    }
+    ::usleep(2000);
+  }
+  if (WIFSIGNALED(status)) {
+    const char* name = ::strsignal(WTERMSIG(status));
+    return file + " crashed while loading in a child process (signal " + std::to_string(WTERMSIG(status)) + ", " +
+           (name ? name : "?") + "; its initialisers or register function): not loaded";
+  }
+  return "";
+}
+
+std::vector<PluginRecord> load_plugins(Registry& registry, const std::vector<std::string>& dirs, bool isolate) {
   std::vector<PluginRecord> out;
   for (const auto& dir : dirs) {
     std::error_code ec;
@@ -185,7 +225,20 @@ std::vector<PluginRecord> load_plugins(Registry& registry, const std::vector<std
       out.push_back(std::move(rec));
     }
     std::sort(files.begin(), files.end());
-    for (const auto& f : files) out.push_back(load_plugin_file(registry, f));
+    for (const auto& f : files) {
+      if (isolate) {
+        std::string refused = probe_plugin_file(f);
+        if (!refused.empty()) {
+          PluginRecord rec;
+          rec.file = f;
+          rec.reason = std::move(refused);
+          rec.crashed = true;
+          out.push_back(std::move(rec));
+          continue;
+        }
+      }
+      out.push_back(load_plugin_file(registry, f));
+    }
   }
   return out;
 }

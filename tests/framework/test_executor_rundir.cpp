@@ -147,3 +147,56 @@ nodes:
   CHECK(per["mean"].get<double>() >= 0);
   CHECK(s.results["timing"] == t);
 }
+
+// A file of the run directory that cannot be written (here: a directory stands in its place,
+// which no rename can replace) must not cost the others.
+TEST_CASE("a run file that cannot be written costs only itself: results.json lists it, or INTERRUPTED says why") {
+  TempDir tmp("homesight-exec-rundir-fail");
+  const Graph g = pipeline(R"(
+pipeline: rundir_fail
+sources:
+  train: {type: test.counter, params: {count: 4}}
+  test: {type: test.counter, params: {count: 3}}
+nodes:
+  model: {type: test.mean_model, inputs: {x: source.value}}
+  failer: {type: test.fail_on, inputs: {x: model.y}, params: {sample: s0001}}
+  collect: {type: test.collect, inputs: {x: failer.y}}
+)");
+  for (const char* blocked : {"profile.json", "errors.json"}) {
+    CAPTURE(blocked);
+    const std::string out = tmp / (std::string("run-") + blocked);
+    fs::create_directories(out + "/" + blocked + "/keep");
+    Error error = internal_error("none");
+    try {
+      run(g, test_registry(), quiet_options(out, tmp / "cache"));
+      FAIL("the run did not report the failed write");
+    } catch (const Error& e) {
+      error = e;
+    }
+    CHECK(error.message().find(out + "/" + blocked) != std::string::npos);
+    // Everything else is there, results.json last and naming what failed.
+    const Json results = read_json(out + "/results.json");
+    REQUIRE(results["write_errors"].size() == 1);
+    CHECK(results["write_errors"][0].get<std::string>().find(blocked) != std::string::npos);
+    CHECK(results["samples"] == 3);
+    for (const char* other : {"profile.json", "errors.json"})
+      if (std::string(other) != blocked) CHECK(read_json(out + "/" + other).is_array());
+    CHECK_FALSE(fs::exists(out + "/INTERRUPTED"));
+  }
+
+  // Without results.json the directory says the run did not complete, and why.
+  const std::string out = tmp / "run-results";
+  fs::create_directories(out + "/results.json/keep");
+  CHECK_THROWS_AS(run(g, test_registry(), quiet_options(out, tmp / "cache")), Error);
+  const std::string marker = read_file(out + "/INTERRUPTED");
+  CHECK(marker.rfind("interrupted: ", 0) == 0);
+  CHECK(marker.find(out + "/results.json") != std::string::npos);
+  CHECK(read_json(out + "/errors.json").size() == 1);  // s0001 failed, and errors.json says so
+  CHECK(read_json(out + "/profile.json").is_array());
+
+  // A later run that succeeds removes the marker.
+  fs::remove_all(out + "/results.json");
+  run(g, test_registry(), quiet_options(out, tmp / "cache"));
+  CHECK_FALSE(fs::exists(out + "/INTERRUPTED"));
+  CHECK(read_json(out + "/results.json")["samples"] == 3);
+}

@@ -130,3 +130,38 @@ TEST_CASE("a library that crashes while it loads ends the command with a message
   CHECK(r.exit_code != 0);
   CHECK(r.err.find("crashed while loading plugin " + dir + "/libhomesight_test_crash_on_load.so") != std::string::npos);
 }
+
+TEST_CASE("--isolate-plugins: a library that crashes while loading is refused in a child, naming it; the rest load") {
+  const std::string crash = test::test_plugin_dir() + "/crash";
+  const std::string file = crash + "/libhomesight_test_crash_on_load.so";
+  Registry r;
+  std::vector<PluginRecord> recs;
+  REQUIRE_NOTHROW(recs = load_plugins(r, {crash, test::test_plugin_dir()}, true));  // this process survives
+  REQUIRE(recs.size() == 2);
+  CHECK_FALSE(recs[0].loaded);
+  CHECK(recs[0].crashed);
+  CHECK(recs[0].file == file);
+  CHECK(recs[0].reason.find(file + " crashed while loading in a child process (signal 11") != std::string::npos);
+  CHECK(recs[1].loaded);  // a good plugin is probed, then loaded here
+  CHECK_FALSE(recs[1].crashed);
+  CHECK_FALSE(r.node_types().empty());
+
+  // From the command line: the flag, or the environment variable; the command carries on.
+  for (const auto& [args, env] : {std::pair<std::vector<std::string>, std::string>{{"--isolate-plugins", "plugins", "--plugin-path", crash}, ""},
+                                  {{"plugins", "--plugin-path", crash, "--isolate-plugins"}, ""},
+                                  {{"plugins", "--plugin-path", crash}, "HOMESIGHT_ISOLATE_PLUGINS=1"}}) {
+    const auto cli = test::run_cli(args, env);
+    INFO(cli.out << cli.err);
+    CHECK((cli.exit_code >= 0 && cli.exit_code < 128));  // not killed by the signal
+    CHECK((cli.out + cli.err).find(file + " crashed while loading in a child process") != std::string::npos);
+    CHECK(cli.err.find("homesight: crashed while loading plugin") == std::string::npos);  // the child stays quiet
+  }
+}
+
+TEST_CASE("an isolated load stops a library whose initialiser never returns") {
+  const std::string file = test::test_plugin_dir() + "/hang/libhomesight_test_hang_on_load.so";
+  const std::string reason = probe_plugin_file(file, 0.5);
+  CHECK(reason.find(file + " did not finish loading within 0.5 s") != std::string::npos);
+  // A good plugin probes clean: it may be loaded in this process.
+  CHECK(probe_plugin_file(test::test_plugin_dir() + "/libhomesight_test_testnodes.so").empty());
+}

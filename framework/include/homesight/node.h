@@ -52,9 +52,11 @@ class PortValues {
 // Handed to Node::process: this sample's inputs, a place for its outputs.
 class ProcessContext {
  public:
+  // `report`: where this sample's share of the node's report goes (null: kept in the context).
   ProcessContext(const SampleInfo& sample, const PortValues& in, PortValues& out, const std::string& node,
-                 const std::string& artifact_dir, bool fitting = false)
-      : sample_(sample), in_(in), out_(out), node_(node), artifact_dir_(artifact_dir), fitting_(fitting) {}
+                 const std::string& artifact_dir, bool fitting = false, Json* report = nullptr)
+      : sample_(sample), in_(in), out_(out), node_(node), artifact_dir_(artifact_dir), fitting_(fitting),
+        report_(report ? report : &own_report_) {}
 
   const SampleInfo& sample() const { return sample_; }
   bool has(const std::string& port) const { return in_.has(port); }
@@ -75,6 +77,11 @@ class ProcessContext {
   bool fitting() const { return fitting_; }
   // A directory in the run directory where this node may write artifacts (created on demand).
   std::string artifact_dir() const;
+  // This sample's share of the node's report (null until written): counts, warnings. The
+  // executor keeps it with the node's cached outputs and hands it to Node::add_to_report in
+  // sample order whether the sample ran or came from the cache, so a report never depends on
+  // what was cached. A node's report must be built from these shares, not counted in process().
+  Json& report() { return *report_; }
 
  private:
   const SampleInfo& sample_;
@@ -83,6 +90,8 @@ class ProcessContext {
   const std::string& node_;
   const std::string& artifact_dir_;
   bool fitting_ = false;
+  Json own_report_;
+  Json* report_;
 };
 
 // One training sample as a trainable node sees it in fit().
@@ -116,7 +125,16 @@ class Node {
 
   // Before each pass over a source (fit passes, the run): forget per-pass state.
   virtual void reset();
-  // After the run: what goes into results.json under this node's name (null = nothing).
+  // In the run, once per sample that reached the node (ran, or came from the cache), in sample
+  // order, from one thread at a time: the share ProcessContext::report() was given (never null).
+  virtual void add_to_report(const SampleInfo& sample, const Json& share);
+  // After fit() / fit_finish(): what fitting found that the state does not hold (samples
+  // skipped, ...). It is kept with the cached state and added to report()'s keys in
+  // results.json, so a model read from the cache reports what its fit found.
+  virtual Json fit_report() const;
+  // After the run: what goes into results.json under this node's name (null = nothing). Wall
+  // times belong under the key "timing", which results.json moves to its own `timing` section
+  // (everything else in results.json must not depend on the machine, threads or the cache).
   virtual Json report();
   // Artifacts (files) a node wants to write at the end of the run, into `dir`.
   virtual void write_artifacts(const std::string& dir);

@@ -7,7 +7,7 @@
 #include "homesight/registry.h"
 
 // Bump when anything in the SDK headers changes layout or meaning.
-#define HOMESIGHT_ABI_VERSION 2u  // 2: streaming fit (Node::fit_streams)
+#define HOMESIGHT_ABI_VERSION 3u  // 2: streaming fit (Node::fit_streams); 3: report shares (Node::add_to_report)
 
 #ifndef HOMESIGHT_PLUGIN_ABI
 #define HOMESIGHT_PLUGIN_ABI HOMESIGHT_ABI_VERSION

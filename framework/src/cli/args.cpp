@@ -1,3 +1,4 @@
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -82,9 +83,14 @@ void claim_run_dir(const std::string& out_dir, const Graph& g, bool force) {
 }
 
 void load_environment(Environment& env, const std::vector<std::string>& plugin_dirs) {
-  env.plugins = load_plugins(env.registry, plugin_search_path(plugin_dirs));
-  for (const auto& p : env.plugins)
+  // main() sets it for --isolate-plugins, run --isolate and --sample-timeout.
+  const char* isolate = std::getenv("HOMESIGHT_ISOLATE_PLUGINS");
+  const bool isolated = isolate && *isolate && std::string(isolate) != "0";
+  env.plugins = load_plugins(env.registry, plugin_search_path(plugin_dirs), isolated);
+  for (const auto& p : env.plugins) {
     if (p.conflict) std::cerr << "error: " << p.reason << "\n";
+    if (p.crashed) std::cerr << "warning: " << p.reason << "\n";
+  }
 }
 
 }  // namespace homesight::cli

@@ -1,5 +1,6 @@
 // homesight: run, validate, inspect and draw pipelines; list plugins; simulate data; learn objects;
 // sweep parameters and merge sweep shards; write reports.
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -13,7 +14,7 @@ using namespace homesight;
 
 namespace {
 
-const char* kUsage = R"(usage: homesight [--plugin-path DIR]... <command> [options]
+const char* kUsage = R"(usage: homesight [--plugin-path DIR]... [--isolate-plugins] <command> [options]
 
 commands:
   run PIPELINE       run a pipeline (fit trainable nodes, then stream the test source)
@@ -27,6 +28,13 @@ commands:
   merge DIR...       join a sweep's shard directories into table.csv and table.md
   report DIR         write DIR/report.html about a run or sweep directory (self-contained HTML)
   bag BAG            list a ROS 1 bag's topics, types, counts and rates (builds with ROS only)
+
+options (before or after the command):
+  --plugin-path DIR  look for plugins (libhomesight_*.so) in DIR too (repeatable)
+  --isolate-plugins  load each plugin in a child process first: one whose initialisers crash
+                     or hang is refused with a warning naming it, instead of ending the
+                     command (also HOMESIGHT_ISOLATE_PLUGINS=1; on with run --isolate). Without
+                     it, a crash while loading ends the command naming the file
 
 Run `homesight <command> --help` for a command's options.
 exit codes: 0 ok, 2 config error (nothing ran), 3 some samples failed, 1 anything else
@@ -67,6 +75,8 @@ int main(int argc, char** argv) {
       plugin_dirs.push_back(argv[++i]);
     } else if (command.empty() && a.rfind("--plugin-path=", 0) == 0) {
       plugin_dirs.push_back(a.substr(14));
+    } else if (command.empty() && a == "--isolate-plugins") {
+      rest.push_back(a);
     } else if (command.empty() && (a == "--help" || a == "-h")) {
       std::cout << kUsage;
       return cli::kExitOk;
@@ -87,6 +97,19 @@ int main(int argc, char** argv) {
     else if (rest[i].rfind("--plugin-path=", 0) == 0) plugin_dirs.push_back(rest[i].substr(14));
     else args.push_back(rest[i]);
   }
+  // A plugin whose initialisers crash would take the command down: under isolation each one is
+  // loaded in a child first (plugin_loader.h). A sample-isolating run isolates its plugins too.
+  std::vector<std::string> kept;
+  bool isolate_plugins = false;
+  for (const auto& a : args) {
+    if (a == "--isolate-plugins") isolate_plugins = true;
+    else kept.push_back(a);
+    if ((command == "run" || command == "sweep") &&
+        (a == "--isolate" || a == "--sample-timeout" || a.rfind("--sample-timeout=", 0) == 0))
+      isolate_plugins = true;
+  }
+  args = std::move(kept);
+  if (isolate_plugins) ::setenv("HOMESIGHT_ISOLATE_PLUGINS", "1", 1);
   cli::Args parsed(args);
   try {
     if (command == "run") return cli::cmd_run(parsed, plugin_dirs);

@@ -10,8 +10,13 @@ namespace homesight::exec {
 
 namespace {
 
-constexpr char kOutputMagic[8] = {'H', 'S', 'O', 'U', 'T', '0', '0', '1'};
-constexpr char kStateMagic[8] = {'H', 'S', 'S', 'T', 'A', 'T', '0', '1'};
+// Version 2 added the report shares and the fit report: an older entry is a miss.
+constexpr char kOutputMagic[8] = {'H', 'S', 'O', 'U', 'T', '0', '0', '2'};
+constexpr char kStateMagic[8] = {'H', 'S', 'S', 'T', 'A', 'T', '0', '2'};
+
+// JSON as text in an entry (a share is small: counts and warnings). Invalid UTF-8 is replaced
+// as results.json would replace it.
+std::string json_text(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
 // Appends the checksum of everything written so far.
 std::string seal(const std::string& body) {
@@ -42,7 +47,7 @@ std::string CacheStore::output_path(const Hash128& key) const {
 std::string CacheStore::state_path(const Hash128& key) const { return dir_ + "/state/" + key.hex() + ".bin"; }
 
 bool CacheStore::load_outputs(const Hash128& key, const std::vector<PortSpec>& ports,
-                              const std::vector<const TypeOps*>& ops, PortValues& out) const {
+                              const std::vector<const TypeOps*>& ops, PortValues& out, ReportShares& shares) const {
   std::string file, body;
   if (!read_file(output_path(key), file) || !unseal(file, kOutputMagic, body)) return false;
   try {
@@ -59,6 +64,14 @@ bool CacheStore::load_outputs(const Hash128& key, const std::vector<PortSpec>& p
       values[i] = ops[i]->read(vs);
       if (values[i].empty() || values[i].type() != type) return false;
     }
+    ReportShares read_shares;
+    for (std::uint64_t n = bin::read<std::uint64_t>(is); n > 0; --n) {  // grows as entries arrive
+      Hash128 unit;
+      unit.hi = bin::read<std::uint64_t>(is);
+      unit.lo = bin::read<std::uint64_t>(is);
+      read_shares.emplace_back(unit, Json::parse(bin::read_string(is)));
+    }
+    shares = std::move(read_shares);
     for (std::size_t i = 0; i < ports.size(); ++i) {
       auto& slot = out.slot_values(i);
       slot.clear();
@@ -71,7 +84,8 @@ bool CacheStore::load_outputs(const Hash128& key, const std::vector<PortSpec>& p
 }
 
 void CacheStore::store_outputs(const Hash128& key, const std::vector<PortSpec>& ports,
-                               const std::vector<const TypeOps*>& ops, const PortValues& out) const {
+                               const std::vector<const TypeOps*>& ops, const PortValues& out,
+                               const ReportShares& shares) const {
   std::ostringstream os;
   os.write(kOutputMagic, 8);
   bin::write_string(os, key.hex());
@@ -88,29 +102,40 @@ void CacheStore::store_outputs(const Hash128& key, const std::vector<PortSpec>& 
     bin::write_string(os, slot.front().type());
     bin::write_string(os, vs.str());
   }
+  bin::write<std::uint64_t>(os, shares.size());
+  for (const auto& [unit, share] : shares) {
+    bin::write<std::uint64_t>(os, unit.hi);
+    bin::write<std::uint64_t>(os, unit.lo);
+    bin::write_string(os, json_text(share));
+  }
   try_write_file_atomic(output_path(key), seal(os.str()));  // a full disk only costs a future miss
 }
 
-bool CacheStore::load_state(const Hash128& key, const std::string& node_type, std::string& state) const {
+bool CacheStore::load_state(const Hash128& key, const std::string& node_type, std::string& state,
+                            Json& fit_report) const {
   std::string file, body;
   if (!read_file(state_path(key), file) || !unseal(file, kStateMagic, body)) return false;
   try {
     std::istringstream is(body);
     if (bin::read_string(is) != key.hex()) return false;
     if (bin::read_string(is) != node_type) return false;
-    state = bin::read_string(is);
+    std::string s = bin::read_string(is);
+    fit_report = Json::parse(bin::read_string(is));
+    state = std::move(s);
     return true;
   } catch (...) {
     return false;
   }
 }
 
-void CacheStore::store_state(const Hash128& key, const std::string& node_type, const std::string& state) const {
+void CacheStore::store_state(const Hash128& key, const std::string& node_type, const std::string& state,
+                             const Json& fit_report) const {
   std::ostringstream os;
   os.write(kStateMagic, 8);
   bin::write_string(os, key.hex());
   bin::write_string(os, node_type);
   bin::write_string(os, state);
+  bin::write_string(os, json_text(fit_report));
   try_write_file_atomic(state_path(key), seal(os.str()));
 }
 

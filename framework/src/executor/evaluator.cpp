@@ -6,6 +6,7 @@
 #include <exception>
 #include <new>
 
+#include "homesight/types/frame.h"
 #include "homesight/types/histogram.h"
 #include "homesight/types/scores.h"
 
@@ -45,6 +46,59 @@ SampleEvaluator::SampleEvaluator(PassShared& shared, std::vector<UnitStats>& sta
     outputs_.emplace_back(&u.inst->contract->outputs());
   }
   gate_passed_.assign(plan_.gates, 0);
+  shares_.assign(n, Json());
+  upstream_.resize(n);
+  upstream_ready_.assign(n, 0);
+}
+
+const std::vector<std::size_t>& SampleEvaluator::upstream(std::size_t unit) {
+  if (!upstream_ready_[unit]) {
+    std::vector<char> seen(plan_.units.size(), 0);
+    std::vector<std::size_t> todo{unit}, found;
+    while (!todo.empty()) {
+      const std::size_t u = todo.back();
+      todo.pop_back();
+      for (const auto& slot : plan_.units[u].inputs)
+        for (const Edge& e : slot)
+          if (!seen[e.unit]) {
+            seen[e.unit] = 1;
+            found.push_back(e.unit);
+            todo.push_back(e.unit);
+          }
+    }
+    std::sort(found.begin(), found.end());
+    upstream_[unit] = std::move(found);
+    upstream_ready_[unit] = 1;
+  }
+  return upstream_[unit];
+}
+
+// A hit skips the unit and everything upstream that nothing else asks for: their shares come
+// from the entry, matched by static key (which names a unit's computation, not its name, so an
+// entry written by another pipeline matches too). A unit that already has its share keeps it.
+void SampleEvaluator::replay_shares(std::size_t unit, const ReportShares& shares) {
+  if (shares.empty()) return;
+  auto take = [&](std::size_t u) {
+    if (!shares_[u].is_null()) return;
+    for (const auto& [key, share] : shares)
+      if (key == plan_.units[u].static_key) {
+        shares_[u] = share;
+        ++share_count_;
+        return;
+      }
+  };
+  take(unit);
+  for (std::size_t u : upstream(unit)) take(u);
+}
+
+// Every unit upstream of `unit` has been reached (run or replayed) when `unit` ran.
+ReportShares SampleEvaluator::shares_to_store(std::size_t unit) {
+  ReportShares out;
+  if (share_count_ == 0) return out;
+  if (!shares_[unit].is_null()) out.emplace_back(plan_.units[unit].static_key, shares_[unit]);
+  for (std::size_t u : upstream(unit))
+    if (!shares_[u].is_null()) out.emplace_back(plan_.units[u].static_key, shares_[u]);
+  return out;
 }
 
 const Hash128& SampleEvaluator::sample_key() {
@@ -64,6 +118,8 @@ void SampleEvaluator::evaluate(const SampleInfo& sample, SampleResult& result) {
   stop_sample_ = false;
   std::fill(gate_passed_.begin(), gate_passed_.end(), 0);
   if (shared_.taps) result.tap_lines.assign(shared_.taps->size(), std::string());
+  result.report_shares.clear();
+  share_count_ = 0;
 
   result.ran = !shared_.abort.load(std::memory_order_relaxed);
   // A sample the supervisor took out (it crashed or hung an earlier worker) is a failed sample.
@@ -105,6 +161,12 @@ void SampleEvaluator::evaluate(const SampleInfo& sample, SampleResult& result) {
     const int g = plan_.units[u].gate;
     if (g >= 0 && !gate_passed_[g]) shared_.gates[g]->pass(sample.index);
   }
+  // Report shares count in the run only (every pass starts with Node::reset).
+  for (std::size_t u = 0; u < plan_.units.size(); ++u) {
+    if (shares_[u].is_null()) continue;
+    if (!plan_.is_fit()) result.report_shares.emplace_back(u, std::move(shares_[u]));
+    shares_[u] = Json();
+  }
   // Drop this sample's values now rather than when the next sample overwrites them.
   for (std::size_t u = 0; u < plan_.units.size(); ++u) {
     if (status_[u] == Pending) continue;
@@ -121,7 +183,9 @@ bool SampleEvaluator::demand(std::size_t unit) {
   const UnitPlan& u = plan_.units[unit];
   if (u.cacheable && shared_.cache) {
     const Hash128 key = Hasher().add(u.static_key).add(sample_key()).done();
-    if (shared_.cache->load_outputs(key, u.inst->contract->outputs(), u.inst->output_ops, outputs_[unit])) {
+    ReportShares shares;
+    if (shared_.cache->load_outputs(key, u.inst->contract->outputs(), u.inst->output_ops, outputs_[unit], shares)) {
+      replay_shares(unit, shares);
       ++stats_[u.inst->id].cache_hits;
       status_[unit] = Ok;
       return true;
@@ -156,7 +220,7 @@ bool SampleEvaluator::run_unit(std::size_t unit) {
   if (slot_) isolation::copy_text(slot_->node, sizeof slot_->node, inst.name);
   bool ok = false;
   try {
-    ProcessContext ctx(*sample_, inputs_[unit], out, inst.name, inst.artifact_dir, plan_.is_fit());
+    ProcessContext ctx(*sample_, inputs_[unit], out, inst.name, inst.artifact_dir, plan_.is_fit(), &shares_[unit]);
     {
       CallTimer timer(stats_[inst.id], unit == 0 ? nullptr : &result_->node_ms);
       inst.node->process(ctx);
@@ -174,6 +238,7 @@ bool SampleEvaluator::run_unit(std::size_t unit) {
   } catch (...) {
     fail(unit, internal_error("unknown exception"));
   }
+  if (!shares_[unit].is_null()) ++share_count_;
   if (u.gate >= 0) {
     shared_.gates[u.gate]->pass(sample_->index);
     gate_passed_[u.gate] = 1;
@@ -185,7 +250,7 @@ bool SampleEvaluator::run_unit(std::size_t unit) {
   if (u.cacheable && shared_.cache) {
     const Hash128 key = Hasher().add(u.static_key).add(sample_key()).done();
     try {
-      shared_.cache->store_outputs(key, inst.contract->outputs(), inst.output_ops, out);
+      shared_.cache->store_outputs(key, inst.contract->outputs(), inst.output_ops, out, shares_to_store(unit));
     } catch (...) {
       // A value that will not serialize only costs a future cache miss.
     }
@@ -202,6 +267,26 @@ void SampleEvaluator::check_outputs(std::size_t unit) const {
       throw data_error("produced no value on output '" + name + "'").port(name);
     }
 }
+
+// A camera pose places every point of its frame in the map: all zeros, NaN or 1e30 (a bad
+// bag, a broken odometry) would place them nowhere, silently. Every reader's frames are checked
+// here, at the node that made them.
+namespace {
+void check_pose(const Frame& f, const std::string& port) {
+  if (!f.has_pose) return;
+  const Eigen::Matrix4d& m = f.camera_pose.matrix();
+  const Eigen::Matrix3d r = m.topLeftCorner<3, 3>();
+  const char* why = nullptr;
+  if (!m.allFinite()) why = "has a non-finite value";
+  else if (!m.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-6)) why = "has a last row other than 0 0 0 1";
+  else if (!(r * r.transpose()).isApprox(Eigen::Matrix3d::Identity(), 1e-3) || !(r.determinant() > 0))
+    why = "has a rotation that is not one (not orthonormal, or a reflection)";
+  else if (m.topRightCorner<3, 1>().norm() > 1e6) why = "is more than 1e6 m from the origin";
+  if (why)
+    throw data_error("output '" + port + "': the frame's camera pose " + why + ", not a rigid transform in metres")
+        .port(port);
+}
+}  // namespace
 
 // A NaN feature or score would poison every distance and vote downstream without a trace: it
 // fails the sample at the node that made it (issue 9 §3).
@@ -222,7 +307,8 @@ void SampleEvaluator::check_finite(std::size_t unit) const {
       }
     };
     const Value& v = values.front();
-    if (v.is<Histogram>()) scan(v.get<Histogram>().bins, "histogram", -1);
+    if (v.is<Frame>()) check_pose(v.get<Frame>(), name);
+    else if (v.is<Histogram>()) scan(v.get<Histogram>().bins, "histogram", -1);
     else if (v.is<Scores>()) scan(v.get<Scores>().values, "scores", -1);
     else if (v.is<Histograms>())
       for (std::size_t k = 0; k < v.get<Histograms>().size(); ++k) scan(v.get<Histograms>()[k].bins, "histogram", long(k));

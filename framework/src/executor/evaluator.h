@@ -28,12 +28,21 @@ class SampleEvaluator {
   void write_taps();
   void collect_training();
   void check_finite(std::size_t unit) const;
+  const std::vector<std::size_t>& upstream(std::size_t unit);
+  void replay_shares(std::size_t unit, const ReportShares& shares);
+  ReportShares shares_to_store(std::size_t unit);
 
   PassShared& shared_;
   const PhasePlan& plan_;
   std::vector<UnitStats>& stats_;
   std::vector<Status> status_;
   std::vector<PortValues> inputs_, outputs_;
+  // This sample's report share per unit (null: none), and for cacheable units every unit
+  // upstream of them (computed when first needed).
+  std::vector<Json> shares_;
+  std::size_t share_count_ = 0;  // non-null shares_: none, and a store need not walk upstream
+  std::vector<std::vector<std::size_t>> upstream_;
+  std::vector<char> upstream_ready_;
   std::vector<char> gate_passed_;
   const SampleInfo* sample_ = nullptr;
   SampleResult* result_ = nullptr;

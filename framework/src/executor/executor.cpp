@@ -46,6 +46,16 @@ void as_node_error(const std::string& node, F&& f) {
   }
 }
 
+// A node's results.json entry: its report, then what its fit found (keys the report lacks).
+Json with_fit_report(Json report, const Json& fit) {
+  if (!fit.is_object() || fit.empty()) return report;
+  if (report.is_null()) return fit;
+  if (!report.is_object()) return report;
+  for (const auto& [key, value] : fit.items())
+    if (!report.contains(key)) report[key] = value;
+  return report;
+}
+
 std::string default_out_dir(const std::string& pipeline) {
   const std::time_t t = std::time(nullptr);
   std::tm tm{};
@@ -324,7 +334,7 @@ void Executor::fit_wave(const std::vector<std::size_t>& wave) {
     Instance& node = nodes_[k];
     node.state_key = Hasher().add("state").add(keys.units[k + 1].static_key).add(identity).done();
     std::string state;
-    if (use_cache_ && cache_.load_state(node.state_key, node.type, state)) {
+    if (use_cache_ && cache_.load_state(node.state_key, node.type, state, node.fit_report)) {
       try {
         std::istringstream is(state);
         node.node->load_state(is);
@@ -393,9 +403,12 @@ void Executor::fit_wave(const std::vector<std::size_t>& wave) {
     t.training = std::vector<TrainingSample>();
     node.fit_ms = t.time.count();
     std::ostringstream os;
-    as_node_error(node.name, [&] { node.node->save_state(os); });
+    as_node_error(node.name, [&] {
+      node.node->save_state(os);
+      node.fit_report = node.node->fit_report();
+    });
     const std::string state = os.str();
-    if (use_cache_) cache_.store_state(node.state_key, node.type, state);
+    if (use_cache_) cache_.store_state(node.state_key, node.type, state, node.fit_report);
     node.trained = true;
     node.state_origin = "fit";
     write_file_atomic(out_dir_ + "/state/" + node.name + ".bin", state);
@@ -413,6 +426,19 @@ void Executor::run_phase() {
   const StreamOutcome outcome = execute_pass(plan, *run_source_, &taps_, [&](SampleResult& r) {
     tap_files_->append(r);
     run_sample_ms_.push_back(r.node_ms);
+    // In sample order, whether each share was computed now or replayed from the cache.
+    const SampleInfo& sample = run_source_->samples[r.index];
+    bool failed = !r.errors.empty();  // a failed sample is counted once
+    for (const auto& [unit, share] : r.report_shares) {
+      Instance& inst = *plan.units[unit].inst;
+      try {
+        as_node_error(inst.name, [&] { inst.node->add_to_report(sample, share); });
+      } catch (const Error& e) {
+        if (!failed) ++failed_;
+        failed = true;
+        errors_.push_back(SampleError{plan.label, sample.id, sample.index, inst.name, e.category(), e.message()});
+      }
+    }
   });
   samples_ = outcome.completed;
 }
@@ -448,6 +474,7 @@ RunSummary Executor::finish() {
     }
   };
   Json reports = Json::object();
+  Json node_timing = Json::object();  // the nodes' own wall times, out of their reports
   for (const Instance* inst : all) {
     guard(*inst, [&] {
       std::error_code ec;
@@ -456,7 +483,11 @@ RunSummary Executor::finish() {
       if (fs::is_empty(inst->artifact_dir, ec)) fs::remove(inst->artifact_dir, ec);
     });
     guard(*inst, [&] {
-      Json r = inst->node->report();
+      Json r = with_fit_report(inst->node->report(), inst->fit_report);
+      if (r.is_object() && r.contains("timing")) {
+        node_timing[inst->name] = std::move(r["timing"]);
+        r.erase("timing");
+      }
       if (!r.is_null()) reports[inst->name] = std::move(r);
     });
   }
@@ -467,11 +498,13 @@ RunSummary Executor::finish() {
   summary.interrupted = interrupted_;
   summary.out_dir = out_dir_;
   for (const Instance* inst : all) summary.profile.push_back(merge_profile(*inst, stats_));
+  Json timing = timing_json(fit_wall_ms_, run_wall_ms_, run_sample_ms_, threads_);
+  if (!node_timing.empty()) timing["nodes"] = std::move(node_timing);
   summary.results = {{"pipeline", graph_.name},
                      {"samples", samples_},
                      {"failed", failed_},
                      {"interrupted", interrupted_},
-                     {"timing", timing_json(fit_wall_ms_, run_wall_ms_, run_sample_ms_, threads_)},
+                     {"timing", std::move(timing)},
                      {"nodes", std::move(reports)}};
   // results.json last: a run directory that has it is complete (what --resume looks for).
   attempt([&] { write_json_file(out_dir_ + "/profile.json", profile_json(summary.profile, all)); });

@@ -5,6 +5,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "executor/cache_store.h"
@@ -36,6 +37,9 @@ struct SampleResult {
   bool ran = false;  // false: skipped because the run is aborting
   std::vector<SampleError> errors;
   std::vector<std::string> tap_lines;  // per tap: this sample's JSON lines
+  // Run passes: the report share (ProcessContext::report) of each unit the sample reached, ran
+  // or replayed from the cache, by unit index.
+  std::vector<std::pair<std::size_t, Json>> report_shares;
   double node_ms = 0;  // time in the nodes' process() for this sample (the source not counted)
   // Fit passes, per plan.fit_targets entry: whether the sample reached that target, and its inputs.
   std::vector<char> has_training;

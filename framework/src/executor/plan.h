@@ -43,6 +43,7 @@ struct Instance {
   bool trained = false;
   Hash128 state_key;
   std::string state_origin;  // "fit" or "cache"
+  Json fit_report;           // Node::fit_report(), kept with the cached state
   double fit_ms = 0;
 };
 

@@ -312,9 +312,9 @@ class KnnNode : public Node {
       }
       const auto found = (s.values.array() > 0.0f).count();  // labels admitted
       s.confidence = found > 0 ? s.values.maxCoeff() : 0.0f;
-      queries_.fetch_add(1);
-      if (found == 0) unknown_.fetch_add(1);
-      if (found > 1) ties_.fetch_add(1);
+      count(ctx, "queries");
+      if (found == 0) count(ctx, "unknown");
+      if (found > 1) count(ctx, "ties");
       out.push_back(std::move(s));
     }
     ctx.out("scores", std::move(out));
@@ -388,6 +388,17 @@ class KnnNode : public Node {
     ties_ = 0;
   }
 
+  // The run's counts come from each sample's share (ProcessContext::report), so a sample whose
+  // scores came from the cache counts too.
+  void add_to_report(const SampleInfo&, const Json& share) override {
+    queries_ += share.value("queries", std::size_t(0));
+    unknown_ += share.value("unknown", std::size_t(0));
+    ties_ += share.value("ties", std::size_t(0));
+  }
+
+  // Not in the state: a model read from the cache reports it from its cache entry.
+  Json fit_report() const override { return {{"skipped_training_samples", skipped_}}; }
+
   Json report() override {
     if (!trained_) return nullptr;
     Json objects = Json::array();
@@ -410,7 +421,6 @@ class KnnNode : public Node {
               {"models", store_.model_count()},
               {"search_radius", search_.radius()},
               {"zero_threshold_models", zero},
-              {"skipped_training_samples", skipped_},
               {"objects", objects}};
     // A model without physical neighbours has threshold 0 (eq. 6.2 over an empty set, as the
     // thesis' figure 6-2 toy treats views A and B) and admits only its own histogram. When every
@@ -419,7 +429,7 @@ class KnnNode : public Node {
       r["warning"] = "every model has threshold 0: no training view has a physical neighbour (same object and angle, "
                      "camera distance within physical_threshold " + std::to_string(store_.physical_threshold) +
                      " m), so every query is unknown; the training set needs denser distances (docs/classifiers.md)";
-    if (selection_ms_ >= 0) r["selection_ms"] = selection_ms_;
+    if (selection_ms_ >= 0) r["timing"] = {{"selection_ms", selection_ms_}};
     if (!models_dir_.empty()) r["models_dir"] = models_dir_;
     const std::size_t q = queries_;
     if (q) r["run"] = {{"queries", q}, {"unknown", unknown_.load()}, {"ties", ties_.load()}};
@@ -427,6 +437,11 @@ class KnnNode : public Node {
   }
 
  private:
+  static void count(ProcessContext& ctx, const char* key) {
+    Json& n = ctx.report()[key];
+    n = n.is_number_unsigned() ? n.get<std::size_t>() + 1 : std::size_t(1);
+  }
+
   // A store made with another metric or threshold would give other neighbourhoods: refuse it.
   void check_store(const ModelStore& s, const std::string& what) const {
     if (s.metric != metric_name_)

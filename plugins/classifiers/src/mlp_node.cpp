@@ -243,7 +243,7 @@ class MlpNode : public Node {
       s.values = model_.predict(x, truth_segment == k ? &each : nullptr);
       s.confidence = s.values.size() ? s.values.maxCoeff() : 0.0f;
       if (truth_segment == k) {
-        count_run_answer(frame->object_label, each);
+        count_run_answer(ctx, frame->object_label, each);
         if (!export_.empty()) export_test_row(frame->object_label, lists, k);
       }
       out.push_back(std::move(s));
@@ -261,10 +261,11 @@ class MlpNode : public Node {
   Json report() override {
     if (!trained_) return nullptr;
     Json nets = Json::array();
+    Json train_ms = Json::array();  // wall times: results.json moves them to `timing`
     double val_acc = 0, val_mse = 0;
     for (const auto& n : model_.networks) {
       nets.push_back(n.summary);
-      if (n.train_ms >= 0) nets.back()["train_ms"] = n.train_ms;
+      if (n.train_ms >= 0) train_ms.push_back(n.train_ms);
       val_acc += n.summary.value("validation_accuracy", 0.0);
       val_mse += n.summary.value("validation_mse", 0.0);
     }
@@ -275,6 +276,7 @@ class MlpNode : public Node {
               {"networks", nets},
               {"mean_validation_accuracy", val_acc / count},
               {"mean_validation_mse", val_mse / count}};
+    if (!train_ms.empty()) r["timing"] = {{"train_ms", train_ms}};
     std::lock_guard<std::mutex> lock(mutex_);
     if (run_seen_ > 0) {
       // §5.6: the measure of each network on the labelled run views, and their mean.
@@ -302,22 +304,32 @@ class MlpNode : public Node {
   }
 
   // A labelled run view: does each network (and the average) name its label?
-  void count_run_answer(const std::string& label, const std::vector<Eigen::VectorXf>& each) {
+  // Into the sample's report share (add_to_report counts it, also when the scores were cached).
+  void count_run_answer(ProcessContext& ctx, const std::string& label, const std::vector<Eigen::VectorXf>& each) const {
     const auto it = std::find(model_.labels.begin(), model_.labels.end(), label);
     if (it == model_.labels.end()) return;  // an object the network never learnt
     const Eigen::Index want = it - model_.labels.begin();
     Eigen::VectorXf mean = Eigen::VectorXf::Zero(static_cast<Eigen::Index>(model_.labels.size()));
-    std::lock_guard<std::mutex> lock(mutex_);
-    ++run_seen_;
+    Json& share = ctx.report();
+    if (share.is_null()) share = {{"seen", 0}, {"right", std::vector<std::size_t>(each.size(), 0)}, {"ensemble_right", 0}};
+    share["seen"] = share["seen"].get<std::size_t>() + 1;
     for (std::size_t n = 0; n < each.size(); ++n) {
       Eigen::Index best;
       each[n].maxCoeff(&best);
-      run_right_[n] += best == want;
+      share["right"][n] = share["right"][n].get<std::size_t>() + (best == want);
       mean += each[n];
     }
     Eigen::Index best;
     mean.maxCoeff(&best);
-    run_ensemble_right_ += best == want;
+    share["ensemble_right"] = share["ensemble_right"].get<std::size_t>() + (best == want);
+  }
+
+  void add_to_report(const SampleInfo&, const Json& share) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    run_seen_ += share.value("seen", std::size_t(0));
+    const Json& right = share.value("right", Json::array());
+    for (std::size_t n = 0; n < right.size() && n < run_right_.size(); ++n) run_right_[n] += right[n].get<std::size_t>();
+    run_ensemble_right_ += share.value("ensemble_right", std::size_t(0));
   }
 
   // With `export`: a labelled run view's raw row, appended to `<export>.test` as its label index

@@ -198,6 +198,11 @@ ModelStore ModelStore::read_state_unchecked(std::istream& is, const std::string&
 
 void ModelStore::write_directory(const std::string& dir) const {
   const fs::path root(dir);
+  // Refused before anything is written: a store that grows keeps what it had.
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    if (!objects[i].histograms.allFinite())
+      throw data_error((root / object_file(i)).string() + ": object '" + objects[i].label +
+                       "' has a histogram with a non-finite value; not written");
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const fs::path path = root / object_file(i);
     const std::string bytes = object_bytes(objects[i]);

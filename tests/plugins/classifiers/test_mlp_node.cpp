@@ -113,7 +113,7 @@ TEST_CASE("training is deterministic for a seed; save and load give identical sc
   const std::string sa = state_of(a), sb = state_of(b), sc = state_of(c);
   CHECK(sa == sb);
   CHECK(sa != sc);
-  CHECK(a.node().report()["networks"][0].contains("train_ms"));  // the timing is still reported
+  CHECK(a.node().report()["timing"]["train_ms"].size() == a.node().report()["networks"].size());  // the timing is still reported, apart
   NodeHarness loaded(plugin_registry(), "classifiers.mlp", "hidden: 8");
   load_state(loaded, sa);
   CHECK(state_of(loaded) == sa);

@@ -12,6 +12,7 @@ struct PluginRecord {
   unsigned abi_version = 0;
   bool loaded = false;
   bool conflict = false;  // loaded, but some of what it registers clashes with another plugin
+  bool crashed = false;   // refused: loading it crashed or hung in a child (isolation)
   std::string reason;     // why it was refused, or what clashed
 };
 
@@ -23,8 +24,14 @@ std::vector<std::string> plugin_search_path(const std::vector<std::string>& extr
 bool is_plugin_file_name(const std::string& name);
 // Load every plugin library (libhomesight_*.so; other files are not opened) in `dirs` into
 // `registry`. Refusals (an entry that cannot be examined, a symlink loop) are recorded, not
-// thrown. A library that crashes while loading ends the process with a message naming it.
-std::vector<PluginRecord> load_plugins(Registry& registry, const std::vector<std::string>& dirs);
+// thrown. A library that crashes while loading ends the process with a message naming it;
+// with `isolate`, each candidate is first loaded in a child process (probe_plugin_file), and one
+// that crashes or hangs there is refused, naming it, without being opened here.
+std::vector<PluginRecord> load_plugins(Registry& registry, const std::vector<std::string>& dirs, bool isolate = false);
+// Loads `file` in a forked child and reports back: empty when the child loaded or refused it
+// normally (it is then safe to load here), else why it is refused (a signal, or no answer within
+// `timeout_s` seconds: the child is killed).
+std::string probe_plugin_file(const std::string& file, double timeout_s = 30);
 // Load one library file.
 PluginRecord load_plugin_file(Registry& registry, const std::string& file);
 

@@ -21,12 +21,13 @@ class Baseline : public Node {
     } catch (Error& e) {
       throw e.node(ctx.node()).sample(ctx.sample().id);
     }
-    log_.count_frame();
-    log_.add_all(ctx.sample().id, r.warnings);
+    log_.count_frame(ctx);
+    log_.add_all(ctx, r.warnings);
     emit_segmenter_outputs(ctx, std::move(r.candidates.kept), std::move(r.candidates.rejected),
                            to_plane(r.floor_plane, r.floor_valid), std::move(r.labels), watch);
   }
   void reset() override { log_.clear(); }
+  void add_to_report(const SampleInfo& sample, const Json& share) override { log_.absorb(sample, share); }
   Json report() override { return log_.report(); }
 
  private:

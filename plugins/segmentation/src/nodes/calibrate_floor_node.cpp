@@ -123,13 +123,13 @@ class CalibrateFloor : public Node {
   void process(ProcessContext& ctx) override {
     const StopWatch watch;
     const Frame& f = frame_input(ctx);
-    log_.count_frame();
+    log_.count_frame(ctx);
     Plane out;
     if (mode_ == "auto") {
       const CloudView view(f);
       const FloorFound found = find_floor_in_frame(view, search_);
       out = to_plane(found.plane, found.found);
-      if (!found.found) log_.add(ctx.sample().id, "no floor found in the frame: " + found.reason);
+      if (!found.found) log_.add(ctx, "no floor found in the frame: " + found.reason);
     } else {
       if (!have_plane_)
         throw internal_error("the floor is not calibrated: fit() did not run (mode 'fit')").node(ctx.node()).sample(ctx.sample().id);
@@ -140,6 +140,7 @@ class CalibrateFloor : public Node {
   }
 
   void reset() override { log_.clear(); }
+  void add_to_report(const SampleInfo& sample, const Json& share) override { log_.absorb(sample, share); }
   Json report() override {
     Json r = log_.report();
     r["mode"] = mode_;

@@ -32,7 +32,7 @@ class FloorRemoval : public Node {
     const StopWatch watch;
     const Frame& f = frame_input(ctx);
     const CloudView view(f);
-    log_.count_frame();
+    log_.count_frame(ctx);
     const std::vector<int> points = ctx.has("indices") ? checked_indices(ctx, "indices", view) : points_in_range(view, 1e30);
     const Plane& calibrated = ctx.in<Plane>("plane");
     const auto& normals = ctx.in<Normals>("normals").normals;
@@ -45,7 +45,7 @@ class FloorRemoval : public Node {
     FloorSplit split;
     Plane refined = calibrated;
     if (!calibrated.valid) {
-      log_.add(ctx.sample().id, warn_no_floor());
+      log_.add(ctx, warn_no_floor());
       refined = to_plane(usable_plane(calibrated.coefficients), false);
       split.remaining = points;
     } else {
@@ -54,7 +54,7 @@ class FloorRemoval : public Node {
         n = (*normals)[std::size_t(i)].getNormalVector3fMap();
         return n.allFinite();
       });
-      if (!fp.refined) log_.add(ctx.sample().id, warn_floor_kept(fp.support, s_.min_points));
+      if (!fp.refined) log_.add(ctx, warn_floor_kept(fp.support, s_.min_points));
       refined = to_plane(fp.plane, true);
       split = split_by_floor(view, points, fp.plane, s_);
     }
@@ -64,6 +64,7 @@ class FloorRemoval : public Node {
     watch.emit(ctx);
   }
   void reset() override { log_.clear(); }
+  void add_to_report(const SampleInfo& sample, const Json& share) override { log_.absorb(sample, share); }
   Json report() override { return log_.report(); }
 
  private:

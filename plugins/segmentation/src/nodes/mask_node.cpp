@@ -42,7 +42,7 @@ class MaskNode : public Node {
     const StopWatch watch;
     const Frame& frame = frame_input(ctx);
     const CloudView view(frame);
-    log_.count_frame();
+    log_.count_frame(ctx);
     const std::vector<std::uint16_t>& labels = frame.instance_labels;
     const bool use_labels = source_ == Source::Labels || (source_ == Source::Auto && !labels.empty());
     if (use_labels && labels.size() != view.size)
@@ -68,29 +68,26 @@ class MaskNode : public Node {
     }
     Segments out;
     if (seg.indices.size() < min_points_) {
-      ++too_few_;
-      log_.add(ctx.sample().id, std::string("fewer than min_points usable ") + (use_labels ? "labelled" : "valid") +
+      log_.count(ctx, "too_few_points");
+      log_.add(ctx, std::string("fewer than min_points usable ") + (use_labels ? "labelled" : "valid") +
                                     " points: no segment");
     } else {
       seg.centroid = (sum / double(seg.indices.size())).cast<float>();
       out.push_back(std::move(seg));
-      ++segments_;
+      log_.count(ctx, "segments");
     }
     ctx.out<Segments>("segments", std::move(out));
     watch.emit(ctx);
   }
 
-  void reset() override {
-    log_.clear();
-    segments_ = 0;
-    too_few_ = 0;
-  }
+  void reset() override { log_.clear(); }
+  void add_to_report(const SampleInfo& sample, const Json& share) override { log_.absorb(sample, share); }
 
   // {"frames", "warnings", "segments", "too_few_points"}
   Json report() override {
     Json r = log_.report();
-    r["segments"] = segments_.load();
-    r["too_few_points"] = too_few_.load();
+    r["segments"] = log_.counter("segments");
+    r["too_few_points"] = log_.counter("too_few_points");
     return r;
   }
 
@@ -99,7 +96,6 @@ class MaskNode : public Node {
   Source source_ = Source::Auto;
   std::size_t min_points_ = 50;
   WarningLog log_;
-  std::atomic<std::size_t> segments_{0}, too_few_{0};
 };
 
 }  // namespace

@@ -14,28 +14,51 @@ void declare_timing_output(Contract& c) {
   c.output<Timing>("timing", "how long this node took on the sample, for eval.segmentation's ms_per_frame");
 }
 
-void WarningLog::add(const std::string& sample, const std::string& message) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  Entry& e = entries_[message];
-  if (e.samples++ == 0) e.first = sample;
+void WarningLog::add(ProcessContext& ctx, const std::string& message) const {
+  Json& w = ctx.report()["warnings"];
+  if (w.is_null()) w = Json::array();
+  w.push_back(message);
 }
 
-void WarningLog::count_frame() {
+void WarningLog::count(ProcessContext& ctx, const std::string& counter) const {
+  Json& n = ctx.report()[counter];
+  n = n.is_number_unsigned() ? n.get<std::size_t>() + 1 : std::size_t(1);
+}
+
+void WarningLog::absorb(const SampleInfo& sample, const Json& share) {
+  if (!share.is_object()) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  ++frames_;
+  for (const auto& [key, value] : share.items()) {
+    if (key == "warnings" && value.is_array()) {
+      for (const auto& m : value) {
+        if (!m.is_string()) continue;
+        Entry& e = entries_[m.get<std::string>()];
+        if (e.samples++ == 0) e.first = sample.id;
+      }
+    } else if (value.is_number_unsigned()) {
+      counters_[key] += value.get<std::size_t>();
+    }
+  }
 }
 
 void WarningLog::clear() {
   std::lock_guard<std::mutex> lock(mutex_);
   entries_.clear();
-  frames_ = 0;
+  counters_.clear();
+}
+
+std::size_t WarningLog::counter(const std::string& name) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = counters_.find(name);
+  return it == counters_.end() ? 0 : it->second;
 }
 
 Json WarningLog::report() const {
+  const std::size_t frames = counter("frames");
   std::lock_guard<std::mutex> lock(mutex_);
   Json w = Json::array();
   for (const auto& [msg, e] : entries_) w.push_back({{"message", msg}, {"samples", e.samples}, {"first_sample", e.first}});
-  return Json{{"frames", frames_}, {"warnings", std::move(w)}};
+  return Json{{"frames", frames}, {"warnings", std::move(w)}};
 }
 
 std::vector<int> checked_indices(const ProcessContext& ctx, const std::string& port, const CloudView& view) {

@@ -32,15 +32,23 @@ class StopWatch {
 
 void declare_timing_output(Contract& c);
 
-// Warnings by message, with how many samples raised each and the first of them.
+// Warnings by message, with how many samples raised each and the first of them, and counters.
+// process() writes its sample's share into ctx.report() (the executor keeps it with cached
+// outputs); add_to_report() hands each share back in sample order, and absorb() counts it.
+// Thread-safe: the nodes are reentrant.
 class WarningLog {
  public:
-  void add(const std::string& sample, const std::string& message);
-  void add_all(const std::string& sample, const std::vector<std::string>& messages) {
-    for (const auto& m : messages) add(sample, m);
+  // In process(): this sample's share.
+  void add(ProcessContext& ctx, const std::string& message) const;
+  void add_all(ProcessContext& ctx, const std::vector<std::string>& messages) const {
+    for (const auto& m : messages) add(ctx, m);
   }
-  void count_frame();
+  void count_frame(ProcessContext& ctx) const { count(ctx, "frames"); }
+  void count(ProcessContext& ctx, const std::string& counter) const;
+  // In add_to_report(): a share made by the calls above.
+  void absorb(const SampleInfo& sample, const Json& share);
   void clear();
+  std::size_t counter(const std::string& name) const;
   // {"frames": n, "warnings": [{"message", "samples", "first_sample"}]}
   Json report() const;
 
@@ -51,7 +59,7 @@ class WarningLog {
   };
   mutable std::mutex mutex_;
   std::map<std::string, Entry> entries_;
-  std::size_t frames_ = 0;
+  std::map<std::string, std::size_t> counters_;
 };
 
 inline Plane to_plane(const PlaneCoefficients& c, bool valid) {

@@ -95,7 +95,7 @@ class NormalsNode : public Node {
   void process(ProcessContext& ctx) override {
     const StopWatch watch;
     const CloudView view(frame_input(ctx));
-    log_.count_frame();
+    log_.count_frame(ctx);
     std::vector<std::uint8_t> usable;
     if (ctx.has("indices")) {
       usable.assign(view.size, 0);
@@ -142,7 +142,7 @@ class NormalsNode : public Node {
             o = RecycledNormals::none();  // it may hold an earlier frame's normal
         }
       }) && organized;
-    if (!organized && view.size > 0) log_.add(ctx.sample().id, "unorganized cloud: no integral-image normals");
+    if (!organized && view.size > 0) log_.add(ctx, "unorganized cloud: no integral-image normals");
     std::vector<int> written;
     if (want)
       for (const Segment& seg : ctx.in<Segments>("segments")) written.insert(written.end(), seg.indices.begin(), seg.indices.end());
@@ -151,6 +151,7 @@ class NormalsNode : public Node {
     watch.emit(ctx);
   }
   void reset() override { log_.clear(); }
+  void add_to_report(const SampleInfo& sample, const Json& share) override { log_.absorb(sample, share); }
 
   Json report() override { return log_.report(); }
 

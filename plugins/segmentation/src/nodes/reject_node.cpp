@@ -37,7 +37,7 @@ class RejectNode : public Node {
   void process(ProcessContext& ctx) override {
     const StopWatch watch;
     const CloudView view(frame_input(ctx));
-    log_.count_frame();
+    log_.count_frame(ctx);
     const VoxelSet voxels = segments_to_voxels(ctx, "voxels", view);
     const Segments& cl = ctx.in<Segments>("clusters");
     std::vector<std::vector<int>> clusters(cl.size());
@@ -52,7 +52,7 @@ class RejectNode : public Node {
       clusters[c] = cl[c].indices;
     }
     CandidateSet cand = reject_candidates(view, voxels, clusters, s_);
-    if (!cand.border_checked && !clusters.empty()) log_.add(ctx.sample().id, warn_unorganized_border());
+    if (!cand.border_checked && !clusters.empty()) log_.add(ctx, warn_unorganized_border());
     auto list = [&](const char* port) { return ctx.has(port) ? checked_indices(ctx, port, view) : std::vector<int>{}; };
     const std::vector<int> in_range = ctx.has("in_range") ? checked_indices(ctx, "in_range", view) : points_in_range(view, 1e30);
     ctx.out<LabelImage>("labels", make_label_image(view, in_range, list("floor"), list("walls"), cand.kept, cand.rejected));
@@ -61,6 +61,7 @@ class RejectNode : public Node {
     watch.emit(ctx);
   }
   void reset() override { log_.clear(); }
+  void add_to_report(const SampleInfo& sample, const Json& share) override { log_.absorb(sample, share); }
   Json report() override { return log_.report(); }
 
  private:
