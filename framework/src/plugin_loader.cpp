@@ -198,7 +198,17 @@ std::vector<PluginRecord> load_plugins(Registry& registry, const std::vector<std
   std::vector<PluginRecord> out;
   for (const auto& dir : dirs) {
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) continue;
+    if (!fs::is_directory(dir, ec)) {
+      // A folder that does not exist is no error (the search path lists optional places); one
+      // that cannot be examined (a symlink loop, no permission) is named.
+      if (ec && ec != std::errc::no_such_file_or_directory) {
+        PluginRecord rec;
+        rec.file = dir;
+        rec.reason = "cannot use plugin directory " + dir + ": " + ec.message();
+        out.push_back(std::move(rec));
+      }
+      continue;
+    }
     // Only libhomesight_*.so: loading a library runs its initialisers, and a plugin path pointing
     // at /usr/lib would run hundreds of them. Every check takes an error_code: a symlink loop or
     // an unreadable entry is that entry's refusal, not an exception that stops every command.

@@ -165,3 +165,15 @@ TEST_CASE("an isolated load stops a library whose initialiser never returns") {
   // A good plugin probes clean: it may be loaded in this process.
   CHECK(probe_plugin_file(test::test_plugin_dir() + "/libhomesight_test_testnodes.so").empty());
 }
+
+TEST_CASE("a plugin directory that is itself a symlink loop is named, not skipped in silence") {
+  test::TempDir dir("homesight-plugins");
+  std::filesystem::create_symlink(dir / "loop", dir / "loop");
+  Registry r;
+  std::vector<PluginRecord> recs;
+  REQUIRE_NOTHROW(recs = load_plugins(r, {dir / "loop", dir / "absent", test::test_plugin_dir()}));
+  REQUIRE(recs.size() == 2);  // the absent folder is no error
+  CHECK_FALSE(recs[0].loaded);
+  CHECK(recs[0].reason == "cannot use plugin directory " + (dir / "loop") + ": Too many levels of symbolic links");
+  CHECK(recs[1].loaded);
+}

@@ -87,10 +87,8 @@ void load_environment(Environment& env, const std::vector<std::string>& plugin_d
   const char* isolate = std::getenv("HOMESIGHT_ISOLATE_PLUGINS");
   const bool isolated = isolate && *isolate && std::string(isolate) != "0";
   env.plugins = load_plugins(env.registry, plugin_search_path(plugin_dirs), isolated);
-  for (const auto& p : env.plugins) {
+  for (const auto& p : env.plugins)
     if (p.conflict) std::cerr << "error: " << p.reason << "\n";
-    if (p.crashed) std::cerr << "warning: " << p.reason << "\n";
-  }
 }
 
 }  // namespace homesight::cli

@@ -39,6 +39,7 @@ class NoveltyNode : public Node {
             .port("scores")
             .sample(ctx.sample().id);
     ScoresList out;
+    std::size_t novel_views = 0;
     for (std::size_t k = 0; k < segments; ++k) {
       std::size_t unknown = 0;
       for (const auto& v : inputs) {
@@ -50,16 +51,21 @@ class NoveltyNode : public Node {
       s.labels = {"novel"};
       s.values = Eigen::VectorXf::Constant(1, novel ? 1.0f : 0.0f);
       s.confidence = s.values[0];
-      views_.fetch_add(1);
-      if (novel) novel_.fetch_add(1);
+      novel_views += novel;
       out.push_back(std::move(s));
     }
+    // Counted from the report share, so views whose scores came from the cache count too.
+    ctx.report() = {{"views", segments}, {"novel", novel_views}};
     ctx.out("novelty", std::move(out));
   }
 
   void reset() override {
     views_ = 0;
     novel_ = 0;
+  }
+  void add_to_report(const SampleInfo&, const Json& share) override {
+    views_ += share.value("views", std::size_t(0));
+    novel_ += share.value("novel", std::size_t(0));
   }
 
   Json report() override { return {{"views", views_.load()}, {"novel", novel_.load()}}; }

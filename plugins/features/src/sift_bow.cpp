@@ -213,8 +213,13 @@ class SiftBow : public FeatureNode {
   }
 
   Json report() override {
+    if (vocabulary_.rows() == 0) return nullptr;
+    return Json{{"words", vocabulary_.rows()}};
+  }
+  // Not in the state: a vocabulary read from the cache reports it from its cache entry.
+  Json fit_report() const override {
     if (training_descriptors_ < 0) return nullptr;
-    return Json{{"words", vocabulary_.rows()}, {"training_descriptors", training_descriptors_}};
+    return Json{{"training_descriptors", training_descriptors_}};
   }
 
   Histogram compute(const SegmentView& s) const override {

@@ -33,11 +33,11 @@ class Majority : public Node {
     const auto in = score_inputs(ctx, "scores");
     const std::size_t n = common_size(in, ctx.node(), "scores", ctx.sample().id);
     ScoresList out = fuse_segments(in, n, [&](const std::vector<const Scores*>& s) { return majority_vote(s, threshold_, vote_best_); });
-    ++counts_.samples;
-    for (const Scores& s : out) counts_.add(s);
+    DecisionCounts::count(ctx, out);
     ctx.out("scores", std::move(out));
   }
   void reset() override { counts_.reset(); }
+  void add_to_report(const SampleInfo&, const Json& share) override { counts_.absorb(share); }
   Json report() override { return counts_.json(); }
 
  private:

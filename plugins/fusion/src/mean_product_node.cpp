@@ -25,11 +25,11 @@ class WeightedFusion : public Node {
           .param("weights");
     const std::size_t n = common_size(in, ctx.node(), "scores", ctx.sample().id);
     ScoresList out = fuse_segments(in, n, [&](const std::vector<const Scores*>& s) { return combine(s); });
-    ++counts_.samples;
-    for (const Scores& s : out) counts_.add(s);
+    DecisionCounts::count(ctx, out);
     ctx.out("scores", std::move(out));
   }
   void reset() override { counts_.reset(); }
+  void add_to_report(const SampleInfo&, const Json& share) override { counts_.absorb(share); }
   Json report() override {
     Json j{{"weights", weights_}};
     j.update(counts_.json());

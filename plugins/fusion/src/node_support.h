@@ -9,15 +9,32 @@
 
 namespace homesight::fusion {
 
-// Decisions counted over a run (reentrant nodes: atomics).
+// Decisions counted over a run. process() puts its sample's counts into its report share
+// (count), and add_to_report() adds each share (absorb), so a sample whose scores came from the
+// cache counts too. Atomics: absorb and json may run beside each other.
 struct DecisionCounts {
   std::atomic<std::size_t> segments{0}, decided{0}, ties{0}, unknown{0}, samples{0};
-  void add(const Scores& s) {
-    ++segments;
-    const Decision d = decide(s);
-    if (d.kind == DecisionKind::Decided) ++decided;
-    else if (d.kind == DecisionKind::Undecided) ++ties;
-    else ++unknown;
+  static void count(ProcessContext& ctx, const ScoresList& out) {
+    std::size_t d = 0, t = 0, u = 0;
+    for (const Scores& s : out) {
+      const Decision dec = decide(s);
+      if (dec.kind == DecisionKind::Decided) ++d;
+      else if (dec.kind == DecisionKind::Undecided) ++t;
+      else ++u;
+    }
+    Json& j = ctx.report();
+    j["samples"] = 1;
+    j["segments"] = out.size();
+    j["decided"] = d;
+    j["ties"] = t;
+    j["unknown"] = u;
+  }
+  void absorb(const Json& share) {
+    samples += share.value("samples", std::size_t(0));
+    segments += share.value("segments", std::size_t(0));
+    decided += share.value("decided", std::size_t(0));
+    ties += share.value("ties", std::size_t(0));
+    unknown += share.value("unknown", std::size_t(0));
   }
   void reset() { segments = decided = ties = unknown = samples = 0; }
   Json json() const {

@@ -26,6 +26,7 @@ class Veto : public Node {
   void process(ProcessContext& ctx) override {
     const auto in = score_inputs(ctx, "scores");
     const std::size_t n = common_size(in, ctx.node(), "scores", ctx.sample().id);
+    std::size_t vetoed = 0;
     ScoresList out = fuse_segments(in, n, [&](const std::vector<const Scores*>& s) {
       Scores r = *s[0];
       bool removed = false;
@@ -41,17 +42,21 @@ class Veto : public Node {
           }
         }
       }
-      if (removed) ++vetoed_;
+      if (removed) vetoed += 1;
       r.confidence = r.values.size() && r.values.maxCoeff() > 0.0f ? r.values.maxCoeff() : 0.0f;
       return r;
     });
-    ++counts_.samples;
-    for (const Scores& s : out) counts_.add(s);
+    DecisionCounts::count(ctx, out);
+    ctx.report()["vetoed"] = vetoed;
     ctx.out("scores", std::move(out));
   }
   void reset() override {
     counts_.reset();
     vetoed_ = 0;
+  }
+  void add_to_report(const SampleInfo&, const Json& share) override {
+    counts_.absorb(share);
+    vetoed_ += share.value("vetoed", std::size_t(0));
   }
   Json report() override {
     Json j = counts_.json();

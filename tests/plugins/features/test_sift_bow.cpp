@@ -80,9 +80,8 @@ TEST_CASE("vocabulary training is deterministic for a seed, and the seed matters
   CHECK(sa.size() == 16 + 20 * 128 * 4);
   CHECK(sa == sb);
   CHECK(sa != sc);
-  const Json report = a.node().report();
-  CHECK(report["words"] == 20);
-  CHECK(report["training_descriptors"].get<int>() >= 20);
+  CHECK(a.node().report()["words"] == 20);
+  CHECK(a.node().fit_report()["training_descriptors"].get<int>() >= 20);
 }
 
 TEST_CASE("histograms: one per segment, normalised; the state round-trips") {

@@ -4,6 +4,7 @@
 // they can name by line.
 #include <pcl/io/pcd_io.h>
 
+#include "formats/poses.h"
 #include "homesight/runtime/executor.h"
 #include "homesight/runtime/graph.h"
 #include "io_test_util.h"
@@ -55,4 +56,18 @@ TEST_CASE("a camera pose that is not a rigid transform fails its sample only, na
   CHECK_MESSAGE(contains(why["far"], "@src"), why["far"]);  // the reader's sample, not a later node's
   CHECK_MESSAGE(contains(why["nan"], poses + ":3"), why["nan"]);
   CHECK_MESSAGE(contains(why["zero"], "the quaternion is zero"), why["zero"]);
+}
+
+TEST_CASE("a 4x4 pose file holding a reflection or all zeros is refused, not turned into some rotation") {
+  test::TempDir tmp;
+  const std::string good = tmp / "good.txt", mirror = tmp / "mirror.txt", zeros = tmp / "zeros.txt";
+  test::write_file(good, "1 0 0 1\n0 1 0 2\n0 0 1 3\n0 0 0 1\n");
+  test::write_file(mirror, "1 0 0 1\n0 1 0 2\n0 0 -1 3\n0 0 0 1\n");  // orthonormal, determinant -1
+  test::write_file(zeros, "0 0 0 0\n0 0 0 0\n0 0 0 0\n0 0 0 1\n");
+  CHECK(io::poses::from_matrix_file(good).ok());
+  for (const std::string& f : {mirror, zeros}) {
+    const auto p = io::poses::from_matrix_file(f);
+    CHECK_FALSE(p.ok());
+    CHECK_MESSAGE(contains(p.error, f + ": not a rigid transform"), p.error);
+  }
 }

@@ -68,8 +68,11 @@ Parsed from_matrix_file(const std::string& path) {
     return p;
   }
   const Eigen::Matrix3d r = m.topLeftCorner<3, 3>();
-  if (!m.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-6) || !(r * r.transpose()).isApprox(Eigen::Matrix3d::Identity(), 1e-3)) {
-    p.error = path + ": not a rigid transform (the rotation is not orthonormal or the last row is not 0 0 0 1)";
+  // A reflection (determinant -1) is orthonormal too, and the quaternion below would silently
+  // turn it into some rotation.
+  if (!m.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-6) || !(r * r.transpose()).isApprox(Eigen::Matrix3d::Identity(), 1e-3) ||
+      !(r.determinant() > 0)) {
+    p.error = path + ": not a rigid transform (the rotation is not orthonormal, is a reflection, or the last row is not 0 0 0 1)";
     return p;
   }
   // Re-orthonormalise: the files store 6-7 significant digits.
