@@ -49,8 +49,9 @@ std::size_t cache_entries(const std::string& cache) {
   return n;
 }
 
-// Starts the CLI, kills it (SIGKILL) once `cache` holds `entries` files or it has finished.
-void run_and_kill(const std::vector<std::string>& args, const std::string& cache, std::size_t entries,
+// Starts the CLI and kills it (SIGKILL) once `cache` holds `entries` files; false when it
+// finished first.
+bool run_and_kill(const std::vector<std::string>& args, const std::string& cache, std::size_t entries,
                   const std::string& log) {
   const std::string cli = test::binary_dir() + "/bin/homesight";
   std::vector<std::string> all{cli};
@@ -70,10 +71,11 @@ void run_and_kill(const std::vector<std::string>& args, const std::string& cache
     if (cache_entries(cache) >= entries) {
       kill(pid, SIGKILL);
       waitpid(pid, &status, 0);
-      return;
+      return true;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
+  return false;
 }
 
 }  // namespace
@@ -92,31 +94,31 @@ TEST_CASE("a warm, resumed or partly cached run reports exactly what a cold run 
   REQUIRE(nodes["knn_sprh"]["skipped_training_samples"].get<int>() > 0);
   REQUIRE(nodes["knn_sprh"]["run"]["queries"].get<int>() > 0);
 
-  SUBCASE("warm: every cacheable output and every model from the cache") {
-    const auto warm = test::run_cli(run_args(tmp / "warm", cache));
-    REQUIRE_MESSAGE(warm.exit_code == 0, warm.err);
-    CHECK(without_timing(tmp / "warm") == expected);
-  }
-  SUBCASE("every other cache entry lost: samples mix hits and misses, some models refit") {
-    std::vector<fs::path> entries;
-    for (const auto& e : fs::recursive_directory_iterator(cache))
-      if (e.path().extension() == ".bin") entries.push_back(e.path());
-    std::sort(entries.begin(), entries.end());
-    REQUIRE(entries.size() > 20);
-    for (std::size_t i = 0; i < entries.size(); i += 2) fs::remove(entries[i]);
-    const auto mixed = test::run_cli(run_args(tmp / "mixed", cache));
-    REQUIRE_MESSAGE(mixed.exit_code == 0, mixed.err);
-    CHECK(without_timing(tmp / "mixed") == expected);
-  }
-  SUBCASE("killed part-way (SIGKILL), then --resume") {
-    const std::string fresh = tmp / "fresh-cache";
-    // Killed once a few dozen entries are written (the fit, or early in the run); when the
-    // machine is fast enough to finish first, --resume has nothing to do and the check holds.
-    run_and_kill(run_args(tmp / "resumed", fresh), fresh, 40, tmp / "killed.log");
-    auto args = run_args(tmp / "resumed", fresh);
-    args.push_back("--resume");
-    const auto resumed = test::run_cli(args);
-    REQUIRE_MESSAGE(resumed.exit_code == 0, resumed.err);
-    CHECK(without_timing(tmp / "resumed") == expected);
-  }
+  // Warm: every cacheable output and every model from the cache.
+  const auto warm = test::run_cli(run_args(tmp / "warm", cache));
+  REQUIRE_MESSAGE(warm.exit_code == 0, warm.err);
+  CHECK(without_timing(tmp / "warm") == expected);
+
+  // Killed part-way (SIGKILL) into a fresh cache, then --resume.
+  const std::string fresh = tmp / "fresh-cache";
+  // A few dozen entries in (the fit, or early in the run). A machine fast enough to finish first
+  // leaves --resume nothing to do, and the check still holds.
+  if (!run_and_kill(run_args(tmp / "resumed", fresh), fresh, 40, tmp / "killed.log"))
+    MESSAGE("the run finished before it could be killed");
+  auto args = run_args(tmp / "resumed", fresh);
+  args.push_back("--resume");
+  const auto resumed = test::run_cli(args);
+  REQUIRE_MESSAGE(resumed.exit_code == 0, resumed.err);
+  CHECK(without_timing(tmp / "resumed") == expected);
+
+  // Every other entry of the first cache lost: samples mix hits and misses, some models refit.
+  std::vector<fs::path> entries;
+  for (const auto& e : fs::recursive_directory_iterator(cache))
+    if (e.path().extension() == ".bin") entries.push_back(e.path());
+  std::sort(entries.begin(), entries.end());
+  REQUIRE(entries.size() > 20);
+  for (std::size_t i = 0; i < entries.size(); i += 2) fs::remove(entries[i]);
+  const auto mixed = test::run_cli(run_args(tmp / "mixed", cache));
+  REQUIRE_MESSAGE(mixed.exit_code == 0, mixed.err);
+  CHECK(without_timing(tmp / "mixed") == expected);
 }
