@@ -55,12 +55,12 @@ bool kill_after(pid_t pid, int ms) {
 }
 
 // What must not depend on interruptions: results.json without its wall-clock timing, the errors,
-// the taps. (The model's report counts the samples its fit saw, which is none when its state
-// came from the cache; its mean must agree.)
+// the taps. (The model's report also counts its fit_start() / fit_finish() calls in this
+// process, which are none when its state came from the cache; what the fit saw must agree.)
 std::string outcome(const std::string& run_dir) {
   Json results = test::read_json(run_dir + "/results.json");
   results.erase("timing");
-  results["nodes"]["model"] = results["nodes"]["model"]["mean"];
+  for (const char* calls : {"starts", "finishes", "whole_fits"}) results["nodes"]["model"].erase(calls);
   return results.dump(1) + "\n" + test::read_json(run_dir + "/errors.json").dump(1) + "\n" +
          test::read_file(run_dir + "/taps/slow.y.jsonl");
 }
