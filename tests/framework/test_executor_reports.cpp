@@ -112,4 +112,26 @@ TEST_CASE("a warm run replays the report shares of the nodes its cache hits skip
   CHECK(calls(tmp / "mixed", "lister") < 17);
   mixed.erase("timing");
   CHECK(mixed.dump() == cold.dump());
+
+  // Another pipeline naming its nodes otherwise hits the same entries: shares are matched by what
+  // a node computes, not by its name.
+  const std::string renamed = R"(
+pipeline: renamed
+sources:
+  train: {type: test.counter, params: {count: 5}}
+  test: {type: test.counter, params: {count: 12}}
+nodes:
+  names: {type: local.lister, inputs: {x: source.value}}
+  wait: {type: test.slow, inputs: {x: names.y}, params: {ms: 0}}
+  fitted: {type: local.counting, inputs: {x: wait.y}}
+  gather: {type: test.collect, inputs: {x: fitted.y}}
+)";
+  const Graph other = pipeline(renamed, {}, &registry);
+  RunOptions o = quiet_options(tmp / "renamed", tmp / "cache", 2);
+  o.plugins = {rec};
+  const Json r = run(other, registry, o).results;
+  CHECK(calls(tmp / "renamed", "names") == 0);
+  CHECK(r["nodes"]["names"] == cold["nodes"]["lister"]);
+  CHECK(r["nodes"]["fitted"] == cold["nodes"]["model"]);
 }
+
