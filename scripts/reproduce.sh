@@ -87,9 +87,11 @@ case "$scale" in
     # per angle; the online room: the full scale's 23 objects and 150 frames.
     knn_vars=(--var objects=52 --var per_angle=70 --var test_per_angle=10)
     knn_objects="52,23"
-    # The network: 36 views per angle (the thesis' dataset has 21,411 / 52 / 6 ≈ 69); with 20 it
-    # reached 96.3 % offline (all four features), with 36 97.7 % (docs/results/).
-    net_vars=(--var objects=52 --var per_angle=36 --var test_per_angle=10 --var sift_descriptors=200000)
+    # The network learns the same 70 views per angle (the thesis' dataset has 21,411 / 52 / 6 ≈ 69):
+    # offline, all four features, 96.3 % with 20, 97.7 % with 36, 98.3 % with 70. The vocabulary's
+    # k-means takes its 200,000 descriptors from every 10th view, so that pass renders a tenth.
+    net_vars=(--var objects=52 --var per_angle=70 --var test_per_angle=10 --var sift_descriptors=200000
+              --var sift_every=10)
     net_objects="52,23"
     demo_vars=(--var objects=52)
     demo_room=(--zip test.objects=23 --zip test.frames=-1)

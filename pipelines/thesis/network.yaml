@@ -17,14 +17,15 @@ vars:
   seed: 1
   scale: small
   objects: 6
-  # The network needs no physical neighbours: a sparser training set than chapter 6's will do.
+  # 10 views per angle for a quick run; reproduce.sh's full scale learns chapter 6's 70.
   per_angle: 10
   test_per_angle: 4
   online_frames: -1
   folds: 2
   inits: 2
-  # k-means of the SIFT vocabulary (§5.3.1) over at most this many training descriptors.
+  # k-means of the SIFT vocabulary (§5.3.1) over at most this many descriptors, of every N-th view.
   sift_descriptors: 20000
+  sift_every: 1
 
 sources:
   train: {type: io.simulator, params: {preset: offline, scale: "${scale}", seed: "${seed}", objects: "${objects}",
@@ -45,7 +46,7 @@ nodes:
 
   # §5.3: the four features at the sizes of chapter 5.
   sift: {type: features.sift_bow, params: {words: 100, max_descriptors: "${sift_descriptors}"},
-         inputs: {frame: source.frame, segments: segment.segments}}
+         fit_every: "${sift_every}", inputs: {frame: source.frame, segments: segment.segments}}
   trgb: {type: features.transformed_rgb, params: {bins: 16}, inputs: {frame: source.frame, segments: segment.segments}}
   hue: {type: features.hue_saturation, params: {bins: 16}, inputs: {frame: source.frame, segments: segment.segments}}
   sprh: {type: features.sprh, params: {angle_bins: 5, distance_bins: 5},
