@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "homesight/registry.h"
+#include "homesight/types/geometry.h"
 #include "homesight/types/histogram.h"
 #include "homesight/types/scores.h"
 #include "homesight/types/segment.h"
@@ -91,6 +92,28 @@ TEST_CASE("a segment whose index runs disagree with its count is a data error") 
   std::string bytes = ss.str();
   // Layout: list length (8), index count (8), run vector length (8), then start, length (4 + 4).
   bytes[8] = 2;  // claims 2 indices, the run holds 3
+  std::stringstream bad(bytes);
+  CHECK_THROWS_AS(ops->read(bad), Error);
+}
+
+TEST_CASE("a label image is stored as runs of equal labels and round-trips exactly") {
+  Registry r;
+  const TypeOps* ops = r.find_type("LabelImage");
+  REQUIRE(ops);
+  LabelImage l;
+  l.width = 640, l.height = 480;
+  l.labels.assign(640 * 480, 0);
+  for (int row = 100; row < 300; ++row)
+    for (int col = 200; col < 400; ++col) l.labels[row * 640 + col] = 3;
+  l.labels.back() = 255;
+  std::stringstream ss;
+  ops->write(Value::make(l), ss);
+  CHECK(ss.str().size() < 4000);  // raw: 307,200 bytes
+  const Value back = ops->read(ss);
+  CHECK(back.get<LabelImage>().labels == l.labels);
+  CHECK(back.get<LabelImage>().width == 640);
+  std::string bytes = ss.str();
+  bytes[8] = 1;  // the pixel count (after width and height) no longer matches the runs
   std::stringstream bad(bytes);
   CHECK_THROWS_AS(ops->read(bad), Error);
 }

@@ -15,9 +15,9 @@ Hash128 base_key(const std::string& type, const NodeType& nt, const Json& params
   std::string version;
   for (const auto& p : plugins)
     if (p.name == nt.plugin) version = p.version;
-  // The format tag changes when a shared type's binary layout does (Segment's indices became
-  // runs), so old cache entries are never read as new ones.
-  return Hasher().add("instance").add("format 3").add(type).add(nt.plugin).add(version).add(canonical_json(params)).done();
+  // The format tag changes when a shared type's binary layout does (Segment's indices and label
+  // images became runs), so old cache entries are never read as new ones.
+  return Hasher().add("instance").add("format 4").add(type).add(nt.plugin).add(version).add(canonical_json(params)).done();
 }
 
 void describe_outputs(Instance& inst, const Registry& registry, int cache_setting) {

@@ -120,6 +120,45 @@ std::vector<int> read_indices(std::istream& is) {
   return indices;
 }
 
+// Labels as runs of equal values, each a label byte and its length as a base-128 varint: a label
+// image is spans of floor, wall, candidate and dropout, most of them short (~6 % of the raw
+// 307,200 bytes of a Kinect frame).
+void write_label_runs(std::ostream& os, const std::vector<std::uint8_t>& labels) {
+  std::vector<std::uint8_t> runs;
+  for (std::size_t i = 0; i < labels.size();) {
+    std::size_t j = i + 1;
+    while (j < labels.size() && labels[j] == labels[i]) ++j;
+    runs.push_back(labels[i]);
+    for (std::size_t len = j - i;; len >>= 7) {
+      runs.push_back(std::uint8_t((len & 0x7f) | (len >= 0x80 ? 0x80 : 0)));
+      if (len < 0x80) break;
+    }
+    i = j;
+  }
+  bin::write<std::uint64_t>(os, labels.size());
+  bin::write_vector(os, runs);
+}
+std::vector<std::uint8_t> read_label_runs(std::istream& is) {
+  const auto n = bin::read<std::uint64_t>(is);
+  const auto runs = bin::read_vector<std::uint8_t>(is);
+  if (n > bin::kMaxElements) throw data_error("corrupt binary data: label count");
+  std::vector<std::uint8_t> labels;
+  labels.reserve(n);
+  for (std::size_t r = 0; r < runs.size();) {
+    const std::uint8_t value = runs[r++];
+    std::uint64_t len = 0;
+    for (int shift = 0;; shift += 7) {
+      if (r >= runs.size() || shift > 35) throw data_error("corrupt binary data: label run");
+      len |= std::uint64_t(runs[r] & 0x7f) << shift;
+      if (!(runs[r++] & 0x80)) break;
+    }
+    if (len == 0 || len > n - labels.size()) throw data_error("corrupt binary data: label run");
+    labels.insert(labels.end(), len, value);
+  }
+  if (labels.size() != n) throw data_error("corrupt binary data: label count");
+  return labels;
+}
+
 void write_segment(const Segment& s, std::ostream& os) {
   write_indices(os, s.indices);
   bin::write(os, s.centroid.x()), bin::write(os, s.centroid.y()), bin::write(os, s.centroid.z());
@@ -360,12 +399,12 @@ void register_geometry_types(Registry& r) {
       },
       [](const LabelImage& l, std::ostream& os) {
         bin::write(os, l.width), bin::write(os, l.height);
-        bin::write_vector(os, l.labels);
+        write_label_runs(os, l.labels);
       },
       [](std::istream& is) {
         LabelImage l;
         l.width = bin::read<int>(is), l.height = bin::read<int>(is);
-        l.labels = bin::read_vector<std::uint8_t>(is);
+        l.labels = read_label_runs(is);
         return l;
       });
 }
