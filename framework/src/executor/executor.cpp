@@ -520,9 +520,10 @@ void Executor::run_phase() {
     }
     // In sample order, whether each share was computed now or replayed from the cache.
     bool failed = !r.errors.empty();  // a failed sample is counted once
-    for (const auto& [unit, share] : r.report_shares) {
+    for (const auto& entry : r.report_shares) {  // not a structured binding: C++17 lambdas cannot capture one
       if (!info) break;
-      Instance& inst = *plan.units[unit].inst;
+      Instance& inst = *plan.units[entry.first].inst;
+      const Json& share = entry.second;
       try {
         as_node_error(inst.name, [&] { inst.node->add_to_report(*info, share); });
       } catch (const Error& e) {
