@@ -4,7 +4,7 @@
 #   scripts/reproduce.sh [--scale tiny|small|full] [--out DIR] [--threads N] [--bin HOMESIGHT]
 #                        [--only segmentation|knn|network|demo] [--thesis DIR] [--no-tables]
 #
-# Runs four sweeps with `homesight sweep` — pipelines/thesis/segmentation.yaml (Table 4.2),
+# Runs four sweeps with `homesight sweep` (knn, network and demo as one plan) — pipelines/thesis/segmentation.yaml (Table 4.2),
 # pipelines/thesis/knn.yaml (Tables 6.1-6.3, A.1-A.12), pipelines/thesis/network.yaml
 # (Table 5.1), and pipelines/demo.yaml on knn.yaml's online room (our classifier, printed below
 # Table 6.3 beside the thesis' best) — into DIR/sweeps/<name>/ (resumable: a re-run skips finished points), then
@@ -68,7 +68,7 @@ case "$scale" in
               --var folds=1 --var inits=1 --var sift_descriptors=5000)
     net_objects="3,3"
     demo_vars=(--var objects=3)
-    demo_room=(--zip test.objects=3 --zip test.frames=40)
+    demo_room=(--zip test.objects=3 --zip test.frames=40 --zip test.per_angle=3)
     ;;
   small)
     sim=small
@@ -78,7 +78,7 @@ case "$scale" in
     net_vars=(--var objects=6 --var per_angle=10 --var test_per_angle=4 --var online_frames=120)
     net_objects="6,6"
     demo_vars=(--var objects=6)
-    demo_room=(--zip test.objects=6 --zip test.frames=120)
+    demo_room=(--zip test.objects=6 --zip test.frames=120 --zip test.per_angle=4)
     ;;
   full)
     sim=full
@@ -93,8 +93,9 @@ case "$scale" in
     net_vars=(--var objects=52 --var per_angle=70 --var test_per_angle=10 --var sift_descriptors=200000
               --var sift_every=10)
     net_objects="52,23"
-    demo_vars=(--var objects=52)
-    demo_room=(--zip test.objects=23 --zip test.frames=-1)
+    # The demo learns knn.yaml's training set (70 views per angle), so the plan renders it once.
+    demo_vars=(--var objects=52 --var per_angle=70)
+    demo_room=(--zip test.objects=23 --zip test.frames=-1 --zip test.per_angle=10)
     ;;
   *) echo "reproduce.sh: --scale must be tiny, small or full, not '$scale'" >&2; exit 2 ;;
 esac
@@ -122,7 +123,12 @@ start=$(date +%s)
 count_points() { find "$out/sweeps" -name point.json 2>/dev/null | wc -l; }
 points_before=$(count_points)
 
-sweep() {  # NAME PIPELINE (under pipelines/) ARGS...
+# The sweeps of one plan (`homesight sweep A ... --and B ...`, docs/sweeps.md): points of the
+# three chapter-6/5 sweeps that stream the same frames run as one plan, and the classifiers of
+# all of them are fitted in one pass over the training set they share.
+parts=()
+names=()
+part() {  # NAME PIPELINE (under pipelines/) ARGS...: adds one sweep to the plan
   local name="$1" pipeline="$2"; shift 2
   if [ -n "$only" ] && [ "$only" != "$name" ]; then return 0; fi
   local m=() g=() text
@@ -131,30 +137,40 @@ sweep() {  # NAME PIPELINE (under pipelines/) ARGS...
   [ -z "$text" ] || mapfile -t m <<< "$text"
   text=$("$py" "$tables" grid "$name") || { echo "reproduce.sh: reproduce_tables.py grid $name failed" >&2; exit 1; }
   [ -z "$text" ] || mapfile -t g <<< "$text"
-  echo "== $name: homesight sweep $pipeline ${g[*]} $* (scale $scale)" >&2
+  echo "== $name: $pipeline ${g[*]} $* (scale $scale)" >&2
+  [ ${#parts[@]} -eq 0 ] || parts+=(--and)
+  parts+=("$root/pipelines/$pipeline" --var scale="$sim" "${g[@]}" "$@" "${m[@]}" --out "$out/sweeps/$name")
+  names+=("$name")
+}
+run_plan() {  # runs the sweeps added since the last run_plan as one `homesight sweep`
+  [ ${#parts[@]} -gt 0 ] || return 0
   local t0=$(date +%s)
   set +e
-  "$bin" sweep "$root/pipelines/$pipeline" --var scale="$sim" "${g[@]}" "$@" "${m[@]}" \
-      --out "$out/sweeps/$name" --threads "$threads" --cache "$out/cache" --progress "$progress"
+  "$bin" sweep --threads "$threads" --cache "$out/cache" --progress "$progress" "${parts[@]}"
   local rc=$?
   set -e
   # 3 = some samples failed (recorded per point in errors.json): the tables are still made.
-  if [ $rc -ne 0 ] && [ $rc -ne 3 ]; then echo "reproduce.sh: sweep $name failed (exit $rc)" >&2; exit $rc; fi
-  echo "== $name: $(( $(date +%s) - t0 )) s" >&2
+  if [ $rc -ne 0 ] && [ $rc -ne 3 ]; then echo "reproduce.sh: sweep ${names[*]} failed (exit $rc)" >&2; exit $rc; fi
+  echo "== ${names[*]}: $(( $(date +%s) - t0 )) s" >&2
+  parts=()
+  names=()
 }
 
 # Table 4.2 (chapter 4).
-sweep segmentation thesis/segmentation.yaml "${seg_vars[@]}" --grid test.seed=1
+part segmentation thesis/segmentation.yaml "${seg_vars[@]}" --grid test.seed=1
+run_plan
 # Chapter 6: the thesis' grid (feature sizes x metrics, §6.4) on the offline test set and on the
-# online tour (each with its own object count). The points of one test set run as one plan.
-sweep knn thesis/knn.yaml "${knn_vars[@]}" --zip test.preset=offline,online --zip test.seed=1,2 --zip test.objects="$knn_objects"
+# online tour (each with its own object count).
+part knn thesis/knn.yaml "${knn_vars[@]}" --zip test.preset=offline,online --zip test.seed=1,2 --zip test.objects="$knn_objects"
 # Table 5.1 (chapter 5).
-sweep network thesis/network.yaml "${net_vars[@]}" --zip test.preset=offline,online --zip test.seed=1,2 --zip test.objects="$net_objects"
+part network thesis/network.yaml "${net_vars[@]}" --zip test.preset=offline,online --zip test.seed=1,2 --zip test.objects="$net_objects"
 # Our classifier (pipelines/demo.yaml: shape's ratio test, colour among shape's candidates,
 # sectors), learning the objects knn.yaml learns (training seed 1) and run on its online room
 # (seed 2, its objects and frames), for the row below Table 6.3. Its own segmentation limits
-# (4.5 m, no border margin) see more of the room's views.
-sweep demo demo.yaml "${demo_vars[@]}" --zip test.seed=2 "${demo_room[@]}"
+# (4.5 m, no border margin) see more of the room's views. Its tour source is spelled as
+# knn.yaml's online one (view_seed, per_angle), so the plan renders the tour once for all three.
+part demo demo.yaml "${demo_vars[@]}" --zip test.seed=2 --zip test.view_seed=2 "${demo_room[@]}"
+run_plan
 
 seconds=$(( $(date +%s) - start ))
 for name in segmentation knn network demo; do

@@ -3,6 +3,7 @@
 // run as separate processes at the same time merge into the unsharded table, byte for byte.
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 
 #include "homesight/json.h"
 #include "test_support.h"
@@ -189,6 +190,106 @@ TEST_CASE("a 2 x 2 grid below segmentation renders and segments each frame once 
     CHECK(point["samples"] == own["samples"]);
     CHECK(test::read_file(dirs[k] + "/config.resolved.yaml") == test::read_file(alone + "/config.resolved.yaml"));
   }
+}
+
+namespace {
+
+// Every run directory under a sweep's batches/ (shared fits "f...", batches "b...").
+std::map<std::string, Json> batch_profiles(const std::string& sweep) {
+  std::map<std::string, Json> out;
+  if (!fs::exists(sweep + "/batches")) return out;
+  for (const auto& e : fs::directory_iterator(sweep + "/batches"))
+    out[e.path().filename().string()] = profile_of(e.path().string());
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("sweeps of several pipelines run as one plan: one training pass, shared test sets") {
+  test::TempDir dir("homesight-sweep");
+  test::write_file(dir / "a.yaml", kSharing);
+  // B: another pipeline on the same sources (its own post-processing); C: the same training set
+  // and model, another test set.
+  auto edited = [](std::string text, const std::vector<std::pair<std::string, std::string>>& edits) {
+    for (const auto& [from, to] : edits) {
+      const auto at = text.find(from);
+      REQUIRE(at != std::string::npos);
+      text.replace(at, from.size(), to);
+    }
+    return text;
+  };
+  const std::string b = edited(kSharing, {{"sharing_test", "sharing_b"},
+                                          {"inputs: {x: met.y}}", "inputs: {x: met.y}, params: {factor: 5}}"}});
+  const std::string c = edited(kSharing, {{"sharing_test", "sharing_c"}, {"count: 6", "count: 3"}});
+  test::write_file(dir / "b.yaml", b);
+  test::write_file(dir / "c.yaml", c);
+  const auto r = test::run_cli(cli({"sweep", dir / "a.yaml", "--grid", "met.metric=absolute,squared", "--out",
+                                    dir / "A", "--cache", dir / "cache", "--threads", "2", "--and", dir / "b.yaml",
+                                    "--out", dir / "B", "--and", dir / "c.yaml", "--set", "met.metric=squared",
+                                    "--out", dir / "C"}));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.find("(3 sweeps)") != std::string::npos);
+  CHECK(r.err.find("of 2 sweeps") != std::string::npos);  // A's two points and B's in one plan
+  // The model of all four points is fitted once, in the shared fits, on one pass over train.
+  const auto runs = batch_profiles(dir / "A");
+  REQUIRE(runs.size() == 2);
+  std::size_t train_calls = 0, fitted = 0;
+  for (const auto& [name, profile] : runs) {
+    train_calls += profile["train"]["calls"].get<std::size_t>();
+    if (name[0] == 'f') {
+      CHECK(profile["model"]["state"] == "fit");
+      CHECK(profile["train"]["calls"] == 4);
+      CHECK(profile["test"]["calls"] == 0);  // fit only: no test sample is read
+      ++fitted;
+    } else {
+      CHECK(profile["model"]["state"] == "cache");
+      CHECK(profile["test"]["calls"] == 6);  // A's points and B's read test once
+    }
+  }
+  CHECK(fitted == 1);
+  CHECK(train_calls == 4);
+  const auto c_points = point_dirs(dir / "C");
+  REQUIRE(c_points.size() == 1);
+  const Json pc = profile_of(c_points[0]);
+  CHECK(pc["model"]["state"] == "cache");
+  CHECK(pc["train"]["calls"] == 0);
+  CHECK(pc["test"]["calls"] == 3);
+  // Every sweep keeps its own table, and each point's results are those of its pipeline alone.
+  for (const char* sweep : {"A", "B", "C"}) CHECK(fs::exists(dir / (std::string(sweep) + "/table.csv")));
+  const auto b_points = point_dirs(dir / "B");
+  REQUIRE(b_points.size() == 1);
+  const auto alone = test::run_cli(cli({"run", dir / "b.yaml", "--out", dir / "alone", "--no-cache"}));
+  REQUIRE(alone.exit_code == 0);
+  // (The test model's `fits` counts fits made in the run: 0 where its state came from the cache.)
+  const Json in_plan = Json::parse(test::read_file(b_points[0] + "/results.json"))["nodes"];
+  const Json on_its_own = Json::parse(test::read_file(dir / "alone/results.json"))["nodes"];
+  CHECK(in_plan["out"] == on_its_own["out"]);
+  CHECK(in_plan["model"]["mean"] == on_its_own["model"]["mean"]);
+  // A re-run of the same plan finds every point finished.
+  const auto again = test::run_cli(cli({"sweep", dir / "a.yaml", "--grid", "met.metric=absolute,squared", "--out",
+                                        dir / "A", "--cache", dir / "cache", "--and", dir / "b.yaml", "--out",
+                                        dir / "B", "--and", dir / "c.yaml", "--set", "met.metric=squared", "--out",
+                                        dir / "C"}));
+  CHECK(again.exit_code == 0);
+  CHECK(again.err.find("ran 0, skipped 4") != std::string::npos);
+}
+
+TEST_CASE("options of the whole plan come before --and; each sweep needs its own --out") {
+  test::TempDir dir("homesight-sweep");
+  test::write_file(dir / "a.yaml", kSharing);
+  const auto late = test::run_cli(cli({"sweep", dir / "a.yaml", "--out", dir / "A", "--and", dir / "a.yaml", "--out",
+                                       dir / "B", "--threads", "2"}));
+  CHECK(late.exit_code == 2);
+  CHECK(late.err.find("give them before the first --and") != std::string::npos);
+  const auto same = test::run_cli(cli({"sweep", dir / "a.yaml", "--out", dir / "A", "--and", dir / "a.yaml", "--out",
+                                       dir / "A"}));
+  CHECK(same.exit_code == 2);
+  CHECK(same.err.find("give each its own") != std::string::npos);
+  const auto none = test::run_cli(cli({"sweep", dir / "a.yaml", "--out", dir / "A", "--and", dir / "a.yaml"}));
+  CHECK(none.exit_code == 2);
+  CHECK(none.err.find("for each pipeline after --and") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "A/sweep.json"));  // nothing ran
 }
 
 TEST_CASE("a re-run resumes: finished points are skipped, the rest run, the table is the same") {

@@ -43,6 +43,24 @@ std::vector<std::string> Args::options(const std::string& name) {
   return out;
 }
 
+std::vector<Args> Args::split_at(const std::string& separator) {
+  std::vector<Args> parts;
+  std::vector<std::string> kept;
+  std::vector<std::string>* into = &kept;
+  std::vector<std::vector<std::string>> rest;
+  for (auto& a : args_) {
+    if (a == separator) {
+      rest.emplace_back();
+      into = &rest.back();
+      continue;
+    }
+    into->push_back(std::move(a));
+  }
+  args_ = std::move(kept);
+  for (auto& r : rest) parts.emplace_back(std::move(r));
+  return parts;
+}
+
 std::vector<std::string> Args::positional() {
   for (const auto& a : args_)
     if (a.size() > 1 && a[0] == '-') throw config_error("unknown option '" + a + "' (see --help)");

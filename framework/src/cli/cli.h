@@ -20,6 +20,9 @@ class Args {
   std::vector<std::string> options(const std::string& name);  // every occurrence (repeatable)
   std::vector<std::string> positional();  // what is left; errors on unknown --options
   bool help() { return flag("--help") || flag("-h"); }
+  // Cuts the arguments at each `separator`: this keeps what comes before the first, and the
+  // parts after each are returned in order (`sweep A.yaml ... --and B.yaml ...`).
+  std::vector<Args> split_at(const std::string& separator);
 
  private:
   std::vector<std::string> args_;

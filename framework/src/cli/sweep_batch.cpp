@@ -19,12 +19,15 @@ namespace {
 std::string canonical(const Json& j) { return nlohmann::json::parse(j.dump()).dump(); }
 
 // What must be equal for two points to share one run: the sources they stream and the settings.
-std::string batch_key(const Graph& g) {
+// The pipeline's name is not part of it: points of several sweeps (`sweep A --and B`) whose
+// sources are equal share their frames too. For shared fits only the fit source matters.
+std::string batch_key(const Graph& g, BatchBy by) {
   Json k = Json::array();
-  k.push_back(g.name);
-  for (const auto& s : g.sources) k.push_back(Json::array({s.name, s.type, canonical(s.params)}));
-  k.push_back(Json::array({int(g.settings.on_error), g.settings.threads, g.settings.run_source,
-                           g.settings.fit_source}));
+  for (const auto& s : g.sources)
+    if (by == BatchBy::Sources || s.name == g.settings.fit_source)
+      k.push_back(Json::array({s.name, s.type, canonical(s.params)}));
+  k.push_back(Json::array({int(g.settings.on_error), g.settings.threads, g.settings.fit_source}));
+  if (by == BatchBy::Sources) k.push_back(g.settings.run_source);
   return k.dump();
 }
 
@@ -65,13 +68,13 @@ void link_tree(const fs::path& from, const fs::path& to) {
 }  // namespace
 
 std::vector<SweepBatch> make_batches(const std::vector<Graph>& graphs, const std::vector<SweepPoint>& points,
-                                     const std::vector<std::size_t>& pending) {
+                                     const std::vector<std::size_t>& pending, BatchBy by) {
   std::vector<SweepBatch> batches;
   std::map<std::string, std::size_t> batch_of;  // batch key -> index
   std::vector<std::map<std::string, std::size_t>> node_of;  // per batch: node key -> merged index
   for (std::size_t p : pending) {
     const Graph& g = graphs[p];
-    const std::string key = batch_key(g);
+    const std::string key = batch_key(g, by);
     auto it = batch_of.find(key);
     if (it == batch_of.end()) {
       it = batch_of.emplace(key, batches.size()).first;
@@ -119,10 +122,10 @@ std::vector<SweepBatch> make_batches(const std::vector<Graph>& graphs, const std
   }
   for (auto& b : batches) {
     exec::Hasher h;
-    h.add("sweep-batch");
+    h.add(by == BatchBy::Sources ? "sweep-batch" : "sweep-fits");
     for (std::size_t p : b.points) h.add(points[p].id);
     char id[48];
-    std::snprintf(id, sizeof id, "b%04zu-%08llx", points[b.points.front()].index,
+    std::snprintf(id, sizeof id, "%s%04zu-%08llx", by == BatchBy::Sources ? "b" : "f", points[b.points.front()].index,
                   static_cast<unsigned long long>(h.done().hi & 0xffffffffull));
     b.id = id;
     b.graph.resolved_yaml = "# The merged graph of sweep points";

@@ -25,13 +25,18 @@ struct SweepBatch {
   // Merged node or source name -> position in `points` of the first point that uses it: the
   // point whose profile counts that node's calls (the others show 0 and say where it ran).
   std::map<std::string, std::size_t> owner;
-  std::string id;  // "b<first point>-<hash of the points>": the directory DIR/batches/<id>
+  std::string id;  // "b<first point>-<hash of the points>" (shared fits: "f..."): DIR/batches/<id>
 };
 
+// What points of one batch have in common: every source (they run as one plan), or only the
+// fit source (their trainable nodes are fitted as one plan, `RunOptions::fit_only`).
+enum class BatchBy { Sources, FitSource };
+
 // Groups `pending` (indices into `graphs`, in sweep order) into batches: points with equal
-// sources (types and parameters) and settings go together, in order of their first point.
+// sources (types and parameters; with FitSource only the fit source) and settings go together,
+// in order of their first point. Point ids must be unique across `points`.
 std::vector<SweepBatch> make_batches(const std::vector<Graph>& graphs, const std::vector<SweepPoint>& points,
-                                     const std::vector<std::size_t>& pending);
+                                     const std::vector<std::size_t>& pending, BatchBy by = BatchBy::Sources);
 
 // After `summary` = run(batch.graph) into `batch_dir`: writes point `k`'s (a position in
 // batch.points) run directory `point_dir` — config.resolved.yaml, plugins.json, results.json,

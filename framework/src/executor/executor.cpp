@@ -157,13 +157,13 @@ RunSummary Executor::run() {
   prepare_run_dir();
   instantiate();
   try {
-    if (!live) enumerate(*run_source_);
+    if (!live && !options_.fit_only) enumerate(*run_source_);
     if (fit_source_ && options_.state_dir.empty()) enumerate(*fit_source_);
     const auto t0 = std::chrono::steady_clock::now();
     fit_phase();
     const auto t1 = std::chrono::steady_clock::now();
     fit_wall_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
-    if (!interrupted_ && !abort_error_) run_phase();
+    if (!interrupted_ && !abort_error_ && !options_.fit_only) run_phase();
     run_wall_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
   } catch (...) {
     // Keep what finished, then report the error that stopped the run.

@@ -31,6 +31,10 @@ struct RunOptions {
   // Each trainable node's state from DIR/<node>.bin (a run directory's state/, or the run
   // directory itself) instead of the cache or a fit: the fit source is not read at all.
   std::string state_dir;
+  // Fit every trainable node (from the cache when its state is there, storing it there when
+  // fitted), then stop: no run phase. A sweep's shared fits use it to fit, in one pass over the
+  // training set, the classifiers of points whose test sets differ (docs/sweeps.md).
+  bool fit_only = false;
   // A live run (homesight ros): the run source's samples arrive while the run goes on.
   // live_next(i, s) blocks until sample i has arrived, fills `s` and returns true, or returns
   // false when no more will come (shutdown); the run source's enumerate() is not called and the
