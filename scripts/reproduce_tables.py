@@ -19,6 +19,7 @@ Subcommands (Python 3, standard library only):
 a message naming the path (our numbers are only meaningful beside the thesis').
 """
 import csv
+import glob
 import io
 import itertools
 import json
@@ -883,7 +884,57 @@ def row_name(r):
     return "/".join(r.key)
 
 
-def headline_block(by, meta, thesis):
+def run_dirs(out):
+    """Every run directory of the sweeps: points, batches and shared fits."""
+    dirs = []
+    for pattern in ("sweeps/*/points/*", "sweeps/*/batches/*"):
+        dirs += sorted(d for d in glob.glob(os.path.join(out, pattern)) if os.path.isdir(d))
+    return dirs
+
+
+def fits_made(out, node_type):
+    """Wall time (ms) of each fit of a node of `node_type` in this reproduction, by node name: the
+    profile row of the run that fitted it (a state from the cache is not a fit). The run's own
+    types come from its config.resolved.yaml."""
+    fitted = {}
+    for d in run_dirs(out):
+        path = os.path.join(d, "profile.json")
+        if not os.path.exists(path):
+            continue
+        with open(path) as f:
+            rows = json.load(f)
+        for r in rows:
+            if r.get("type") == node_type and r.get("state") == "fit" and r.get("fit_ms"):
+                fitted[(d, r["node"])] = r["fit_ms"]
+    return fitted
+
+
+def state_bytes(out, sweep, prefix, want=None):
+    """Bytes of the trained states (state/<node>.bin) of nodes named `prefix`* in one finished
+    point of `sweep`, by node: the first whose parameters include every value of `want`
+    (axis target -> value), else the first."""
+    root = os.path.join(out, "sweeps", sweep)
+    try:
+        with open(os.path.join(root, "sweep.json")) as f:
+            points = json.load(f).get("points", [])
+    except (OSError, ValueError):
+        points = []
+    chosen = [p for p in points if want and all(p.get("params", {}).get(k) == v for k, v in want.items())]
+    dirs = [os.path.join(root, "points", p["id"], "state") for p in chosen + points if "id" in p]
+    dirs = [d for d in dirs if os.path.isdir(d)]
+    if not dirs:
+        return {}
+    return {os.path.basename(f)[:-4]: os.path.getsize(f) for f in glob.glob(os.path.join(dirs[0], prefix + "*.bin"))}
+
+
+def fmt_bytes(n):
+    for unit, size in (("GB", 1e9), ("MB", 1e6), ("kB", 1e3)):
+        if n >= size:
+            return "%.1f %s" % (n / size, unit)
+    return "%d B" % n
+
+
+def headline_block(by, meta, thesis, out=None):
     """The summary's lead: per headline figure of the thesis, ours, the thesis' and the difference."""
     def best(tid, key, thesis_col):
         rows = [r for r in by[tid].rows if r.ours is not None and r.ours.get(key) is not None]
@@ -930,6 +981,30 @@ def headline_block(by, meta, thesis):
                       None if th_knn is None or th_knn < 0 else th_knn, "", "%.0f",
                       "below Table 6.3: of the %s objects the tour sees (the thesis: of %d)" % (
                           fmt_num(seen, "%.0f"), th_obj)))
+    if out is not None:
+        mlp = fits_made(out, "classifiers.mlp")
+        if mlp:
+            slowest, total = max(mlp.values()) / 1000.0, sum(mlp.values()) / 1000.0
+            s.append("| network training, one combination's networks (§5.6: 2 folds × 2 initialisations) | %.1f s "
+                     "(slowest of %d; all: %.1f s) | 1 day a network | — | wall time of the fits on this run's "
+                     "machine and load; the thesis on one core (§5.6.4) |" % (slowest, len(mlp), total))
+        nets = state_bytes(out, "network", "mlp_")
+        # Table 6.3's selection: SPRH 5x5, opponent colour 16x16, transformed RGB 32, squared chord.
+        knn = state_bytes(out, "knn", "knn_", {"sprh.angle_bins+sprh.distance_bins": 5, "opp.bins": 16,
+                                               "trgb.bins": 32,
+                                               "knn_sprh.metric+knn_opp.metric+knn_trgb.metric": "squared_chord"})
+        demo = state_bytes(out, "demo", "knn_")
+        parts = []
+        if nets:
+            parts.append("networks %s each (mean of %d)" % (fmt_bytes(sum(nets.values()) / len(nets)), len(nets)))
+        if knn:
+            parts.append("nearest neighbour, thesis' selection %s (%d features)" % (
+                fmt_bytes(sum(knn.values())), len(knn)))
+        if demo:
+            parts.append("our classifier %s" % fmt_bytes(sum(demo.values())))
+        if parts:
+            s.append("| model memory (trained state on disk) | %s | — | — | state/*.bin of the first point of "
+                     "each sweep |" % "; ".join(parts))
     if meta.get("seconds") is not None:
         s.append("| the whole reproduction, wall time | %s s on %s thread(s) | — | — | the thesis trained one network "
                  "in about a day on one core (§5.6.4) |" % (meta.get("seconds"), meta.get("threads")))
@@ -971,7 +1046,7 @@ def headline(cmps):
     return s
 
 
-def summary(cmps, meta, sweeps, thesis):
+def summary(cmps, meta, sweeps, thesis, out=None):
     off, onl = sweeps[0], sweeps[1]
     by = {c.tid: c for c in cmps}
 
@@ -990,7 +1065,7 @@ def summary(cmps, meta, sweeps, thesis):
     else:
         s.append("Per-table details (every row of ours beside the thesis' row of the same configuration) in "
                  "`table_*.md`. Thesis values: `%s`.\n" % thesis.path)
-    s += headline_block(by, meta, thesis)
+    s += headline_block(by, meta, thesis, out)
     s += headline(cmps)
 
     # ---- our observations, with the thesis' equivalent computed from its tables ---------------
@@ -1174,7 +1249,7 @@ def make(out, thesis):
     files = {}
     for c in cmps:
         files["table_%s.csv" % c.tid], files["table_%s.md" % c.tid] = render(c, meta)
-    files["summary.md"] = summary(cmps, meta, sweeps, thesis)
+    files["summary.md"] = summary(cmps, meta, sweeps, thesis, out)
     return files, cmps
 
 
