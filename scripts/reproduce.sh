@@ -146,7 +146,8 @@ run_plan() {  # runs the sweeps added since the last run_plan as one `homesight 
   [ ${#parts[@]} -gt 0 ] || return 0
   local t0=$(date +%s)
   set +e
-  "$bin" sweep --threads "$threads" --cache "$out/cache" --progress "$progress" "${parts[@]}"
+  # --force: after a pipeline was edited its sweep runs again, from the cache where nothing changed.
+  "$bin" sweep --threads "$threads" --cache "$out/cache" --progress "$progress" --force "${parts[@]}"
   local rc=$?
   set -e
   # 3 = some samples failed (recorded per point in errors.json): the tables are still made.

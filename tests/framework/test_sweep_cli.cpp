@@ -331,6 +331,16 @@ TEST_CASE("a re-run resumes: finished points are skipped, the rest run, the tabl
   CHECK(changed.exit_code == 2);
   CHECK(changed.err.find("config_digest differs") != std::string::npos);
   CHECK(test::read_file(dir / "S/table.csv") == table);
+
+  // --force replaces it: every point runs again, on its 5 test samples now.
+  std::vector<std::string> forced = args;
+  forced.push_back("--force");
+  const auto replaced = test::run_cli(forced);
+  CHECK(replaced.exit_code == 3);
+  CHECK(replaced.err.find("--force: ") != std::string::npos);
+  CHECK(replaced.err.find("ran 4, skipped 0") != std::string::npos);
+  CHECK(test::read_file(dir / "S/table.csv") != table);
+  CHECK(Json::parse(test::read_file(point_dirs(dir / "S")[0] + "/results.json"))["samples"] == 5);
 }
 
 TEST_CASE("an invalid point stops the sweep before anything runs") {

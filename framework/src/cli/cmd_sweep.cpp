@@ -88,7 +88,18 @@ SweepJob read_job(Args& args, bool first) {
 }
 
 // Loads and checks every point of `job`, then claims its directory (sweep.json).
-void prepare_job(SweepJob& job, const Registry& registry, bool sharded, std::size_t shard, std::size_t shards) {
+// --force: a directory holding another sweep or configuration is emptied first (the cache keeps
+// every stage that did not change, so only what changed is computed again).
+void clear_sweep_dir(const std::string& out_dir) {
+  std::error_code ec;
+  for (const char* name : {"points", "batches", "table.csv", "table.md", "sweep.json"}) {
+    fs::remove_all(fs::path(out_dir) / name, ec);
+    if (ec) throw config_error("--force: cannot remove " + (fs::path(out_dir) / name).string() + ": " + ec.message());
+  }
+}
+
+void prepare_job(SweepJob& job, const Registry& registry, bool sharded, std::size_t shard, std::size_t shards,
+                 bool force) {
   // Every point is checked, also in a shard: a bad value anywhere stops the whole sweep here.
   job.graphs = load_sweep_graphs(job.path, registry, job.load, job.spec, job.points);
   Json manifest = sweep_manifest(job.graphs.front().name, job.spec, job.points);
@@ -112,15 +123,24 @@ void prepare_job(SweepJob& job, const Registry& registry, bool sharded, std::siz
   for (const Graph& g : job.graphs) config.add(g.resolved_yaml);
   manifest["config_digest"] = config.done().hex();
   const std::string& out_dir = job.out_dir;
-  const Json existing = read_json_file(out_dir + "/sweep.json");
-  if (!existing.is_null() && manifest_identity(existing) != manifest_identity(manifest))
-    throw config_error("'" + out_dir + "' holds a different sweep (its sweep.json differs in pipeline, axes, " +
-                       "points, --set, --var or --measure); use another --out");
+  Json existing = read_json_file(out_dir + "/sweep.json");
+  const bool other_sweep = !existing.is_null() && manifest_identity(existing) != manifest_identity(manifest);
   // Sweep directories written before the digest was recorded carry none: they resume as before.
-  if (!existing.is_null() && existing.contains("config_digest") && existing["config_digest"] != manifest["config_digest"])
+  const bool other_config = !existing.is_null() && existing.contains("config_digest") &&
+                            existing["config_digest"] != manifest["config_digest"];
+  if ((other_sweep || other_config) && force) {
+    std::cerr << "homesight: --force: " << out_dir << " held " << (other_sweep ? "another sweep" : "another configuration")
+              << "; its points run again (from the cache where nothing changed)\n";
+    clear_sweep_dir(out_dir);
+    existing = Json();
+  } else if (other_sweep) {
+    throw config_error("'" + out_dir + "' holds a different sweep (its sweep.json differs in pipeline, axes, " +
+                       "points, --set, --var or --measure); use another --out, or --force to replace it");
+  } else if (other_config) {
     throw config_error("'" + out_dir + "' holds this sweep run with another configuration (the pipeline file or "
                        "an include changed since: sweep.json's config_digest differs); use another --out, or "
-                       "remove the directory to run every point again");
+                       "--force to run its points again (the cache keeps what did not change)");
+  }
   std::error_code ec;
   fs::create_directories(out_dir + "/points", ec);
   if (ec) throw internal_error("cannot create the sweep directory '" + out_dir + "': " + ec.message());
@@ -154,6 +174,8 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
            "  --on-error skip|abort    per-sample failure policy\n"
            "  --resume                 finish a sweep that was killed or interrupted (what re-running into the same\n"
            "                           DIR does anyway; each point's samples computed before come from the cache)\n"
+           "  --force                  a DIR that holds another sweep or configuration (an edited pipeline) is\n"
+           "                           emptied and its points run again; the cache keeps what did not change\n"
            "Every point is validated first (exit 2, nothing runs, when one is not). Finished points are\n"
            "skipped when the same sweep is run again into the same DIR (resume). Join shards with\n"
            "`homesight merge DIR...`. Exit 0 ok, 2 config error, 3 some samples failed, 1 a point failed.\n";
@@ -161,6 +183,7 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
   }
   std::vector<Args> more = args.split_at("--and");
   args.flag("--resume");  // resuming is what a sweep into an existing DIR does; the flag says so
+  const bool force = args.flag("--force");
   RunOptions base;
   read_execution_options(args, base);
   std::string value;
@@ -189,7 +212,7 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
     if (p.conflict) return kExitConfig;
     if (!p.loaded) std::cerr << "warning: plugin refused: " << p.reason << "\n";
   }
-  for (auto& job : jobs) prepare_job(job, env.registry, sharded, shard, shards);
+  for (auto& job : jobs) prepare_job(job, env.registry, sharded, shard, shards, force);
 
   // The plan's points: every sweep's, one after another; ids carry the sweep's directory name
   // when there are several, so that batch ids and "computed_in" stay unambiguous.
