@@ -55,6 +55,27 @@ class CountingModel : public Node {
   std::size_t fitted_ = 0;
 };
 
+// Adds to its share: counts the calls on each sample.
+class Increment : public Node {
+ public:
+  static void declare(Contract& c) {
+    c.input<testing::Number>("x", "input");
+    c.output<testing::Number>("y", "x");
+  }
+  void process(ProcessContext& ctx) override {
+    Json& share = ctx.report();
+    const int before = share.is_object() ? share.value("calls", 0) : 0;
+    share["calls"] = before + 1;
+    ctx.output("y", ctx.input("x"));
+  }
+  void reset() override { calls_ = 0; }
+  void add_to_report(const SampleInfo&, const Json& share) override { calls_ += share.value("calls", 0); }
+  Json report() override { return {{"calls", calls_}}; }
+
+ private:
+  int calls_ = 0;
+};
+
 const char* kPipeline = R"(
 pipeline: reports
 sources:
@@ -135,3 +156,35 @@ nodes:
   CHECK(r["nodes"]["fitted"] == cold["nodes"]["model"]);
 }
 
+
+TEST_CASE("a node that runs after a hit replayed its share reports its own share, not both") {
+  TempDir tmp("homesight-exec-reports");
+  Registry registry;
+  PluginRecord rec = load_plugin_file(registry, test_plugin("testnodes"));
+  REQUIRE(rec.loaded);
+  registry.node<Increment>("local.increment");
+  // `slow` is cached; `direct` is not and reads `counter` too, after `slow`'s hit has replayed
+  // counter's share from the entry.
+  const Graph g = pipeline(R"(
+pipeline: replay_then_run
+sources:
+  test: {type: test.counter, params: {count: 12}}
+nodes:
+  counter: {type: local.increment, inputs: {x: source.value}}
+  slow: {type: test.slow, inputs: {x: counter.y}, params: {ms: 0}}
+  collect: {type: test.collect, inputs: {x: slow.y}}
+  direct: {type: test.scale, inputs: {x: counter.y}, cache: false}
+  collect_direct: {type: test.collect, inputs: {x: direct.y}}
+)", {}, &registry);
+  auto run_into = [&](const std::string& name) {
+    RunOptions o = quiet_options(tmp / name, tmp / "cache", 1);
+    o.plugins = {rec};
+    return run(g, registry, o).results;
+  };
+  const Json cold = run_into("cold");
+  CHECK(cold["nodes"]["counter"]["calls"] == 12);
+  const Json warm = run_into("warm");
+  CHECK(calls(tmp / "warm", "slow") == 0);
+  CHECK(calls(tmp / "warm", "counter") == 12);  // run anyway, for `direct`
+  CHECK(warm["nodes"]["counter"]["calls"] == 12);
+}

@@ -219,6 +219,12 @@ bool SampleEvaluator::run_unit(std::size_t unit) {
   PortValues& out = outputs_[unit];
   if (u.gate >= 0) shared_.gates[u.gate]->wait_turn(sample_->index);
   if (slot_) isolation::copy_text(slot_->node, sizeof slot_->node, inst.name);
+  // A hit downstream may have replayed this unit's share from its entry; running, the unit makes
+  // its own, and the share must not hold both.
+  if (!shares_[unit].is_null()) {
+    shares_[unit] = Json();
+    --share_count_;
+  }
   bool ok = false;
   try {
     ProcessContext ctx(*sample_, inputs_[unit], out, inst.name, inst.artifact_dir, plan_.is_fit(), &shares_[unit]);
