@@ -54,6 +54,8 @@ if(NOT HOMESIGHT_FRAMEWORK_ONLY)
       add_subdirectory(${dir})
     endif()
   endforeach()
+  # The plugin-authoring examples (docs/plugin-authoring.md), run by tests/examples/.
+  add_subdirectory(examples/authoring)
 endif()
 if(HOMESIGHT_BUILD_TESTS)
   enable_testing()

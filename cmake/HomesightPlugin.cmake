@@ -1,8 +1,9 @@
 include(GNUInstallDirs)
-# homesight_add_plugin(NAME SOURCES a.cpp ... [LIBS ...])
-# Builds lib<homesight_NAME>.so into the build's plugin directory and installs it.
+# homesight_add_plugin(NAME SOURCES a.cpp ... [LIBS ...] [NO_INSTALL])
+# Builds lib<homesight_NAME>.so into HOMESIGHT_PLUGIN_OUTPUT_DIR and installs it (not with
+# NO_INSTALL: the in-tree examples, which are loaded with --plugin-path only).
 function(homesight_add_plugin name)
-  cmake_parse_arguments(P "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(P "NO_INSTALL" "" "SOURCES;LIBS" ${ARGN})
   set(target homesight_${name})
   add_library(${target} MODULE ${P_SOURCES})
   target_link_libraries(${target} PRIVATE homesight::sdk ${P_LIBS})
@@ -10,7 +11,9 @@ function(homesight_add_plugin name)
     LIBRARY_OUTPUT_DIRECTORY ${HOMESIGHT_PLUGIN_OUTPUT_DIR}
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON)
-  install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/homesight/plugins)
+  if(NOT P_NO_INSTALL)
+    install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/homesight/plugins)
+  endif()
   set_property(GLOBAL APPEND PROPERTY HOMESIGHT_PLUGIN_TARGETS ${target})
 endfunction()
 

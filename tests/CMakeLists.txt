@@ -41,7 +41,7 @@ endif()
 get_property(all_plugin_targets GLOBAL PROPERTY HOMESIGHT_PLUGIN_TARGETS)
 set(test_dirs framework)
 if(NOT HOMESIGHT_FRAMEWORK_ONLY)
-  file(GLOB plugin_test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/plugins/* ${CMAKE_CURRENT_SOURCE_DIR}/pipelines ${CMAKE_CURRENT_SOURCE_DIR}/sdk)
+  file(GLOB plugin_test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/plugins/* ${CMAKE_CURRENT_SOURCE_DIR}/pipelines ${CMAKE_CURRENT_SOURCE_DIR}/sdk ${CMAKE_CURRENT_SOURCE_DIR}/examples)
   list(APPEND test_dirs ${plugin_test_dirs})
 endif()
 

@@ -1,0 +1,24 @@
+# The plugin-authoring ladder (docs/plugin-authoring.md): four steps in one plugin, `ladder`.
+# In the homesight build it is one more plugin target, built into lib/homesight/example-plugins
+# (out of the default search path: load it with --plugin-path); tests/examples/ runs its
+# pipelines. On its own it builds against an installed SDK, like examples/third_party_plugin:
+#   cmake -S . -B build -G Ninja -DCMAKE_PREFIX_PATH=<homesight prefix> && ninja -C build
+#   homesight --plugin-path build/plugins inspect ladder.hue_histogram
+cmake_minimum_required(VERSION 3.18)
+set(ladder_sources
+  src/step1_hue_histogram.cpp
+  src/step2_canberra.cpp
+  src/step3_nearest_centroid.cpp
+  src/step4_extent.cpp
+  src/plugin.cpp)
+if(TARGET homesight::sdk)
+  set(HOMESIGHT_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/homesight/example-plugins)
+  homesight_add_plugin(ladder SOURCES ${ladder_sources} NO_INSTALL)
+else()
+  project(homesight_plugin_ladder LANGUAGES CXX)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  find_package(homesight REQUIRED)  # homesight::sdk and homesight_add_plugin()
+  set(HOMESIGHT_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
+  homesight_add_plugin(ladder SOURCES ${ladder_sources})
+endif()
