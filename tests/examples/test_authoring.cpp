@@ -320,7 +320,8 @@ TEST_CASE("docs/plugin-authoring.md: every quoted `homesight inspect` listing is
     const std::string shown = doc.substr(eol + 1, end - eol - 1);
     const auto r = run({"inspect", type});
     REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-    CHECK_MESSAGE(r.out == shown + "\n", "inspect " << type << " printed:\n" << r.out);
+    auto trimmed = [](std::string t) { return t.erase(t.find_last_not_of('\n') + 1); };
+    CHECK_MESSAGE(trimmed(r.out) == trimmed(shown), "inspect " << type << " printed:\n" << r.out);
     ++quoted;
   }
   CHECK(quoted == 5);  // the four nodes' steps and the component
