@@ -1,7 +1,7 @@
-// Classifier timings (issue 6 §5) on an offline set of the full size: 52 objects × 6 viewing
-// angles × 70 views from 1 to 4 m (21,840 views, the count of `homesight simulate --preset offline
-// --scale full`), three features — SPRH 5×5 (625 bins), opponent colour 16×16 (256) and
-// transformed RGB 32 (96).
+// Classifier timings (BENCHMARKS.md, "Classifiers") on an offline set of the full size: 52
+// objects × 6 viewing angles × 70 views from 1 to 4 m (21,840 views, the count of `homesight
+// simulate --preset offline --scale full`), three features — SPRH 5×5 (625 bins), opponent
+// colour 16×16 (256) and transformed RGB 32 (96).
 //   - model selection per feature on 2 threads (≤ 30 s each)
 //   - search of the three features for one object (≤ 0.5 ms), kd-tree and scan
 //   - MLP training on the three features concatenated (977 inputs), 2 threads (≤ 2 min)

@@ -1,4 +1,4 @@
-// Feature timings (issue 5 §4): one 10,000-point segment, one thread.
+// Feature timings (BENCHMARKS.md, "Features and metrics"): one 10,000-point segment, one thread.
 //   SPRH with 10,000 pairs ≤ 1 ms; each colour histogram ≤ 0.2 ms.
 #include <benchmark/benchmark.h>
 

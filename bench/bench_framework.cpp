@@ -1,4 +1,4 @@
-// Framework overhead (issue 2 targets):
+// Framework overhead, against these targets (BENCHMARKS.md, "Framework"):
 //   * per node call <= 5 us: a chain of 10 test.noop nodes over 100,000 samples, cache off;
 //   * --threads 2 >= 1.8x the throughput of --threads 1 on a CPU-bound pipeline (test.spin).
 // Plus the cost of answering a sample from the cache.

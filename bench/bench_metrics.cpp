@@ -1,5 +1,5 @@
-// Metric timings (issue 5 §4): one query against 1,000 histograms of 625 bins, one thread,
-// ≤ 0.3 ms for each of l2, chi2, jeffreys and squared_chord.
+// Metric timings (BENCHMARKS.md, "Features and metrics"): one query against 1,000 histograms of
+// 625 bins, one thread, ≤ 0.3 ms for each of l2, chi2, jeffreys and squared_chord.
 #include <benchmark/benchmark.h>
 
 #include <iostream>

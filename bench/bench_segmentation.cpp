@@ -1,5 +1,6 @@
-// Segmentation speed (issue 4 §4): segmentation.geometric against the stock-PCL baselines on the
-// same VGA frames — simulated segmentation scenes and the real Kinect scans — one thread.
+// Segmentation speed (BENCHMARKS.md, "Segmentation"): segmentation.geometric against the
+// stock-PCL baselines on the same VGA frames — simulated segmentation scenes and the real Kinect
+// scans — one thread.
 // Targets: geometric median ≤ 8 ms per frame, ≥ 20× faster than pcl_stock and ≥ 5× faster than
 // pcl_organized, all in the same run.
 //

@@ -1,4 +1,5 @@
-// Frames per second of the simulated Kinect (issue 3 target: >= 20 VGA frames/s on one core):
+// Frames per second of the simulated Kinect (target: >= 20 VGA frames/s on one core, so rendering
+// keeps up with a pipeline; BENCHMARKS.md, "Simulator"):
 // the full sensor model (ray cast, shading, noise, dropout, colour) for each preset, on one
 // thread and on two (parallel samples, as `homesight simulate --threads 2` renders them).
 //

@@ -1,4 +1,4 @@
-# Instrumented builds (issue 9):
+# Instrumented builds (docs/reliability.md, "How it is checked"):
 #  HOMESIGHT_SANITIZE  AddressSanitizer + UndefinedBehaviorSanitizer (CI: the whole test suite)
 #  HOMESIGHT_TSAN      ThreadSanitizer (CI: the executor's threaded tests)
 #  HOMESIGHT_FUZZ      libFuzzer targets in fuzz/ (clang only; ASan + UBSan + fuzzer coverage)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The thesis' experiments on simulated data (issue 8 §3; docs/reproduce.md):
+# The thesis' experiments on simulated data (docs/reproduce.md):
 #
 #   scripts/reproduce.sh [--scale tiny|small|full] [--out DIR] [--threads N] [--bin HOMESIGHT]
 #                        [--only segmentation|knn|network|demo] [--thesis DIR] [--no-tables]

@@ -47,7 +47,7 @@ A_OFFLINE = {m: "A_%d" % (1 + i) for i, m in enumerate(METRICS)}
 A_ONLINE = {m: "A_%d" % (5 + i) for i, m in enumerate(METRICS)}
 A_MULTI = {m: "A_%d" % (9 + i) for i, m in enumerate(METRICS)}
 
-# Table 6.3 (the thesis' selection, as the issue and pipelines/demo.yaml state it).
+# Table 6.3 (the thesis' selection, as pipelines/demo.yaml and pipelines/thesis/knn.yaml state it).
 THESIS_SELECTION = ("squared_chord", 5, 16, 32)
 
 VIEW_KEYS = ["recall", "strict_recall", "ties", "unknown", "micro.precision"]

@@ -1,4 +1,4 @@
-// Fault isolation (issue 9 §3, §5): a node that throws, makes a NaN feature, segfaults, aborts,
+// Fault isolation (docs/reliability.md): a node that throws, makes a NaN feature, segfaults, aborts,
 // or hangs costs its sample only (running out of memory: test_resource_bounds.cpp). The crashing cases run the CLI with
 // `--isolate` (the worker process dies, the supervisor skips the sample and starts a new one);
 // the test plugin's test.misbehave node misbehaves on purpose on one sample.

@@ -1,4 +1,4 @@
-// Resource bounds (issue 9 §5): `--max-memory` turns an allocation past the limit into a failed
+// Resource bounds (docs/reliability.md): `--max-memory` turns an allocation past the limit into a failed
 // sample with a clear error, and a pipeline of 10,000 nodes loads and runs well inside a 1 GB
 // address space. (PCD files past the limit: tests/plugins/io/test_pcd_memory.cpp.) Sanitizer
 // builds cannot limit their address space: their shadow memory is in it.

@@ -1,4 +1,4 @@
-// Nothing lost (issue 9 §4): a run or sweep killed with SIGKILL at any point and re-run with
+// Nothing lost (docs/reliability.md): a run or sweep killed with SIGKILL at any point and re-run with
 // --resume ends with exactly the results of a run that was never interrupted. The kill points
 // are drawn from a seeded generator, so a failure replays.
 #include <fcntl.h>

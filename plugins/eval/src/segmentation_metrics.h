@@ -29,10 +29,11 @@ struct MeasureCounts {
   }
 };
 
-// Both measures of issue #4: strict — every measured pixel, only kept candidates (code 3) count
-// as object; in range — pixels whose point lies beyond `max_distance` (the distance filter) are
-// left out, and every candidate, kept or rejected (codes 3, 4), counts as object, since the
-// rejection rules (size, border) drop objects on purpose, not by mistake.
+// Both measures of segmentation quality (docs/segmentation.md, "Evaluation"): strict — every
+// measured pixel, only kept candidates (code 3) count as object; in range — pixels whose point
+// lies beyond `max_distance` (the distance filter) are left out, and every candidate, kept or
+// rejected (codes 3, 4), counts as object, since the rejection rules (size, border) drop objects
+// on purpose, not by mistake.
 struct FrameCounts {
   MeasureCounts strict, in_range;
   // Measured pixels by true class (PixelClass 0-4) and painted code (SegLabel 0-5), so a reader

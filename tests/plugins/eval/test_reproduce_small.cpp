@@ -1,4 +1,4 @@
-// scripts/reproduce.sh (issue 8 §3, docs/reproduce.md) end to end at its `tiny` scale: the three
+// scripts/reproduce.sh (docs/reproduce.md) end to end at its `tiny` scale: the three
 // thesis sweeps (segmentation, nearest neighbour, network) and the demo's classifier on the
 // nearest neighbour's online room run for real with `homesight sweep`,
 // and every thesis table (table_4_2, table_5_1, table_6_1..6_3, table_A_1..A_12, .csv and .md)

@@ -1,4 +1,4 @@
-// Fault isolation (issue 9 §3): a frame whose segmentation finds nothing costs nothing but its own
+// Fault isolation (docs/reliability.md): a frame whose segmentation finds nothing costs nothing but its own
 // recognitions. The demo pipeline (pipelines/demo.yaml, 2 views per angle, 12 online frames) runs with a node
 // that empties every other test frame's candidate set: every feature, classifier, vote,
 // multi-view and evaluation node must take the empty set in its stride (the run aborts on any

@@ -1,4 +1,4 @@
-// Nothing lost (issue 9 §4): a file whose name is not UTF-8 (Latin-1 from an old file system) ends
+// Nothing lost (docs/reliability.md): a file whose name is not UTF-8 (Latin-1 from an old file system) ends
 // up in sample ids and error messages; the run directory's JSON must still be written (U+FFFD in
 // its place), not thrown away by the JSON library at the end of the run.
 #include <filesystem>

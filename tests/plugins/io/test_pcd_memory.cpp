@@ -1,4 +1,4 @@
-// Resource bounds for point clouds (issue 9 §5): under an address-space limit (`homesight run
+// Resource bounds for point clouds (docs/reliability.md): under an address-space limit (`homesight run
 // --max-memory`) a PCD file that cannot fit is refused up front with the sizes, naming the file,
 // and costs its sample only; clouds that fit load as usual. The 100 M-point file is sparse, so
 // it takes no disk. Sanitizer builds cannot limit their address space (the shadow is in it).

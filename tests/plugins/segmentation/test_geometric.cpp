@@ -1,5 +1,6 @@
 // segmentation.geometric: the composite node — its results on a scene with known truth, its
-// agreement with the chain of nodes, and the edge cases of issue #4 §3.
+// agreement with the chain of nodes, and bad input and edge cases (no floor, no walls, an empty,
+// all-NaN or unorganized cloud, one huge object): each is handled, with a fallback or a warning.
 #include <set>
 
 #include "seg_fixtures.h"
@@ -106,7 +107,7 @@ TEST_CASE("the composite node and the chain of nodes agree") {
   }
 }
 
-// --- Bad input and edge cases (issue #4 §3), each for the composite node and the chain.
+// --- Bad input and edge cases, each for the composite node and the chain.
 
 namespace {
 bool warned(const Json& report, const std::string& text) {

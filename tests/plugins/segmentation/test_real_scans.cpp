@@ -1,5 +1,6 @@
-// The real Kinect scans of ../shared/data/real/pcl (issue #4 §4): the objects come out as
-// separate candidates, the floor is labelled. Mounting unknown: the `auto` floor.
+// The real Kinect scans of ../shared/data/real/pcl, the check on real data beside the simulated
+// scenes: the objects come out as separate candidates, the floor is labelled. Mounting unknown:
+// the `auto` floor.
 #include "seg_fixtures.h"
 
 using namespace homesight;

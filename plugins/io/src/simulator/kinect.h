@@ -10,7 +10,7 @@
 
 namespace homesight::io::sim {
 
-// Every parameter of the sensor; the defaults are the Kinect v1's (issue 3, thesis §3.2).
+// Every parameter of the sensor; the defaults are the Kinect v1's (thesis §3.2, docs/simulator.md).
 struct SensorModel {
   Intrinsics intrinsics;  // 640x480, fx = fy = 525, cx = 319.5, cy = 239.5
   double min_depth = 0.8, max_depth = 4.0;  // metres; outside: NaN
@@ -46,7 +46,8 @@ struct SensorModel {
   bool motion_blur = true;
 };
 
-// Where the camera sits on the robot (issue 3: 1.0 m above the floor, pitched down 15°).
+// Where the camera sits on the robot: by default 1.0 m above the floor, pitched down 15°, the
+// thesis robot's mounting (docs/simulator.md).
 struct CameraMount {
   double height = 1.0;                   // metres
   double pitch = 15.0 * 3.14159265358979323846 / 180.0;  // radians, down

@@ -36,7 +36,7 @@ Footprint footprint_of(const ObjectModel& m, double x, double y, double yaw) {
 }
 
 // Offline distances: K distances evenly spaced over 1-4 m, visited out and back (the robot moving
-// back and forth, issue 3): out through every other one, back through the ones in between.
+// back and forth, docs/simulator.md): out through every other one, back through the ones in between.
 double offline_distance(int v, int views) {
   if (views <= 1) return 2.5;
   const int out = (views + 1) / 2;

@@ -1,5 +1,5 @@
 #pragma once
-// The three datasets of the thesis, simulated (issue 3): `offline` (each object alone, 6 viewing
+// The three datasets of the thesis, simulated (docs/simulator.md): `offline` (each object alone, 6 viewing
 // angles, 1-4 m), `online` (a robot touring a room with 23 of the objects) and `segmentation`
 // (rooms with floor / wall / object / other per pixel). Every sample is a pure function of
 // (seed, preset, parameters, sample index).

@@ -1,5 +1,5 @@
 // The Kinect v1 model as node parameters: every number of the sensor can be overridden from a
-// pipeline (issue 3: "all parameters overridable").
+// pipeline, so a pipeline can model another sensor or mounting (docs/simulator.md).
 #include "nodes.h"
 
 namespace homesight::io::sim {

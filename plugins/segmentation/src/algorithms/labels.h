@@ -1,6 +1,6 @@
 #pragma once
-// The per-pixel codes of the segmentation label image (issue #4; the colours of the thesis'
-// scene interpretation picture, figure 4-5, are given beside each).
+// The per-pixel codes of the segmentation label image (docs/segmentation.md, "Outputs"; the
+// colours of the thesis' scene interpretation picture, figure 4-5, are given beside each).
 #include <cstdint>
 
 namespace homesight::seg {
