@@ -15,10 +15,16 @@ if(TARGET homesight::sdk)
   set(HOMESIGHT_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/homesight/example-plugins)
   homesight_add_plugin(ladder SOURCES ${ladder_sources} NO_INSTALL)
 else()
-  project(homesight_plugin_ladder LANGUAGES CXX)
+  # C only because Debian's VTK config (pulled in by PCL) looks for MPI_C.
+  project(homesight_plugin_ladder LANGUAGES C CXX)
   set(CMAKE_CXX_STANDARD 17)
   set(CMAKE_CXX_STANDARD_REQUIRED ON)
   find_package(homesight REQUIRED)  # homesight::sdk and homesight_add_plugin()
+  # homesight/types/frame.h holds a pcl::PointCloud: a plugin that reads frames needs PCL's
+  # headers (the SDK target does not carry them).
+  find_package(MPI QUIET COMPONENTS C)
+  find_package(PCL 1.13 REQUIRED COMPONENTS common)
+  include_directories(SYSTEM ${PCL_INCLUDE_DIRS})
   set(HOMESIGHT_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
   homesight_add_plugin(ladder SOURCES ${ladder_sources})
 endif()
