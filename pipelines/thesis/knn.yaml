@@ -10,9 +10,9 @@
 #   scripts/reproduce.sh                 # runs this sweep, then scripts/reproduce_tables.py
 #
 # 18 size combinations x 4 metrics x 2 test sets = 144 points. The points of one test set run as
-# one plan (docs/sweeps.md): each training and test frame is rendered and segmented once, each of
-# the 8 feature sizes computed once, each of the 32 classifiers (size x metric) fitted once in one
-# pass over the training set; the online points read the fitted classifiers from the cache.
+# one plan (docs/sweeps.md): each frame is rendered and segmented once, each of the 8 feature
+# sizes computed once, the 32 classifiers fitted in one pass over the training set. Segments,
+# features and ground truth are cached: a refit (another metric) renders no training frame.
 pipeline: thesis_knn
 doc: "Chapter 6: nearest neighbour per feature, majority of three, sectors (Tables 6.1-6.3, A.1-A.12)"
 
@@ -52,10 +52,9 @@ nodes:
   # Chapter 4 with Table 4.1's defaults (max_distance 3 m, border_margin 0.10 m, max_voxels
   # 10,000) in both phases: far (> 3 m) and cropped training views are dropped, which keeps the
   # thresholds of eq. 6.2 tighter than demo.yaml's relaxed segmentation (docs/reproduce.md).
-  segment:
-    type: segmentation.geometric
-    cache: true
-    inputs: {frame: source.frame, plane: floor.plane}
+  segment: {type: segmentation.geometric, cache: true, inputs: {frame: source.frame, plane: floor.plane}}
+  # What the classifiers learn besides histograms (§3.3: object, angle, distance; its segment).
+  truth: {type: classifiers.ground_truth, inputs: {frame: source.frame, segments: segment.segments}}
   # §3.3.4: integral-image normals for SPRH, only on the tiles holding the candidates' points
   # (the whole-frame normals there, bit for bit).
   normals:
@@ -71,10 +70,12 @@ nodes:
   opp:
     type: features.opponent_color
     params: {bins: 16}
+    cache: true
     inputs: {frame: source.frame, segments: segment.segments}
   trgb:
     type: features.transformed_rgb
     params: {bins: 32}
+    cache: true
     inputs: {frame: source.frame, segments: segment.segments}
 
   # §6.2-6.3: one classifier per feature (eq. 6.2-6.3, Algorithms 3-4, bounded search). Swept
@@ -82,15 +83,15 @@ nodes:
   knn_sprh:
     type: classifiers.knn
     params: {metric: squared_chord}
-    inputs: {histograms: sprh.histograms, frame: source.frame, segments: segment.segments}
+    inputs: {histograms: sprh.histograms, truth: truth.truth, segments: segment.segments}
   knn_opp:
     type: classifiers.knn
     params: {metric: squared_chord}
-    inputs: {histograms: opp.histograms, frame: source.frame, segments: segment.segments}
+    inputs: {histograms: opp.histograms, truth: truth.truth, segments: segment.segments}
   knn_trgb:
     type: classifiers.knn
     params: {metric: squared_chord}
-    inputs: {histograms: trgb.histograms, frame: source.frame, segments: segment.segments}
+    inputs: {histograms: trgb.histograms, truth: truth.truth, segments: segment.segments}
 
   # §6.4.2, Table 6.1: each classifier alone (recall: the answer contains the right label).
   eval_sprh:

@@ -1,15 +1,14 @@
 # Thesis chapter 5 (§5.3–5.6, Table 5.1): the feed-forward network on every combination of the
 # four features of chapter 5 — bag of SIFT words (§5.3.1), hue weighted by saturation (§5.3.2),
 # transformed RGB (§5.3.3) and SPRH (§5.3.4): 15 combinations — tested offline (held-out views
-# of the training recording), on the online tour view by view, and fused over views by
-# position (§5.5).
+# of the training recording), on the online tour view by view, and fused by position (§5.5).
 #
 #   homesight sweep pipelines/thesis/network.yaml --zip test.preset=offline,online \
 #       --zip test.seed=1,2 --zip test.objects=6,6 --out DIR   # online: the first `objects` of the library
-# §5.6 protocol: each network is trained on two random 90/10 splits x two initialisations
-# (folds 2, inits 2) and the four softmax outputs are averaged. A combination's histograms are
-# concatenated (classifiers.mlp standardises each). Every frame is rendered, segmented and
-# described once for the 15 networks, which are trained in one pass over the training set.
+# §5.6 protocol: two random 90/10 splits x two initialisations (folds 2, inits 2), the four
+# softmax outputs averaged; a combination's histograms are concatenated. Every frame is rendered,
+# segmented and described once for the 15 networks, trained in one pass over the training set;
+# segments, features and ground truth are cached, so a retraining renders no training frame.
 pipeline: thesis_network
 doc: "Chapter 5: MLP on the 15 combinations of sift/trgb/hue/sprh, offline / online / multi-view (Table 5.1)"
 
@@ -38,51 +37,52 @@ sources:
                                        per_angle: "${test_per_angle}", frames: "${online_frames}"}}
 
 nodes:
-  # §4.3.1 and chapter 4 (Table 4.1's defaults), as in pipelines/thesis/knn.yaml; §3.3.4:
-  # integral-image normals for SPRH, on the tiles holding the candidates' points only.
+  # §4.3.1 and chapter 4 (Table 4.1's defaults), as in pipelines/thesis/knn.yaml; the training
+  # views' ground truth (§3.3); §3.3.4: normals for SPRH, on the candidates' tiles only.
   floor: {type: segmentation.calibrate_floor, params: {mode: fit}, inputs: {frame: source.frame}}
   segment: {type: segmentation.geometric, cache: true, inputs: {frame: source.frame, plane: floor.plane}}
+  truth: {type: classifiers.ground_truth, inputs: {frame: source.frame, segments: segment.segments}}
   normals: {type: segmentation.normals, inputs: {frame: source.frame, segments: segment.segments}}
 
   # §5.3: the four features at the sizes of chapter 5.
-  sift: {type: features.sift_bow, params: {words: 100, max_descriptors: "${sift_descriptors}"},
+  sift: {type: features.sift_bow, params: {words: 100, max_descriptors: "${sift_descriptors}"}, cache: true,
          fit_every: "${sift_every}", inputs: {frame: source.frame, segments: segment.segments}}
-  trgb: {type: features.transformed_rgb, params: {bins: 16}, inputs: {frame: source.frame, segments: segment.segments}}
-  hue: {type: features.hue_saturation, params: {bins: 16}, inputs: {frame: source.frame, segments: segment.segments}}
+  trgb: {type: features.transformed_rgb, params: {bins: 16}, cache: true, inputs: {frame: source.frame, segments: segment.segments}}
+  hue: {type: features.hue_saturation, params: {bins: 16}, cache: true, inputs: {frame: source.frame, segments: segment.segments}}
   sprh: {type: features.sprh, params: {angle_bins: 5, distance_bins: 5},
          inputs: {frame: source.frame, segments: segment.segments, normals: normals.normals}}
 
   # §5.4, §5.6: one network per combination (Table 5.1's rows), named by its features.
   mlp_sift: {type: classifiers.mlp, params: &protocol {folds: "${folds}", inits: "${inits}", seed: "${seed}"},
-    inputs: {histograms: [sift.histograms], frame: source.frame, segments: segment.segments}}
+    inputs: {histograms: [sift.histograms], truth: truth.truth, segments: segment.segments}}
   mlp_trgb: {type: classifiers.mlp, params: *protocol,
-    inputs: {histograms: [trgb.histograms], frame: source.frame, segments: segment.segments}}
+    inputs: {histograms: [trgb.histograms], truth: truth.truth, segments: segment.segments}}
   mlp_hue: {type: classifiers.mlp, params: *protocol,
-    inputs: {histograms: [hue.histograms], frame: source.frame, segments: segment.segments}}
+    inputs: {histograms: [hue.histograms], truth: truth.truth, segments: segment.segments}}
   mlp_sprh: {type: classifiers.mlp, params: *protocol,
-    inputs: {histograms: [sprh.histograms], frame: source.frame, segments: segment.segments}}
+    inputs: {histograms: [sprh.histograms], truth: truth.truth, segments: segment.segments}}
   mlp_sift_trgb: {type: classifiers.mlp, params: *protocol,
-    inputs: {histograms: [sift.histograms, trgb.histograms], frame: source.frame, segments: segment.segments}}
+    inputs: {histograms: [sift.histograms, trgb.histograms], truth: truth.truth, segments: segment.segments}}
   mlp_sift_hue: {type: classifiers.mlp, params: *protocol,
-    inputs: {histograms: [sift.histograms, hue.histograms], frame: source.frame, segments: segment.segments}}
+    inputs: {histograms: [sift.histograms, hue.histograms], truth: truth.truth, segments: segment.segments}}
   mlp_sift_sprh: {type: classifiers.mlp, params: *protocol,
-    inputs: {histograms: [sift.histograms, sprh.histograms], frame: source.frame, segments: segment.segments}}
+    inputs: {histograms: [sift.histograms, sprh.histograms], truth: truth.truth, segments: segment.segments}}
   mlp_trgb_hue: {type: classifiers.mlp, params: *protocol,
-    inputs: {histograms: [trgb.histograms, hue.histograms], frame: source.frame, segments: segment.segments}}
+    inputs: {histograms: [trgb.histograms, hue.histograms], truth: truth.truth, segments: segment.segments}}
   mlp_trgb_sprh: {type: classifiers.mlp, params: *protocol,
-    inputs: {histograms: [trgb.histograms, sprh.histograms], frame: source.frame, segments: segment.segments}}
+    inputs: {histograms: [trgb.histograms, sprh.histograms], truth: truth.truth, segments: segment.segments}}
   mlp_hue_sprh: {type: classifiers.mlp, params: *protocol,
-    inputs: {histograms: [hue.histograms, sprh.histograms], frame: source.frame, segments: segment.segments}}
+    inputs: {histograms: [hue.histograms, sprh.histograms], truth: truth.truth, segments: segment.segments}}
   mlp_sift_trgb_hue: {type: classifiers.mlp, params: *protocol,
-    inputs: {histograms: [sift.histograms, trgb.histograms, hue.histograms], frame: source.frame, segments: segment.segments}}
+    inputs: {histograms: [sift.histograms, trgb.histograms, hue.histograms], truth: truth.truth, segments: segment.segments}}
   mlp_sift_trgb_sprh: {type: classifiers.mlp, params: *protocol,
-    inputs: {histograms: [sift.histograms, trgb.histograms, sprh.histograms], frame: source.frame, segments: segment.segments}}
+    inputs: {histograms: [sift.histograms, trgb.histograms, sprh.histograms], truth: truth.truth, segments: segment.segments}}
   mlp_sift_hue_sprh: {type: classifiers.mlp, params: *protocol,
-    inputs: {histograms: [sift.histograms, hue.histograms, sprh.histograms], frame: source.frame, segments: segment.segments}}
+    inputs: {histograms: [sift.histograms, hue.histograms, sprh.histograms], truth: truth.truth, segments: segment.segments}}
   mlp_trgb_hue_sprh: {type: classifiers.mlp, params: *protocol,
-    inputs: {histograms: [trgb.histograms, hue.histograms, sprh.histograms], frame: source.frame, segments: segment.segments}}
+    inputs: {histograms: [trgb.histograms, hue.histograms, sprh.histograms], truth: truth.truth, segments: segment.segments}}
   mlp_sift_trgb_hue_sprh: {type: classifiers.mlp, params: *protocol,
-    inputs: {histograms: [sift.histograms, trgb.histograms, hue.histograms, sprh.histograms], frame: source.frame, segments: segment.segments}}
+    inputs: {histograms: [sift.histograms, trgb.histograms, hue.histograms, sprh.histograms], truth: truth.truth, segments: segment.segments}}
 
   # §5.5: each network's views of an object fused by position (0.30 m association, point-count
   # weights): pos_<features>.recall.multi_view is Table 5.1's multi-view rate.

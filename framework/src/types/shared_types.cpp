@@ -13,6 +13,7 @@
 #include "homesight/types/scores.h"
 #include "homesight/types/segment.h"
 #include "homesight/types/semantic_map.h"
+#include "homesight/types/view_truth.h"
 
 namespace homesight {
 
@@ -274,6 +275,34 @@ SemanticMap read_map(std::istream& is) {
   return m;
 }
 
+// --- ViewTruth
+void write_view_truth(const ViewTruth& t, std::ostream& os) {
+  bin::write_string(os, t.object_label);
+  bin::write(os, std::int32_t(t.object_id));
+  bin::write(os, t.has_instances);
+  bin::write(os, t.viewing_angle);
+  bin::write(os, t.distance);
+  write_list(os, t.segments, [](const SegmentTruth& s, std::ostream& o) {
+    bin::write(o, s.object_pixels);
+    bin::write(o, s.coverage);
+  });
+}
+ViewTruth read_view_truth(std::istream& is) {
+  ViewTruth t;
+  t.object_label = bin::read_string(is);
+  t.object_id = bin::read<std::int32_t>(is);
+  t.has_instances = bin::read<bool>(is);
+  t.viewing_angle = bin::read<double>(is);
+  t.distance = bin::read<double>(is);
+  t.segments = read_list<SegmentTruth>(is, [](std::istream& i) {
+    SegmentTruth s;
+    s.object_pixels = bin::read<std::uint64_t>(i);
+    s.coverage = bin::read<double>(i);
+    return s;
+  });
+  return t;
+}
+
 template <class T, class F>
 Json list_json(const std::vector<T>& v, F&& f) {
   Json a = Json::array();
@@ -349,6 +378,15 @@ Json to_json(const SemanticMap& m) {
                                             if (!o.sector_views.empty()) j["sector_views"] = o.sector_views;
                                             return j;
                                           })}};
+}
+
+Json to_json(const ViewTruth& t) {
+  Json j{{"object_label", t.object_label}, {"object_id", t.object_id}, {"has_instances", t.has_instances},
+         {"viewing_angle", number_or_null(t.viewing_angle)}, {"distance", number_or_null(t.distance)}};
+  j["segments"] = list_json(t.segments, [](const SegmentTruth& s) {
+    return Json{{"object_pixels", s.object_pixels}, {"coverage", number_or_null(s.coverage)}};
+  });
+  return j;
 }
 
 void register_geometry_types(Registry& r) {
@@ -435,6 +473,8 @@ void register_shared_types(Registry& r) {
                      [](const Detections& s) { return list_json(s, [](const Detection& x) { return to_json(x); }); },
                      [](const Detections& s, std::ostream& os) { write_list(os, s, write_detection); },
                      [](std::istream& is) { return read_list<Detection>(is, read_detection); }, true);
+  r.type<ViewTruth>("A sample's ground truth for training: its object, and per segment that object's pixels",
+                    [](const ViewTruth& t) { return to_json(t); }, write_view_truth, read_view_truth);
   r.type<SemanticMap>("The map of recognised objects of a sequence", [](const SemanticMap& m) { return to_json(m); },
                       write_map, read_map);
 }

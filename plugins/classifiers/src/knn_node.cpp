@@ -52,8 +52,11 @@ class KnnNode : public Node {
           "With start_from, the training views are added to an "
           "existing model store, each new object selected on its own examples (§7.6.2).");
     c.input<Histograms>("histograms", "one histogram per segment, of one feature");
-    c.input<Frame>("frame", "ground truth of training views: object_label, viewing_angle (and object_id + instance "
-                            "image to find the object's segment); without it, the sample metadata is used")
+    c.input<ViewTruth>("truth", "ground truth of training views (classifiers.ground_truth over the same segments): "
+                                "label, viewing angle, the object's segment; cached, so a refit renders no frame")
+        .optional();
+    c.input<Frame>("frame", "instead of `truth` (not both): the frame, whose ground truth is read the same way; "
+                            "with neither, the sample metadata is used")
         .optional();
     c.input<Segments>("segments", "the segments: their centroids give the camera-to-object distance").optional();
     c.output<ScoresList>("scores", "per segment: > 0 for every label with an admitting model (1, or its margin), else 0");
@@ -170,9 +173,11 @@ class KnnNode : public Node {
     ++fit_seen_;
     ModelStore& store = fit_store_;
     const auto& hists = s.inputs.get<Histograms>("histograms");
-    const auto views = training_views(s.info, optional_input<Frame>(s.inputs, "frame"),
-                                      optional_input<Segments>(s.inputs, "segments"), hists.size(), label_, name_,
-                                      min_coverage_);
+    const Segments* segments = optional_input<Segments>(s.inputs, "segments");
+    std::optional<ViewTruth> made;
+    const ViewTruth* truth = sample_truth(optional_input<ViewTruth>(s.inputs, "truth"),
+                                          optional_input<Frame>(s.inputs, "frame"), segments, made, name_);
+    const auto views = training_views(s.info, truth, segments, hists.size(), label_, name_, min_coverage_);
     if (views.empty()) {
       ++skipped_;
       return true;

@@ -21,6 +21,10 @@ template <class T>
 const T* optional_input(const PortValues& in, const char* port) {
   return in.has(port) ? &in.get<T>(port) : nullptr;
 }
+template <class T>
+const T* optional_input(const ProcessContext& ctx, const char* port) {
+  return ctx.has(port) ? &ctx.in<T>(port) : nullptr;
+}
 
 // The histograms of every connected feature, checked to cover the same segments.
 std::vector<const Histograms*> feature_lists(const std::vector<Value>& values, const std::string& sample) {
@@ -68,7 +72,10 @@ class MlpNode : public Node {
           "(the §5.6 protocol is 2 × 2) are trained and their outputs averaged; report() gives each network's "
           "measures and their mean. Training views: docs/classifiers.md (the segment that shows the object).");
     c.input<Histograms>("histograms", "one histogram per segment for each connected feature").multiple();
-    c.input<Frame>("frame", "ground truth: object_label (and object_id + instance image to find the object's segment)")
+    c.input<ViewTruth>("truth", "ground truth (classifiers.ground_truth over the same segments): label and the "
+                                "object's segment; cached, so a refit renders no frame")
+        .optional();
+    c.input<Frame>("frame", "instead of `truth` (not both): the frame, whose ground truth is read the same way")
         .optional();
     c.input<Segments>("segments", "the segments the histograms describe (to find the object's segment)").optional();
     c.output<ScoresList>("scores", "softmax over the training labels per segment; confidence = the winning activation");
@@ -133,8 +140,11 @@ class MlpNode : public Node {
     ++fit_seen_;
     const auto lists = feature_lists(s.inputs.all("histograms"), s.info.id);
     if (lists.empty()) throw config_error("no histograms connected").node(name_).port("histograms");
-    const auto views = training_views(s.info, optional_input<Frame>(s.inputs, "frame"),
-                                      optional_input<Segments>(s.inputs, "segments"), lists.front()->size(), label_, name_);
+    const Segments* segments = optional_input<Segments>(s.inputs, "segments");
+    std::optional<ViewTruth> made;
+    const ViewTruth* truth = sample_truth(optional_input<ViewTruth>(s.inputs, "truth"),
+                                          optional_input<Frame>(s.inputs, "frame"), segments, made, name_);
+    const auto views = training_views(s.info, truth, segments, lists.front()->size(), label_, name_);
     if (views.empty()) {
       ++skipped_;
       return true;
@@ -221,12 +231,21 @@ class MlpNode : public Node {
     const std::size_t segments = lists.front()->size();
     ScoresList out;
     out.reserve(segments);
-    const Frame* frame = ctx.has("frame") ? &ctx.in<Frame>("frame") : nullptr;
     const Segments* segs = ctx.has("segments") ? &ctx.in<Segments>("segments") : nullptr;
+    std::optional<ViewTruth> made;
+    const ViewTruth* truth = sample_truth(optional_input<ViewTruth>(ctx, "truth"), optional_input<Frame>(ctx, "frame"),
+                                          segs, made, ctx.node());
     // The labelled view of this sample (for the per-network run measures), or `segments` (none).
     std::size_t truth_segment = segments;
-    if (frame && !frame->object_label.empty() && (!segs || segs->size() == segments))
-      truth_segment = object_segment(frame, segs, segments).value_or(segments);
+    if (truth && segs && truth->segments.size() != segs->size())
+      throw data_error("the ground truth describes " + std::to_string(truth->segments.size()) +
+                       " segments, `segments` has " + std::to_string(segs->size()) +
+                       ": make the truth from the segments this node reads")
+          .node(ctx.node())
+          .port("truth")
+          .sample(ctx.sample().id);
+    if (truth && !truth->object_label.empty() && (!segs || segs->size() == segments))
+      truth_segment = object_segment(truth, segs, segments).value_or(segments);
     Eigen::VectorXf x(model_.inputs());
     std::vector<Eigen::VectorXf> each;
     for (std::size_t k = 0; k < segments; ++k) {
@@ -243,8 +262,8 @@ class MlpNode : public Node {
       s.values = model_.predict(x, truth_segment == k ? &each : nullptr);
       s.confidence = s.values.size() ? s.values.maxCoeff() : 0.0f;
       if (truth_segment == k) {
-        count_run_answer(ctx, frame->object_label, each);
-        if (!export_.empty()) export_test_row(frame->object_label, lists, k);
+        count_run_answer(ctx, truth->object_label, each);
+        if (!export_.empty()) export_test_row(truth->object_label, lists, k);
       }
       out.push_back(std::move(s));
     }

@@ -1,6 +1,7 @@
 // Which segment of a training sample shows its object, and that view's ground truth.
 #include "training_view.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace homesight::classifiers {
@@ -16,7 +17,75 @@ double meta_number(const SampleInfo& s, const char* key) {
 
 }  // namespace
 
-std::optional<std::size_t> object_segment(const Frame* frame, const Segments* segments, std::size_t histogram_count) {
+namespace {
+
+// The object's pixels with a measured depth (object_coverage's denominator).
+std::size_t measured_object_pixels(const Frame& frame) {
+  const auto wanted = static_cast<std::uint16_t>(frame.object_id + 1);
+  const auto& pts = frame.cloud->points;
+  const std::size_t n = std::min(pts.size(), frame.instance_labels.size());
+  std::size_t measured = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (frame.instance_labels[i] == wanted && std::isfinite(pts[i].z)) ++measured;
+  return measured;
+}
+
+double coverage(const Frame& frame, const Segment& segment, std::size_t measured) {
+  if (frame.object_id < 0 || frame.instance_labels.empty() || !frame.cloud) return 1.0;
+  const auto wanted = static_cast<std::uint16_t>(frame.object_id + 1);
+  const std::size_t n = std::min(frame.cloud->points.size(), frame.instance_labels.size());
+  std::size_t held = 0;
+  for (int i : segment.indices)
+    if (i >= 0 && std::size_t(i) < n && frame.instance_labels[std::size_t(i)] == wanted) ++held;
+  return measured ? double(held) / double(measured) : 1.0;
+}
+
+}  // namespace
+
+double object_coverage(const Frame& frame, const Segment& segment) {
+  if (frame.object_id < 0 || frame.instance_labels.empty() || !frame.cloud) return 1.0;
+  return coverage(frame, segment, measured_object_pixels(frame));
+}
+
+ViewTruth view_truth(const Frame& frame, const Segments* segments) {
+  ViewTruth t;
+  t.object_label = frame.object_label;
+  t.object_id = frame.object_id;
+  t.has_instances = frame.object_id >= 0 && !frame.instance_labels.empty();
+  t.viewing_angle = frame.viewing_angle;
+  t.distance = frame.distance;
+  if (!segments) return t;
+  const bool coverable = t.has_instances && frame.cloud;
+  const std::size_t measured = coverable ? measured_object_pixels(frame) : 0;
+  const auto wanted = static_cast<std::uint16_t>(frame.object_id + 1);
+  t.segments.reserve(segments->size());
+  for (const Segment& s : *segments) {
+    SegmentTruth st;
+    if (t.has_instances)
+      for (int i : s.indices)
+        if (i >= 0 && static_cast<std::size_t>(i) < frame.instance_labels.size() &&
+            frame.instance_labels[static_cast<std::size_t>(i)] == wanted)
+          ++st.object_pixels;
+    st.coverage = coverable ? coverage(frame, s, measured) : 1.0;
+    t.segments.push_back(st);
+  }
+  return t;
+}
+
+const ViewTruth* sample_truth(const ViewTruth* truth, const Frame* frame, const Segments* segments,
+                              std::optional<ViewTruth>& made, const std::string& node) {
+  if (truth && frame)
+    throw config_error("both `truth` and `frame` are connected: connect only `truth` (the frame would be rendered "
+                       "for nothing)")
+        .node(node)
+        .port("frame");
+  if (truth) return truth;
+  if (!frame) return nullptr;
+  made = view_truth(*frame, segments);
+  return &*made;
+}
+
+std::optional<std::size_t> object_segment(const ViewTruth* truth, const Segments* segments, std::size_t histogram_count) {
   if (histogram_count == 0) return std::nullopt;
   if (!segments) {
     if (histogram_count == 1) return std::size_t(0);
@@ -25,16 +94,11 @@ std::optional<std::size_t> object_segment(const Frame* frame, const Segments* se
   if (segments->empty()) return std::nullopt;
   // Rule 1: the instance image names the object's pixels (segment indices are pixel indices of
   // the organized cloud).
-  if (frame && frame->object_id >= 0 && !frame->instance_labels.empty()) {
-    const auto wanted = static_cast<std::uint16_t>(frame->object_id + 1);
+  if (truth && truth->has_instances) {
     std::size_t best = 0, best_hits = 0;
-    for (std::size_t k = 0; k < segments->size(); ++k) {
+    for (std::size_t k = 0; k < segments->size() && k < truth->segments.size(); ++k) {
       if ((*segments)[k].part_of >= 0) continue;
-      std::size_t hits = 0;
-      for (int i : (*segments)[k].indices)
-        if (i >= 0 && static_cast<std::size_t>(i) < frame->instance_labels.size() &&
-            frame->instance_labels[static_cast<std::size_t>(i)] == wanted)
-          ++hits;
+      const std::size_t hits = truth->segments[k].object_pixels;
       if (hits > best_hits) best = k, best_hits = hits;
     }
     if (best_hits == 0) return std::nullopt;
@@ -47,20 +111,13 @@ std::optional<std::size_t> object_segment(const Frame* frame, const Segments* se
   return best;
 }
 
-double object_coverage(const Frame& frame, const Segment& segment) {
-  if (frame.object_id < 0 || frame.instance_labels.empty() || !frame.cloud) return 1.0;
-  const auto wanted = static_cast<std::uint16_t>(frame.object_id + 1);
-  const auto& pts = frame.cloud->points;
-  const std::size_t n = std::min(pts.size(), frame.instance_labels.size());
-  std::size_t measured = 0, held = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (frame.instance_labels[i] == wanted && std::isfinite(pts[i].z)) ++measured;
-  for (int i : segment.indices)
-    if (i >= 0 && std::size_t(i) < n && frame.instance_labels[std::size_t(i)] == wanted) ++held;
-  return measured ? double(held) / double(measured) : 1.0;
+std::optional<std::size_t> object_segment(const Frame* frame, const Segments* segments, std::size_t histogram_count) {
+  if (!frame) return object_segment(static_cast<const ViewTruth*>(nullptr), segments, histogram_count);
+  const ViewTruth t = view_truth(*frame, segments);
+  return object_segment(&t, segments, histogram_count);
 }
 
-std::optional<TrainingView> training_view(const SampleInfo& sample, const Frame* frame, const Segments* segments,
+std::optional<TrainingView> training_view(const SampleInfo& sample, const ViewTruth* truth, const Segments* segments,
                                           std::size_t histogram_count, const std::string& label_override,
                                           const std::string& node, double min_coverage) {
   if (segments && segments->size() != histogram_count)
@@ -74,23 +131,36 @@ std::optional<TrainingView> training_view(const SampleInfo& sample, const Frame*
                      "segments port")
         .node(node)
         .sample(sample.id);
-  const auto seg = object_segment(frame, segments, histogram_count);
+  if (truth && segments && truth->segments.size() != segments->size())
+    throw data_error("the ground truth describes " + std::to_string(truth->segments.size()) + " segments, `segments` has " +
+                     std::to_string(segments->size()) + ": make the truth from the segments this node reads")
+        .node(node)
+        .port("truth")
+        .sample(sample.id);
+  const auto seg = object_segment(truth, segments, histogram_count);
   if (!seg) return std::nullopt;
-  if (min_coverage > 0.0 && frame && segments && object_coverage(*frame, (*segments)[*seg]) < min_coverage)
-    return std::nullopt;
+  if (min_coverage > 0.0 && truth && segments && truth->segments[*seg].coverage < min_coverage) return std::nullopt;
 
   TrainingView v;
   v.segment = *seg;
   if (!label_override.empty()) v.label = label_override;
-  else if (frame && !frame->object_label.empty()) v.label = frame->object_label;
+  else if (truth && !truth->object_label.empty()) v.label = truth->object_label;
   else if (sample.meta.is_object() && sample.meta.contains("object_label") && sample.meta["object_label"].is_string())
     v.label = sample.meta["object_label"].get<std::string>();
   if (v.label.empty()) return std::nullopt;
 
-  v.viewing_angle = frame ? frame->viewing_angle : meta_number(sample, "viewing_angle");
+  v.viewing_angle = truth ? truth->viewing_angle : meta_number(sample, "viewing_angle");
   if (segments) v.distance = static_cast<double>((*segments)[v.segment].centroid.norm());
-  else v.distance = frame ? frame->distance : meta_number(sample, "distance");
+  else v.distance = truth ? truth->distance : meta_number(sample, "distance");
   return v;
+}
+
+std::optional<TrainingView> training_view(const SampleInfo& sample, const Frame* frame, const Segments* segments,
+                                          std::size_t histogram_count, const std::string& label_override,
+                                          const std::string& node, double min_coverage) {
+  std::optional<ViewTruth> t;
+  if (frame) t = view_truth(*frame, segments);
+  return training_view(sample, t ? &*t : nullptr, segments, histogram_count, label_override, node, min_coverage);
 }
 
 namespace {
@@ -111,11 +181,11 @@ int cut_code(const Segment& whole, const Segment& part) {
 
 }  // namespace
 
-std::vector<TrainingView> training_views(const SampleInfo& sample, const Frame* frame, const Segments* segments,
+std::vector<TrainingView> training_views(const SampleInfo& sample, const ViewTruth* truth, const Segments* segments,
                                          std::size_t histogram_count, const std::string& label_override,
                                          const std::string& node, double min_coverage) {
   std::vector<TrainingView> views;
-  const auto whole = training_view(sample, frame, segments, histogram_count, label_override, node, min_coverage);
+  const auto whole = training_view(sample, truth, segments, histogram_count, label_override, node, min_coverage);
   if (!whole) return views;
   views.push_back(*whole);
   if (!segments) return views;
@@ -130,6 +200,14 @@ std::vector<TrainingView> training_views(const SampleInfo& sample, const Frame* 
     views.push_back(v);
   }
   return views;
+}
+
+std::vector<TrainingView> training_views(const SampleInfo& sample, const Frame* frame, const Segments* segments,
+                                         std::size_t histogram_count, const std::string& label_override,
+                                         const std::string& node, double min_coverage) {
+  std::optional<ViewTruth> t;
+  if (frame) t = view_truth(*frame, segments);
+  return training_views(sample, t ? &*t : nullptr, segments, histogram_count, label_override, node, min_coverage);
 }
 
 int angle_index(double angle, int count) {

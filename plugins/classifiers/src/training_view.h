@@ -8,6 +8,8 @@
 //  1. When the frame carries a per-pixel instance image and an object id, the segment with the
 //     most pixels of that object is the object (no such pixel in any segment: the segmentation
 //     missed it, and the sample teaches nothing).
+// The rule reads the frame only through its ViewTruth (below), which classifiers.ground_truth
+// caches, so a refit from cached segments and histograms renders no frame.
 //  2. Otherwise the largest segment (most points).
 //  3. Without segments, a sample with exactly one histogram uses it; with several it is an error
 //     (connect `segments` so the rule can choose).
@@ -19,6 +21,7 @@
 #include "homesight/node.h"
 #include "homesight/types/frame.h"
 #include "homesight/types/segment.h"
+#include "homesight/types/view_truth.h"
 
 namespace homesight::classifiers {
 
@@ -33,20 +36,38 @@ struct TrainingView {
   int variant = 0;
 };
 
+// The ground truth of a sample for `segments` (null: the sample's facts only), as
+// classifiers.ground_truth caches it: the rule below reads nothing else of the frame.
+ViewTruth view_truth(const Frame& frame, const Segments* segments);
+
+// The ground truth a classifier reads: the `truth` port's, else one made from the `frame` port
+// (into `made`), else null (then the sample's metadata). Both connected is a config error: the
+// frame would be rendered for nothing.
+const ViewTruth* sample_truth(const ViewTruth* truth, const Frame* frame, const Segments* segments,
+                              std::optional<ViewTruth>& made, const std::string& node);
+
 // The view a training sample teaches, or nothing when it has no usable segment or label.
-// `frame`/`segments` may be null (ports left unconnected); then the ground truth comes from the
-// sample's metadata (object_label, viewing_angle, distance — what io.dataset passes along).
-// `label_override` (non-empty) replaces the label. Throws Error(Data) naming node and sample for
-// inconsistent inputs.
-// `min_coverage` > 0 (frames with an instance image only): the sample teaches nothing unless its
+// `truth`/`segments` may be null (ports left unconnected); without truth the ground truth comes
+// from the sample's metadata (object_label, viewing_angle, distance — what io.dataset passes
+// along). `label_override` (non-empty) replaces the label. Throws Error(Data) naming node and
+// sample for inconsistent inputs.
+// `min_coverage` > 0 (samples with an instance image only): the sample teaches nothing unless its
 // object's segment holds at least that share of the object's measured pixels — a view whose
 // object was split into pieces or cut by the range limit is not a view of the object.
-std::optional<TrainingView> training_view(const SampleInfo& sample, const Frame* frame, const Segments* segments,
+std::optional<TrainingView> training_view(const SampleInfo& sample, const ViewTruth* truth, const Segments* segments,
                                           std::size_t histogram_count, const std::string& label_override,
                                           const std::string& node, double min_coverage = 0.0);
 
 // That view, then one per part of its segment (same label and angle; the part's own distance).
 // Empty when the sample teaches nothing.
+std::vector<TrainingView> training_views(const SampleInfo& sample, const ViewTruth* truth, const Segments* segments,
+                                         std::size_t histogram_count, const std::string& label_override,
+                                         const std::string& node, double min_coverage = 0.0);
+
+// The same from a frame (null: none): its view_truth(), then the rule above.
+std::optional<TrainingView> training_view(const SampleInfo& sample, const Frame* frame, const Segments* segments,
+                                          std::size_t histogram_count, const std::string& label_override,
+                                          const std::string& node, double min_coverage = 0.0);
 std::vector<TrainingView> training_views(const SampleInfo& sample, const Frame* frame, const Segments* segments,
                                          std::size_t histogram_count, const std::string& label_override,
                                          const std::string& node, double min_coverage = 0.0);
@@ -57,6 +78,7 @@ double object_coverage(const Frame& frame, const Segment& segment);
 
 // The segment a sample's ground truth points at (rules 1–3 above), for measuring a classifier on
 // labelled run samples; nullopt when there is none.
+std::optional<std::size_t> object_segment(const ViewTruth* truth, const Segments* segments, std::size_t histogram_count);
 std::optional<std::size_t> object_segment(const Frame* frame, const Segments* segments, std::size_t histogram_count);
 
 // The index of `angle` among `count` equally spaced viewing angles 0, 2π/count, ... (nearest).
