@@ -73,6 +73,15 @@ nodes:
   normals:
     type: segmentation.normals
     inputs: {frame: source.frame, segments: parts.segments}
+  # What the classifiers learn besides histograms (§3.3: the object, its angle and distance, its
+  # segment), over the segments each classifier reads. Not cached here: map.walls is ordered (its
+  # walls grow frame by frame), so nothing after it is, and a refit renders the training set.
+  truth_parts:
+    type: classifiers.ground_truth
+    inputs: {frame: source.frame, segments: parts.segments}
+  truth_walls:
+    type: classifiers.ground_truth
+    inputs: {frame: source.frame, segments: walls.segments}
   # §5.3.4: the surflet-pair-relation histogram, 5 angle and 5 distance bins (Table 6.3).
   sprh:
     type: features.sprh
@@ -87,7 +96,7 @@ nodes:
   knn_sprh:
     type: classifiers.knn
     params: {metric: squared_chord, selection: all, scoring: ratio, ratio: 0.8, nearest_labels: 3, nearest_gap: 0.8}
-    inputs: {histograms: sprh.histograms, frame: source.frame, segments: parts.segments}
+    inputs: {histograms: sprh.histograms, truth: truth_parts.truth, segments: parts.segments}
 
   # Figure 6-3's argument: shape tells a chair from a sofa, colour a red chair from a blue one.
   # Shape's 3 nearest objects are the candidates; colour picks the nearest of them (opponent
@@ -99,7 +108,7 @@ nodes:
   knn_opponent_color:
     type: classifiers.knn
     params: {metric: squared_chord, selection: all, scoring: nearest_labels, nearest_labels: 100000}
-    inputs: {histograms: opponent_color.histograms, frame: source.frame, segments: walls.segments}
+    inputs: {histograms: opponent_color.histograms, truth: truth_walls.truth, segments: walls.segments}
   colour_among_shape:
     type: fusion.veto
     inputs: {scores: [knn_opponent_color.scores, knn_sprh.nearest]}
