@@ -237,13 +237,7 @@ class MlpNode : public Node {
                                           segs, made, ctx.node());
     // The labelled view of this sample (for the per-network run measures), or `segments` (none).
     std::size_t truth_segment = segments;
-    if (truth && segs && truth->segments.size() != segs->size())
-      throw data_error("the ground truth describes " + std::to_string(truth->segments.size()) +
-                       " segments, `segments` has " + std::to_string(segs->size()) +
-                       ": make the truth from the segments this node reads")
-          .node(ctx.node())
-          .port("truth")
-          .sample(ctx.sample().id);
+    check_truth_fits(truth, segs, ctx.node(), ctx.sample().id);
     if (truth && !truth->object_label.empty() && (!segs || segs->size() == segments))
       truth_segment = object_segment(truth, segs, segments).value_or(segments);
     Eigen::VectorXf x(model_.inputs());

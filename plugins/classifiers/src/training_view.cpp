@@ -15,11 +15,8 @@ double meta_number(const SampleInfo& s, const char* key) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-}  // namespace
-
-namespace {
-
-// The object's pixels with a measured depth (object_coverage's denominator).
+// The object's pixels with a measured depth (object_coverage's denominator). The frame has a
+// cloud, an instance image and an object id.
 std::size_t measured_object_pixels(const Frame& frame) {
   const auto wanted = static_cast<std::uint16_t>(frame.object_id + 1);
   const auto& pts = frame.cloud->points;
@@ -30,8 +27,8 @@ std::size_t measured_object_pixels(const Frame& frame) {
   return measured;
 }
 
-double coverage(const Frame& frame, const Segment& segment, std::size_t measured) {
-  if (frame.object_id < 0 || frame.instance_labels.empty() || !frame.cloud) return 1.0;
+// The share of the `measured` object pixels that `segment` holds (same preconditions).
+double held_share(const Frame& frame, const Segment& segment, std::size_t measured) {
   const auto wanted = static_cast<std::uint16_t>(frame.object_id + 1);
   const std::size_t n = std::min(frame.cloud->points.size(), frame.instance_labels.size());
   std::size_t held = 0;
@@ -44,7 +41,7 @@ double coverage(const Frame& frame, const Segment& segment, std::size_t measured
 
 double object_coverage(const Frame& frame, const Segment& segment) {
   if (frame.object_id < 0 || frame.instance_labels.empty() || !frame.cloud) return 1.0;
-  return coverage(frame, segment, measured_object_pixels(frame));
+  return held_share(frame, segment, measured_object_pixels(frame));
 }
 
 ViewTruth view_truth(const Frame& frame, const Segments* segments) {
@@ -66,7 +63,7 @@ ViewTruth view_truth(const Frame& frame, const Segments* segments) {
         if (i >= 0 && static_cast<std::size_t>(i) < frame.instance_labels.size() &&
             frame.instance_labels[static_cast<std::size_t>(i)] == wanted)
           ++st.object_pixels;
-    st.coverage = coverable ? coverage(frame, s, measured) : 1.0;
+    st.coverage = coverable ? held_share(frame, s, measured) : 1.0;
     t.segments.push_back(st);
   }
   return t;
@@ -83,6 +80,16 @@ const ViewTruth* sample_truth(const ViewTruth* truth, const Frame* frame, const 
   if (!frame) return nullptr;
   made = view_truth(*frame, segments);
   return &*made;
+}
+
+void check_truth_fits(const ViewTruth* truth, const Segments* segments, const std::string& node,
+                      const std::string& sample) {
+  if (truth && segments && truth->segments.size() != segments->size())
+    throw data_error("the ground truth describes " + std::to_string(truth->segments.size()) + " segments, `segments` has " +
+                     std::to_string(segments->size()) + ": make the truth from the segments this node reads")
+        .node(node)
+        .port("truth")
+        .sample(sample);
 }
 
 std::optional<std::size_t> object_segment(const ViewTruth* truth, const Segments* segments, std::size_t histogram_count) {
@@ -131,12 +138,7 @@ std::optional<TrainingView> training_view(const SampleInfo& sample, const ViewTr
                      "segments port")
         .node(node)
         .sample(sample.id);
-  if (truth && segments && truth->segments.size() != segments->size())
-    throw data_error("the ground truth describes " + std::to_string(truth->segments.size()) + " segments, `segments` has " +
-                     std::to_string(segments->size()) + ": make the truth from the segments this node reads")
-        .node(node)
-        .port("truth")
-        .sample(sample.id);
+  check_truth_fits(truth, segments, node, sample.id);
   const auto seg = object_segment(truth, segments, histogram_count);
   if (!seg) return std::nullopt;
   if (min_coverage > 0.0 && truth && segments && truth->segments[*seg].coverage < min_coverage) return std::nullopt;

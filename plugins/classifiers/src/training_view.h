@@ -46,6 +46,11 @@ ViewTruth view_truth(const Frame& frame, const Segments* segments);
 const ViewTruth* sample_truth(const ViewTruth* truth, const Frame* frame, const Segments* segments,
                               std::optional<ViewTruth>& made, const std::string& node);
 
+// Throws Error(Data) naming `node`, the `truth` port and the sample when `truth` was made for
+// other segments than `segments` (both non-null).
+void check_truth_fits(const ViewTruth* truth, const Segments* segments, const std::string& node,
+                      const std::string& sample);
+
 // The view a training sample teaches, or nothing when it has no usable segment or label.
 // `truth`/`segments` may be null (ports left unconnected); without truth the ground truth comes
 // from the sample's metadata (object_label, viewing_angle, distance — what io.dataset passes
