@@ -4,6 +4,7 @@
 
 #include "homesight/components/spreading.h"
 #include "homesight/error.h"
+#include "homesight/kernels/finite.h"
 #include "registration.h"
 
 namespace homesight::features {
@@ -44,8 +45,6 @@ inline int bin_of(float x, int n) {
   x = x < top ? x : top;
   return static_cast<int>(x);
 }
-
-inline bool finite_select(float x) { return x - x == 0.0f; }  // false for ±inf and NaN
 
 // Each sample adds its weight to the one bin it falls in. The features call this for every
 // point or pair (hundreds of thousands a frame), so the common grids of 1 to 4 dimensions have a
@@ -90,7 +89,7 @@ class NoSpreading : public HistogramSpreading {
       int idx = 0;
       bool finite = true;
       for (int d = 0; d < Dims; ++d) {
-        finite &= finite_select(row[d]);
+        finite &= kernels::finite(row[d]);
         idx += bin_of(row[d], n[d]) * step[d];
       }
       if (finite) out[idx] += weight ? weight[i] : 1.0f;

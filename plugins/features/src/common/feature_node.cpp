@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "homesight/kernels/finite.h"
+
 namespace homesight::features {
 
 void FeatureNode::declare_ports(Contract& c, bool normals) {
@@ -88,7 +90,6 @@ SegmentView FeatureNode::view(const FeatureInputs& in, std::size_t segment, std:
   v.points.resize(seg.indices.size());
   const auto& cloud = *in.frame->cloud;
   std::size_t kept = 0;
-  constexpr std::uint32_t kExponent = 0x7f800000u;  // all ones: ±inf or NaN
   // The first feature node to read a candidate's points takes their cache misses: the loads
   // are asked for a few points ahead (sparse candidates defeat the hardware prefetcher).
   const int* idx = seg.indices.data();
@@ -98,10 +99,8 @@ SegmentView FeatureNode::view(const FeatureInputs& in, std::size_t segment, std:
     if (k + kAhead < n) __builtin_prefetch(&cloud[static_cast<std::size_t>(idx[k + kAhead])]);
     const int i = idx[k];
     const auto& p = cloud[static_cast<std::size_t>(i)];
-    std::uint32_t x, y, z;
-    std::memcpy(&x, &p.x, 4), std::memcpy(&y, &p.y, 4), std::memcpy(&z, &p.z, 4);
     v.points[kept] = i;
-    kept += ((x & kExponent) != kExponent) & ((y & kExponent) != kExponent) & ((z & kExponent) != kExponent);
+    kept += kernels::finite3(p.x, p.y, p.z);
   }
   v.points.resize(kept);
   return v;

@@ -3,13 +3,13 @@
 #include <cmath>
 
 #include "fast_atan2.h"
+#include "homesight/kernels/simd.h"
 
 namespace homesight::features {
 namespace {
 
-// The loop of relate_surflet_pairs. A function of its own, with restrict parameters: restrict
-// on local pointers is lost when GCC inlines, and with 17 arrays that may overlap it does not
-// vectorise.
+// The loop of relate_surflet_pairs, over 17 arrays: vectorises, its restrict parameters kept
+// (simd.h; GCC inlines this one call and keeps them).
 void relate(std::size_t count, const float* __restrict p1x, const float* __restrict p1y, const float* __restrict p1z,
             const float* __restrict n1x, const float* __restrict n1y, const float* __restrict n1z,
             const float* __restrict p2x, const float* __restrict p2y, const float* __restrict p2z,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "homesight/kernels/finite.h"
 #include "homesight/types/frame.h"
 
 namespace homesight::seg {
@@ -27,7 +28,7 @@ struct CloudView {
   }
   bool valid(std::size_t i) const {
     const auto& p = points[i];
-    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+    return kernels::finite3(p.x, p.y, p.z);
   }
 };
 

@@ -5,25 +5,21 @@
 #include <cstring>
 #include <limits>
 
+#include "homesight/kernels/finite.h"
+
 namespace homesight::seg {
 
+using kernels::finite;
+using kernels::Int4;
+using kernels::select;
+using kernels::transpose;
 
 namespace {
-
-typedef std::int32_t Int4 __attribute__((vector_size(16)));
-
-// Lane i of the results is element i of a, b, c and d (a 4 × 4 transpose).
-inline void transpose(const Float4& a, const Float4& b, const Float4& c, const Float4& d, Float4& x, Float4& y, Float4& z,
-                      Float4& w) {
-  x = Float4{a[0], b[0], c[0], d[0]}, y = Float4{a[1], b[1], c[1], d[1]};
-  z = Float4{a[2], b[2], c[2], d[2]}, w = Float4{a[3], b[3], c[3], d[3]};
-}
-inline Float4 select(Int4 mask, Float4 yes, Float4 no) { return Float4((Int4(yes) & mask) | (Int4(no) & ~mask)); }
 
 // A row's points [0, n) gathered (gathered() below): four at a time, transposed into one
 // vector per coordinate, the mask's bytes widened to lanes; the scalar selects, lane by lane.
 template <bool kMask>
-__attribute__((noinline)) void gather_points(std::size_t n, const pcl::PointXYZRGBA* points, const std::uint8_t* usable,
+HOMESIGHT_KERNEL void gather_points(std::size_t n, const pcl::PointXYZRGBA* points, const std::uint8_t* usable,
                                              float* __restrict gx, float* __restrict gy, float* __restrict gz,
                                              float* __restrict gu) {
   const Float4 zero = {0.f, 0.f, 0.f, 0.f}, one = {1.f, 1.f, 1.f, 1.f};
@@ -33,7 +29,7 @@ __attribute__((noinline)) void gather_points(std::size_t n, const pcl::PointXYZR
     for (int j = 0; j < 4; ++j) std::memcpy(&p[j], &points[u + std::size_t(j)].x, sizeof(Float4));
     Float4 x, y, z, w;
     transpose(p[0], p[1], p[2], p[3], x, y, z, w);
-    Int4 ok = (x * zero == zero) & (y * zero == zero) & (z * zero == zero);
+    Int4 ok = finite(x) & finite(y) & finite(z);
     if (kMask) {
       const Int4 bytes = {usable[u], usable[u + 1], usable[u + 2], usable[u + 3]};
       ok &= bytes != Int4{0, 0, 0, 0};
@@ -44,7 +40,8 @@ __attribute__((noinline)) void gather_points(std::size_t n, const pcl::PointXYZR
   }
   for (; u < n; ++u) {
     const float x = points[u].x, y = points[u].y, z = points[u].z;
-    const bool ok = (!kMask || usable[u] != 0) & (x * 0.f == 0.f) & (y * 0.f == 0.f) & (z * 0.f == 0.f);
+    const bool use = !kMask || usable[u] != 0, fin = kernels::finite3(x, y, z);
+    const bool ok = use & fin;
     gx[u] = ok ? x : 0.f, gy[u] = ok ? y : 0.f, gz[u] = ok ? z : 0.f;
     gu[u] = ok ? 1.f : 0.f;
   }
@@ -75,8 +72,7 @@ const IntegralNormals::GatheredRow& IntegralNormals::gathered(const CloudView& v
   const pcl::PointXYZRGBA* P = view.points + std::size_t(q) * W;
   const std::uint8_t* U = usable_ ? usable_ + std::size_t(q) * W : nullptr;
   // Loaded whatever the mask (an unusable point's values are not kept), so that the selects
-  // need no branch. Finite without a branch or a library call: x·0 is 0 for a finite x, NaN for
-  // an infinite or NaN one.
+  // need no branch.
   const std::size_t lo = std::size_t(g_lo_), n = std::size_t(g_hi_ - g_lo_);
   float *gx = g.x.data() + lo + 1, *gy = g.y.data() + lo + 1, *gz = g.z.data() + lo + 1, *gu = g.usable.data() + lo + 1;
   if (U) gather_points<true>(n, P + lo, U + lo, gx, gy, gz, gu);
@@ -87,9 +83,8 @@ const IntegralNormals::GatheredRow& IntegralNormals::gathered(const CloudView& v
 namespace {
 
 // The masked differences of one row over gathered (padded) rows c (this row), a (above) and b
-// (below): eight floats a pixel into o. A function of its own, never inlined, with restrict
-// parameters, so that GCC vectorises it (inlined, it loses the restrict and does not).
-__attribute__((noinline)) void masked_differences(std::size_t W, float edge, float vertical_mask, const float* __restrict cx,
+// (below): eight floats a pixel into o. Vectorises (HOMESIGHT_KERNEL, simd.h).
+HOMESIGHT_KERNEL void masked_differences(std::size_t W, float edge, float vertical_mask, const float* __restrict cx,
                         const float* __restrict cy, const float* __restrict cz, const float* __restrict cu,
                         const float* __restrict ax, const float* __restrict ay, const float* __restrict az,
                         const float* __restrict au, const float* __restrict bx, const float* __restrict by,

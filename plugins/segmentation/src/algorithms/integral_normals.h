@@ -29,11 +29,11 @@
 
 #include "algorithms/cloud_view.h"
 #include "algorithms/settings.h"
+#include "homesight/kernels/simd.h"
 
 namespace homesight::seg {
 
-// Four floats added as one (the GCC/Clang vector extension: SSE on x86-64, NEON on arm64).
-typedef float Float4 __attribute__((vector_size(16)));
+using kernels::Float4;
 
 // A pixel's window sums: of the horizontal neighbour differences (Δx, Δy, Δz, count) and of the
 // vertical ones.

@@ -8,6 +8,7 @@
 
 #include "algorithms/cloud_view.h"
 #include "algorithms/point_set.h"
+#include "homesight/kernels/simd.h"
 
 namespace homesight::seg {
 
@@ -34,8 +35,8 @@ class PlaneAccumulator {
  public:
   void add(float x, float y, float z) { add_if(true, x, y, z); }
   // add(x, y, z) when `take`, else nothing — without a branch (adding zero leaves a sum as it is).
-  // The sums run two doubles to a vector (the GCC/Clang vector extension); each is still the
-  // plain running sum in the order the points come.
+  // The sums run two doubles to a vector (simd.h); each is still the plain running sum in the
+  // order the points come.
   void add_if(bool take, float x, float y, float z) {
     const double px = take ? double(x) : 0.0, py = take ? double(y) : 0.0, pz = take ? double(z) : 0.0;
     n_ += take;
@@ -48,7 +49,7 @@ class PlaneAccumulator {
   bool plane(PlaneCoefficients& out) const;
 
  private:
-  typedef double Double2 __attribute__((vector_size(16)));
+  using Double2 = kernels::Double2;
   std::size_t n_ = 0;
   Double2 s_xy_ = {0, 0}, s_z_ = {0, 0};                                // Σx Σy, Σz
   Double2 ss_xx_xy_ = {0, 0}, ss_xz_yz_ = {0, 0}, ss_yy_zz_ = {0, 0};  // Σxx Σxy, Σxz Σyz, Σyy Σzz

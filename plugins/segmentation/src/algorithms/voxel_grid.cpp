@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "algorithms/flat_hash.h"
+#include "homesight/kernels/simd.h"
 
 namespace homesight::seg {
 
@@ -11,9 +12,8 @@ namespace {
 
 // Each point's cell floor(p / leaf), the coordinates clamped to the ±2^20 cells a key holds and
 // offset by FlatIdMap::kCellOffset (as unsigned: FlatIdMap::offset_cell_key packs them): floor by
-// truncation and correction, so that GCC vectorises the loop. A function of its own, never inlined, with
-// restrict parameters (inlined, GCC drops the restrict).
-__attribute__((noinline)) void cells_of(std::size_t n, float inv, const float* __restrict x, const float* __restrict y,
+// truncation and correction, so that the loop vectorises (HOMESIGHT_KERNEL, simd.h).
+HOMESIGHT_KERNEL void cells_of(std::size_t n, float inv, const float* __restrict x, const float* __restrict y,
                                         const float* __restrict z, std::uint32_t* __restrict cx, std::uint32_t* __restrict cy,
                                         std::uint32_t* __restrict cz) {
   constexpr std::int32_t kOffset = FlatIdMap::kCellOffset;
