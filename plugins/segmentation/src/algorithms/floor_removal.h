@@ -2,13 +2,17 @@
 // Thesis §4.3.3, Algorithm 1: floor removal against the calibrated floor plane.
 #include <vector>
 
+#include "algorithms/integral_normals.h"
 #include "algorithms/plane_fit.h"
+#include "algorithms/point_set.h"
 #include "algorithms/settings.h"
+#include "kernels/floor_split.h"
 
 namespace homesight::seg {
 
 // Step 1: the candidates for re-estimating the floor — points within `band` of the calibrated
-// plane (indices into view, ascending, a subset of `points`).
+// plane (in_band(), kernels/range_band.h; indices into view, ascending, a subset of `points`).
+// Over a frame's pixels, mark_range (distance_filter.h) marks them with the distance filter.
 std::vector<int> floor_band(const CloudView& view, const std::vector<int>& points, const PlaneCoefficients& calibrated,
                             double band);
 
@@ -47,12 +51,24 @@ FloorPlane refine_floor(const CloudView& view, const std::vector<int>& band, con
   return floor_from_support(acc, calibrated, s);
 }
 
+// Step 2 over one row of a normals scan: the row's band pixels (mark == kInBand) listed, their
+// normals computed four at a time, the agreeing ones added to `support` in column order (the
+// order refine_floor adds them). `points` and `mark` are the row's.
+void add_band_support(const NormalRow& sums, const pcl::PointXYZRGBA* points, const std::uint8_t* mark, int width,
+                      const Eigen::Vector3f& floor_normal, float min_dot, RowNormals& normals, PlaneAccumulator& support);
+
 // Step 3: split `points` by their height above the (refined) floor: at most `margin` above it
-// (or below it) is floor, above `max_height` is removed, the rest remains.
+// (or below it) is floor, above `max_height` is removed, the rest remains (is_floor(), is_high():
+// kernels/floor_split.h).
 struct FloorSplit {
   std::vector<int> floor, high, remaining;  // ascending
 };
 FloorSplit split_by_floor(const CloudView& view, const std::vector<int>& points, const PlaneCoefficients& floor,
                           const FloorSettings& s);
+// The same over a frame's marked pixels (mark != kOut; `in_range` of them): floor pixels
+// labelled kFloor, the counts of floor and high points in `counts`, the remaining points
+// gathered. No `floor`: every point in range remains.
+PointSet split_marked(const CloudView& view, const std::uint8_t* mark, std::size_t in_range, const PlaneCoefficients* floor,
+                      const FloorSettings& s, std::uint8_t* labels, SplitCounts& counts);
 
 }  // namespace homesight::seg

@@ -7,9 +7,8 @@ LabelImage make_label_image(const CloudView& view, const std::vector<int>& in_ra
   LabelImage img;
   img.width = view.width;
   img.height = view.height;
-  img.labels.assign(view.size, kInvalid);
-  for (std::size_t i = 0; i < view.size; ++i)
-    if (view.valid(i)) img.labels[i] = kTooFar;
+  img.labels.resize(view.size);
+  for (std::size_t i = 0; i < view.size; ++i) img.labels[i] = start_label(view.valid(i), false);
   auto paint = [&](const std::vector<int>& idx, Label l) {
     for (int i : idx) img.labels[std::size_t(i)] = l;
   };

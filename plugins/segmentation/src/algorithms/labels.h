@@ -14,4 +14,10 @@ enum Label : std::uint8_t {
   kTooFar = 5,    // beyond the distance filter                     — white
 };
 
+// The label a pixel starts with, before the stages paint floor, walls and candidates: invalid,
+// too far, or rejected (in range: what no later stage claims). Arithmetic, so pixel loops
+// vectorise; in_range implies finite.
+inline std::uint8_t start_label(bool finite, bool in_range) { return std::uint8_t(5 * finite - in_range); }
+static_assert(kInvalid == 0 && kTooFar == 5 && kRejected == 4, "start_label computes the codes");
+
 }  // namespace homesight::seg
