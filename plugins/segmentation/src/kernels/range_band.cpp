@@ -15,8 +15,10 @@ HOMESIGHT_KERNEL RangeCounts marks(const pcl::PointXYZRGBA* __restrict P, std::s
     const bool in = in_range(x, y, z, zmax);
     const bool near = in_band(pl, x, y, z, b);
     const bool near_floor = in & near;
-    mark[i] = std::uint8_t(in + near_floor);                        // kOut, kInRange, kInBand
-    labels[i] = start_label(kernels::finite3(x, y, z), in);
+    // Per coordinate, not finite3: in_range tests x and y already, so z adds one compare.
+    const bool fx = kernels::finite(x), fy = kernels::finite(y), fz = kernels::finite(z);
+    mark[i] = std::uint8_t(in + near_floor);  // kOut, kInRange, kInBand
+    labels[i] = start_label(fx & fy & fz, in);
     n_range += in, n_band += near_floor;
   }
   static_assert(kOut == 0 && kInRange == 1 && kInBand == 2, "marks() computes the codes");
