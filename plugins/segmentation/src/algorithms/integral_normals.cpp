@@ -5,49 +5,14 @@
 #include <cstring>
 #include <limits>
 
-#include "homesight/kernels/finite.h"
+#include "homesight/kernels/simd.h"
+#include "kernels/normal_rows.h"
 
 namespace homesight::seg {
 
-using kernels::finite;
 using kernels::Int4;
 using kernels::select;
 using kernels::transpose;
-
-namespace {
-
-// A row's points [0, n) gathered (gathered() below): four at a time, transposed into one
-// vector per coordinate, the mask's bytes widened to lanes; the scalar selects, lane by lane.
-template <bool kMask>
-HOMESIGHT_KERNEL void gather_points(std::size_t n, const pcl::PointXYZRGBA* points, const std::uint8_t* usable,
-                                             float* __restrict gx, float* __restrict gy, float* __restrict gz,
-                                             float* __restrict gu) {
-  const Float4 zero = {0.f, 0.f, 0.f, 0.f}, one = {1.f, 1.f, 1.f, 1.f};
-  std::size_t u = 0;
-  for (; u + 4 <= n; u += 4) {
-    Float4 p[4];
-    for (int j = 0; j < 4; ++j) std::memcpy(&p[j], &points[u + std::size_t(j)].x, sizeof(Float4));
-    Float4 x, y, z, w;
-    transpose(p[0], p[1], p[2], p[3], x, y, z, w);
-    Int4 ok = finite(x) & finite(y) & finite(z);
-    if (kMask) {
-      const Int4 bytes = {usable[u], usable[u + 1], usable[u + 2], usable[u + 3]};
-      ok &= bytes != Int4{0, 0, 0, 0};
-    }
-    const Float4 ox = select(ok, x, zero), oy = select(ok, y, zero), oz = select(ok, z, zero), ou = select(ok, one, zero);
-    std::memcpy(gx + u, &ox, sizeof ox), std::memcpy(gy + u, &oy, sizeof oy), std::memcpy(gz + u, &oz, sizeof oz);
-    std::memcpy(gu + u, &ou, sizeof ou);
-  }
-  for (; u < n; ++u) {
-    const float x = points[u].x, y = points[u].y, z = points[u].z;
-    const bool use = !kMask || usable[u] != 0, fin = kernels::finite3(x, y, z);
-    const bool ok = use & fin;
-    gx[u] = ok ? x : 0.f, gy[u] = ok ? y : 0.f, gz[u] = ok ? z : 0.f;
-    gu[u] = ok ? 1.f : 0.f;
-  }
-}
-
-}  // namespace
 
 IntegralNormals& IntegralNormals::for_this_thread() {
   thread_local IntegralNormals n;
@@ -75,33 +40,9 @@ const IntegralNormals::GatheredRow& IntegralNormals::gathered(const CloudView& v
   // need no branch.
   const std::size_t lo = std::size_t(g_lo_), n = std::size_t(g_hi_ - g_lo_);
   float *gx = g.x.data() + lo + 1, *gy = g.y.data() + lo + 1, *gz = g.z.data() + lo + 1, *gu = g.usable.data() + lo + 1;
-  if (U) gather_points<true>(n, P + lo, U + lo, gx, gy, gz, gu);
-  else gather_points<false>(n, P + lo, nullptr, gx, gy, gz, gu);
+  gather_row(n, P + lo, U ? U + lo : nullptr, gx, gy, gz, gu);
   return g;
 }
-
-namespace {
-
-// The masked differences of one row over gathered (padded) rows c (this row), a (above) and b
-// (below): eight floats a pixel into o. Vectorises (HOMESIGHT_KERNEL, simd.h).
-HOMESIGHT_KERNEL void masked_differences(std::size_t W, float edge, float vertical_mask, const float* __restrict cx,
-                        const float* __restrict cy, const float* __restrict cz, const float* __restrict cu,
-                        const float* __restrict ax, const float* __restrict ay, const float* __restrict az,
-                        const float* __restrict au, const float* __restrict bx, const float* __restrict by,
-                        const float* __restrict bz, const float* __restrict bu, float* __restrict o) {
-  // Padded rows: pixel u is at u + 1, its left neighbour at u, its right one at u + 2.
-  for (std::size_t u = 0; u < W; ++u) {
-    const float zl = cz[u], zr = cz[u + 2], za = az[u + 1], zb = bz[u + 1];
-    // The padding's usable factor is 0: no horizontal difference at the image's sides.
-    const float mh = cu[u] * cu[u + 2] * float(std::fabs(zl - zr) <= edge * (std::fabs(zl) + 1.f) * 2.f);
-    const float mv = vertical_mask * au[u + 1] * bu[u + 1] * float(std::fabs(za - zb) <= edge * (std::fabs(za) + 1.f) * 2.f);
-    float* d = o + 8 * u;
-    d[0] = (cx[u + 2] - cx[u]) * mh, d[1] = (cy[u + 2] - cy[u]) * mh, d[2] = (zr - zl) * mh, d[3] = mh;
-    d[4] = (bx[u + 1] - ax[u + 1]) * mv, d[5] = (by[u + 1] - ay[u + 1]) * mv, d[6] = (zb - za) * mv, d[7] = mv;
-  }
-}
-
-}  // namespace
 
 // normal_of four pixels at a time (the tail one by one): the windows are transposed into one
 // vector per component, then every operation is the scalar one, lane by lane.
@@ -158,9 +99,10 @@ void IntegralNormals::difference_row(const CloudView& view, int r, NormalWindow*
   if (columns && leaving)
     for (int u = lo; u < hi; ++u) subtract(columns[u], out[u]);
   // The depth-change threshold, PCL's: |Δz| > 2 · factor · (z + 1) per pixel step, over two steps.
-  masked_differences(std::size_t(hi - lo), 2.f * factor_, vertical ? 1.f : 0.f, c.x.data() + lo, c.y.data() + lo,
-                     c.z.data() + lo, c.usable.data() + lo, a.x.data() + lo, a.y.data() + lo, a.z.data() + lo,
-                     a.usable.data() + lo, b.x.data() + lo, b.y.data() + lo, b.z.data() + lo, b.usable.data() + lo,
+  const GatheredRows rows{c.x.data() + lo, c.y.data() + lo, c.z.data() + lo, c.usable.data() + lo,
+                          a.x.data() + lo, a.y.data() + lo, a.z.data() + lo, a.usable.data() + lo,
+                          b.x.data() + lo, b.y.data() + lo, b.z.data() + lo, b.usable.data() + lo};
+  masked_differences(std::size_t(hi - lo), 2.f * factor_, vertical ? 1.f : 0.f, rows,
                      reinterpret_cast<float*>(out + lo));  // eight floats a pixel: h (Δx, Δy, Δz, n), v (likewise)
   if (columns)
     for (int u = lo; u < hi; ++u) add(columns[u], out[u]);
