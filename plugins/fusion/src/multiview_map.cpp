@@ -1,5 +1,6 @@
 #include "multiview_map.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -17,6 +18,12 @@ Json scores_json(const Eigen::VectorXf& v, const std::vector<std::string>& label
   return o;
 }
 double ratio(std::size_t a, std::size_t b) { return b ? double(a) / double(b) : 0.0; }
+// sum += w · scores, where scores may be shorter than sum (labels added since: zeros), in place:
+// the same sums as adding the zero-padded copy, without allocating one per view.
+void add_weighted(Eigen::VectorXf& sum, const Eigen::VectorXf& scores, float w) {
+  const Eigen::Index m = std::min(sum.size(), scores.size());
+  sum.head(m) += w * scores.head(m);
+}
 }  // namespace
 
 Json to_json(const ViewDecision& d) {
@@ -67,6 +74,7 @@ std::vector<MultiviewMap::Added> MultiviewMap::add_frame(const Eigen::Vector3d& 
       best = long(objects_.size() - 1);
     }
     Object& obj = objects_[std::size_t(best)];
+    if (std::size_t(best) < fused_.size()) fused_[std::size_t(best)].reset();
     // The object's position: the mean of its views' centroids, weighted by their point counts.
     const double w = double(std::max<std::size_t>(v.points, 1));
     obj.position = (obj.position * obj.weight + v.position * w) / (obj.weight + w);
@@ -90,6 +98,17 @@ std::vector<MultiviewMap::Added> MultiviewMap::add_frame(const Eigen::Vector3d& 
 }
 
 FusedObject MultiviewMap::fused(std::size_t index) const {
+  // An object's fusion changes only when a frame adds a view to it (its views, its position) or a
+  // label to the axis; the others are answered from the last time.
+  if (index < fused_.size() && fused_[index] && fused_labels_[index] == axis_.size()) return *fused_[index];
+  FusedObject f = fuse(index);
+  if (fused_.size() < objects_.size()) fused_.resize(objects_.size()), fused_labels_.resize(objects_.size());
+  fused_[index] = f;
+  fused_labels_[index] = axis_.size();
+  return f;
+}
+
+FusedObject MultiviewMap::fuse(std::size_t index) const {
   const Object& obj = objects_.at(index);
   const Eigen::Index n = Eigen::Index(axis_.size());
   FusedObject f;
@@ -109,7 +128,7 @@ FusedObject MultiviewMap::fused(std::size_t index) const {
     for (std::size_t vi : obj.views) {
       const View& v = views_[vi];
       const double w = double(std::max<std::size_t>(v.points, 1));
-      f.scores += float(w) * padded(v.scores, std::size_t(n));
+      add_weighted(f.scores, v.scores, float(w));
       total += w;
     }
     if (total > 0) f.scores /= float(total);
@@ -125,7 +144,7 @@ FusedObject MultiviewMap::fused(std::size_t index) const {
       const View& v = views_[vi];
       const std::size_t s = std::size_t(sector_of(v.robot, obj.position, s_count));
       const double w = double(std::max<std::size_t>(v.points, 1));
-      f.sector_scores[s] += float(w) * padded(v.scores, std::size_t(n));
+      add_weighted(f.sector_scores[s], v.scores, float(w));
       weight[s] += w;
       ++f.sector_views[s];
     }

@@ -2,6 +2,7 @@
 // One sequence's map of objects as multi-view fusion builds it: association by position (thesis
 // §5.5) and score fusion by point-count-weighted average (§5.5) or by sector (§6.3.4, figure 6-5).
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -93,12 +94,16 @@ class MultiviewMap {
     std::vector<std::size_t> views;
   };
   double distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  FusedObject fuse(std::size_t object_index) const;
 
   MultiviewConfig config_;
   LabelAxis axis_;
   std::vector<View> views_;
   std::vector<Object> objects_;
   std::size_t frames_ = 0;
+  // fused() per object until a frame adds a view to it, and the label count it was made with.
+  mutable std::vector<std::optional<FusedObject>> fused_;
+  mutable std::vector<std::size_t> fused_labels_;
 };
 
 // Label text for files and pictures: "unknown" for "".
