@@ -1213,7 +1213,7 @@ def summary(cmps, meta, sweeps, thesis, out=None):
     s.append("%s (`table_6_3.md`: the thesis' twelve notable configurations).\n" % brief(by["6_3"]))
     s.append("Our best configuration per protocol (offline, single view: highest strict recall, recall breaking "
              "ties; multi-view: highest multi-view recall, correct objects breaking ties), with the thesis' value "
-             "for the same configuration (Tables A.1–A.12), and the thesis' selection quoted in issue 8 §5 and "
+             "for the same configuration (Tables A.1–A.12), and the thesis' selection (Table 6.3) as in "
              "pipelines/demo.yaml (squared chord, SPRH 5×5, opponent colour 16×16, transformed RGB 32):\n")
     s.append("| protocol | row | metric | SPRH | OppCo | TRGB | ours recall | thesis recall | ours strict / "
              "correct objects |\n|---|---|---|---|---|---|---|---|---|")

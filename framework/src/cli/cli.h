@@ -51,7 +51,7 @@ std::string default_run_dir(const Graph& g);
 // Prints what the eval nodes found (stdout) and a one-line summary (stderr); returns the exit code.
 int report_run(const RunSummary& s);
 
-// Exit codes (DESIGN.md): 0 ok, 2 config error (nothing ran), 3 some samples failed, 1 otherwise.
+// Exit codes (docs/architecture.md): 0 ok, 2 config error (nothing ran), 3 some samples failed, 1 otherwise.
 constexpr int kExitOk = 0, kExitFailure = 1, kExitConfig = 2, kExitSamplesFailed = 3;
 
 // Prints what stopped a command (every diagnostic of ConfigErrors, an Error's description) to

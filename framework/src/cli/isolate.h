@@ -1,5 +1,5 @@
 #pragma once
-// `homesight run --isolate` (issue 9 §3, §5): the pipeline runs in a worker process this one
+// `homesight run --isolate` (docs/reliability.md): the pipeline runs in a worker process this one
 // forks and watches. A sample that crashes the worker (a segfault in a plugin) or runs longer
 // than --sample-timeout costs that sample: the supervisor records it, and a new worker re-runs
 // the pipeline with the sample skipped, getting everything already computed back from the cache.

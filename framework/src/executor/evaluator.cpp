@@ -296,7 +296,7 @@ void check_pose(const Frame& f, const std::string& port) {
 }  // namespace
 
 // A NaN feature or score would poison every distance and vote downstream without a trace: it
-// fails the sample at the node that made it (issue 9 §3).
+// fails the sample at the node that made it (docs/reliability.md).
 void SampleEvaluator::check_finite(std::size_t unit) const {
   const auto& ports = plan_.units[unit].inst->contract->outputs();
   for (std::size_t port = 0; port < ports.size(); ++port) {

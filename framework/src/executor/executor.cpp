@@ -1,4 +1,4 @@
-// homesight::run — the two phases of DESIGN.md: fit every trainable node (from the cache when
+// homesight::run — the two phases (docs/architecture.md): fit every trainable node (from the cache when
 // its state is there), then stream the run source through everything; then write the run
 // directory.
 #include "homesight/runtime/executor.h"

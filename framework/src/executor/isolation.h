@@ -1,5 +1,5 @@
 #pragma once
-// Fault isolation (issue 9 §3, §5): what a worker process running the pipeline shares with the
+// Fault isolation (docs/reliability.md): what a worker process running the pipeline shares with the
 // supervisor that forked it (`homesight run --isolate`, framework/src/cli/isolate.cpp). The board
 // lives in memory both processes map (MAP_SHARED, made before the fork): each executor thread
 // says which sample it evaluates, in which node, since when; a crash handler says which thread

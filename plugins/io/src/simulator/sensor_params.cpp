@@ -42,8 +42,8 @@ void declare_sensor_params(Contract& c) {
   c.param_float("exposure_time", d.exposure_time, "colour exposure time (motion blur length)").min(0).unit("s");
   c.param_bool("motion_blur", d.motion_blur, "blur colour (and lose depth at edges) while the robot turns");
   const CameraMount m;
-  c.param_float("camera_height", m.height, "camera height above the floor (issue 3: 1.0)").min(0.05).unit("m");
-  c.param_float("camera_pitch", m.pitch, "camera pitch, down (issue 3: 15 degrees = 0.2618)").range(-1.5, 1.5).unit("rad");
+  c.param_float("camera_height", m.height, "camera height above the floor").min(0.05).unit("m");
+  c.param_float("camera_pitch", m.pitch, "camera pitch, down (15 degrees = 0.2618)").range(-1.5, 1.5).unit("rad");
 }
 
 SensorModel sensor_from_params(const Params& p) {

@@ -20,7 +20,7 @@ constexpr double kPi = 3.14159265358979323846;
 class SimulatorSource : public SourceNode {
  public:
   static void declare(Contract& c) {
-    c.doc("The simulated Kinect home (issue 3): renders the offline database (each object alone, 6 viewing "
+    c.doc("The simulated Kinect home (docs/simulator.md): renders the offline database (each object alone, 6 viewing "
           "angles, 1-4 m), the online tour of a room, or the segmentation scenes, with ground truth. "
           "Deterministic for a seed, whatever the thread count.");
     c.output<Frame>("frame", "organized cloud (camera frame, NaN where invalid), pose and ground truth");
