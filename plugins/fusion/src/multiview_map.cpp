@@ -52,7 +52,9 @@ std::vector<MultiviewMap::Added> MultiviewMap::add_frame(const Eigen::Vector3d& 
     v.position = in[k].position;
     v.robot = robot;
     v.points = in[k].points;
+    const std::size_t labels_before = axis_.size();
     v.scores = axis_.align(in[k].scores);
+    if (axis_.size() != labels_before) fused_.clear();  // every object's scores gain the new labels
     v.truth = in[k].truth;
     out[k].view_decision = decide(v.scores, axis_.labels());
     v.own_label = map_label(out[k].view_decision);
@@ -99,12 +101,11 @@ std::vector<MultiviewMap::Added> MultiviewMap::add_frame(const Eigen::Vector3d& 
 
 FusedObject MultiviewMap::fused(std::size_t index) const {
   // An object's fusion changes only when a frame adds a view to it (its views, its position) or a
-  // label to the axis; the others are answered from the last time.
-  if (index < fused_.size() && fused_[index] && fused_labels_[index] == axis_.size()) return *fused_[index];
+  // label to the axis (add_frame forgets it then); the others are answered from the last time.
+  if (index < fused_.size() && fused_[index]) return *fused_[index];
   FusedObject f = fuse(index);
-  if (fused_.size() < objects_.size()) fused_.resize(objects_.size()), fused_labels_.resize(objects_.size());
+  if (fused_.size() < objects_.size()) fused_.resize(objects_.size());
   fused_[index] = f;
-  fused_labels_[index] = axis_.size();
   return f;
 }
 

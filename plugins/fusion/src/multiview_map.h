@@ -101,9 +101,8 @@ class MultiviewMap {
   std::vector<View> views_;
   std::vector<Object> objects_;
   std::size_t frames_ = 0;
-  // fused() per object until a frame adds a view to it, and the label count it was made with.
+  // fused() per object until a frame adds a view to it or a label to the axis.
   mutable std::vector<std::optional<FusedObject>> fused_;
-  mutable std::vector<std::size_t> fused_labels_;
 };
 
 // Label text for files and pictures: "unknown" for "".
