@@ -27,21 +27,31 @@ std::size_t measured_object_pixels(const Frame& frame) {
   return measured;
 }
 
-// The share of the `measured` object pixels that `segment` holds (same preconditions).
-double held_share(const Frame& frame, const Segment& segment, std::size_t measured) {
+// The object's pixels in `segment`: within the instance image (`pixels`), and within both the
+// image and the cloud (`held`, object_coverage's numerator), counted in one walk.
+struct SegmentPixels {
+  std::size_t pixels = 0, held = 0;
+};
+SegmentPixels object_pixels_in(const Frame& frame, const Segment& segment) {
   const auto wanted = static_cast<std::uint16_t>(frame.object_id + 1);
-  const std::size_t n = std::min(frame.cloud->points.size(), frame.instance_labels.size());
-  std::size_t held = 0;
+  const std::size_t labels = frame.instance_labels.size();
+  const std::size_t n = frame.cloud ? std::min(frame.cloud->points.size(), labels) : 0;
+  SegmentPixels c;
   for (int i : segment.indices)
-    if (i >= 0 && std::size_t(i) < n && frame.instance_labels[std::size_t(i)] == wanted) ++held;
-  return measured ? double(held) / double(measured) : 1.0;
+    if (i >= 0 && std::size_t(i) < labels && frame.instance_labels[std::size_t(i)] == wanted) {
+      ++c.pixels;
+      c.held += std::size_t(i) < n;
+    }
+  return c;
 }
+
+double share(std::size_t held, std::size_t measured) { return measured ? double(held) / double(measured) : 1.0; }
 
 }  // namespace
 
 double object_coverage(const Frame& frame, const Segment& segment) {
   if (frame.object_id < 0 || frame.instance_labels.empty() || !frame.cloud) return 1.0;
-  return held_share(frame, segment, measured_object_pixels(frame));
+  return share(object_pixels_in(frame, segment).held, measured_object_pixels(frame));
 }
 
 ViewTruth view_truth(const Frame& frame, const Segments* segments) {
@@ -54,16 +64,14 @@ ViewTruth view_truth(const Frame& frame, const Segments* segments) {
   if (!segments) return t;
   const bool coverable = t.has_instances && frame.cloud;
   const std::size_t measured = coverable ? measured_object_pixels(frame) : 0;
-  const auto wanted = static_cast<std::uint16_t>(frame.object_id + 1);
   t.segments.reserve(segments->size());
   for (const Segment& s : *segments) {
     SegmentTruth st;
-    if (t.has_instances)
-      for (int i : s.indices)
-        if (i >= 0 && static_cast<std::size_t>(i) < frame.instance_labels.size() &&
-            frame.instance_labels[static_cast<std::size_t>(i)] == wanted)
-          ++st.object_pixels;
-    st.coverage = coverable ? held_share(frame, s, measured) : 1.0;
+    if (t.has_instances) {
+      const SegmentPixels c = object_pixels_in(frame, s);
+      st.object_pixels = c.pixels;
+      if (coverable) st.coverage = share(c.held, measured);
+    }
     t.segments.push_back(st);
   }
   return t;
