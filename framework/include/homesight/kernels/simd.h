@@ -10,10 +10,22 @@
 //   costs nothing next to a row or a batch of work.
 // - Masks instead of branches: a loop that selects (a ? b : c, or a 0/1 factor) vectorises;
 //   one that branches per element does not, and mispredicts on noisy data.
+// - HOMESIGHT_AVX2_CLONES on a hot function: it is compiled twice, for AVX2 and for the x86-64
+//   baseline, and the loader picks one for the CPU (target_clones). Neither target has FMA, so
+//   every float operation rounds as written and both clones give the same bits; AVX2 adds
+//   8-lane 32-bit integer multiplies (hashes). GCC also inlines the callees into each clone
+//   (flatten); Clang refuses the pair, so there only the function itself is cloned.
 #include <cstdint>
 #include <cstring>
 
 #define HOMESIGHT_KERNEL __attribute__((noinline))
+#if defined(__x86_64__) && defined(__clang__)
+#define HOMESIGHT_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#elif defined(__x86_64__)
+#define HOMESIGHT_AVX2_CLONES __attribute__((target_clones("avx2", "default"), flatten))
+#else
+#define HOMESIGHT_AVX2_CLONES
+#endif
 
 namespace homesight::kernels {
 

@@ -66,7 +66,8 @@ Box3 world_bounds(const Primitive& p);
 inline float intersect_local(Shape shape, const Vec3& size, const Vec3& o, const Vec3& d, float tmin, float tmax);
 
 // Outward unit normal at a local surface point (real local coordinates, not unit-sphere ones).
-Vec3 local_normal(Shape shape, const Vec3& size, const Vec3& p);
+// Inline: the renderer asks it once a pixel.
+inline Vec3 local_normal(Shape shape, const Vec3& size, const Vec3& p);
 
 // Intersect a world-space ray with one primitive (slower general path, for tests and picking).
 float intersect_world(const Primitive& p, const Vec3& origin, const Vec3& dir, float tmin, float tmax);
@@ -149,6 +150,37 @@ inline float intersect_local(Shape shape, const Vec3& size, const Vec3& o, const
     case Shape::Ellipsoid: return intersect_unit_sphere(o, d, tmin, tmax);
   }
   return -1.0f;
+}
+
+inline Vec3 local_normal(Shape shape, const Vec3& s, const Vec3& p) {
+  switch (shape) {
+    case Shape::Box: {
+      // The face whose plane the point is closest to.
+      int axis = 0;
+      float best = 1e30f;
+      for (int i = 0; i < 3; ++i) {
+        const float gap = s[i] - std::abs(p[i]);
+        if (gap < best) best = gap, axis = i;
+      }
+      Vec3 n = Vec3::Zero();
+      n[axis] = p[axis] >= 0.0f ? 1.0f : -1.0f;
+      return n;
+    }
+    case Shape::Cylinder: {
+      const float r0 = s[0], r1 = s[1], hz = s[2];
+      const float k = (r1 - r0) / (2.0f * hz);
+      const float r = std::sqrt(p[0] * p[0] + p[1] * p[1]);
+      const float rz = 0.5f * (r0 + r1) + k * p[2];
+      const float cap_gap = hz - std::abs(p[2]);
+      if (cap_gap < 1e-4f * (1.0f + hz) || r < rz - 1e-3f) return Vec3(0, 0, p[2] >= 0.0f ? 1.0f : -1.0f);
+      if (r < 1e-9f) return Vec3(1, 0, 0);
+      // Side of a cone: radial direction tilted by the slope.
+      return Vec3(p[0] / r, p[1] / r, -k).normalized();
+    }
+    case Shape::Ellipsoid:
+      return Vec3(p[0] / (s[0] * s[0]), p[1] / (s[1] * s[1]), p[2] / (s[2] * s[2])).normalized();
+  }
+  return Vec3(0, 0, 1);
 }
 
 }  // namespace homesight::io::sim

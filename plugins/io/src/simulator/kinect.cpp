@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cloud_pool.h"
+#include "homesight/kernels/simd.h"
 #include "rng.h"
 #include "textures.h"
 
@@ -250,6 +251,14 @@ void trace(const Scene& scene, const Mat3& Rc, const Vec3& oc, const Intrinsics&
   }
 }
 
+// Pass 1 with shading, for AVX2 and for the baseline (kernels/simd.h): most of its time is the
+// solid textures' lattice hashes, 32-bit multiplies. A frame is the same bytes on either path.
+HOMESIGHT_AVX2_CLONES void trace_shaded(
+    const Scene& scene, const Mat3& Rc, const Vec3& oc, const Intrinsics& K, const SensorModel& sensor, float z_far,
+    Scratch& s) {
+  trace<true>(scene, Rc, oc, K, &sensor, z_far, s);
+}
+
 // sRGB-like transfer (gamma 1/2.2) to 8 bits, tabulated over [0, 1].
 struct ToneTable {
   static constexpr int kSize = 4096;
@@ -312,7 +321,7 @@ void render_frame(const Scene& scene, const Eigen::Isometry3d& camera_to_map, co
   // ---- Pass 1: geometry and shading.
   s.irradiance[0] = s.irradiance[1] = s.irradiance[2] = 0.0;
   const float z_far = beyond_range_depth(sensor);
-  trace<true>(scene, Rc, oc, K, &sensor, z_far, s);
+  trace_shaded(scene, Rc, oc, K, sensor, z_far, s);
 
   const std::uint64_t seed = request.seed;
   const float fx = static_cast<float>(K.fx);
