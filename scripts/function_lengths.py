@@ -4,7 +4,7 @@
 Counts every line of *.cpp / *.h under DIR, and the lines of each function body (from the line
 of its opening brace to that of its closing one; lambdas count in their enclosing function).
 A heuristic parser (comments and strings skipped, braces matched): good for comparing a tree
-before and after a change, not a compiler."""
+before and after a change, not a compiler. `scripts/code_metrics.py` uses it on git revisions."""
 import os
 import re
 import sys
@@ -35,8 +35,23 @@ def strip(text):
     return "".join(out)
 
 
+def no_directives(text):
+    """Preprocessor lines (and their continuations) blanked, so `#if defined(X)` is no head."""
+    out, directive = [], False
+    for ln in text.split("\n"):
+        directive = directive or ln.lstrip().startswith("#")
+        out.append("" if directive else ln)
+        directive = directive and ln.endswith("\\")
+    return "\n".join(out)
+
+
 def functions(path):
-    text = strip(open(path, encoding="utf-8").read())
+    return functions_in(open(path, encoding="utf-8").read(), path)
+
+
+def functions_in(source, path):
+    """(lines, name, path, first line) of each function body in the C++ text `source`."""
+    text = no_directives(strip(source))
     stack, found, head, line = [], [], "", 1  # stack: (kind, start line, name)
     for ch in text:
         if ch == "\n":
