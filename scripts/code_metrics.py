@@ -49,7 +49,8 @@ def measure(rev):
                 continue
             text = t.extractfile(m).read().decode("utf-8", errors="replace")
             a = area(m.name)
-            lines[a] = lines.get(a, 0) + text.count("\n") + (0 if text.endswith("\n") or not text else 1)
+            ends = text.endswith("\n") or not text
+            lines[a] = lines.get(a, 0) + text.count("\n") + (0 if ends else 1)
             f = functions_in(text, m.name)
             fns[a] = fns.get(a, 0) + len(f)
             found += f
