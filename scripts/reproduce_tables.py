@@ -90,9 +90,10 @@ def measures(name):
     if name == "segmentation":
         a.append("samples")    # the scenes (Table 4.2's caption)
         for m in SEG_METHODS:
-            for kind in ["precision", "recall"]:
-                for c in SEG_CLASSES:
-                    a.append("eval_%s.%s.%s" % (m, kind, c))
+            for measure in ["", "in_range."]:
+                for kind in ["precision", "recall"]:
+                    for c in SEG_CLASSES:
+                        a.append("eval_%s.%s%s.%s" % (m, measure, kind, c))
             a.append("eval_%s.ms_per_frame.mean" % m)
     elif name == "knn":
         # One point per configuration (grid() below): each classifier alone, their majority and
@@ -228,6 +229,9 @@ OURS_ONLY = {
                              "MRF segmentation [17] instead",
     ("4_2", ("pcl_organized",)): "our baseline (PCL's organized multi-plane segmentation); the thesis compares with "
                                  "the MRF segmentation [17] instead",
+    ("4_2", ("Geometric, strict",)): "our stricter measure of the same labels: every measured pixel counts, those "
+                                     "beyond the 3 m range too, and an object the rejection dropped (§4.3.6) is "
+                                     "missed",
 }
 # Thesis rows we cannot run at any scale, with the reason (others unpaired: "not run at this scale").
 NOT_RUN_WHY = {"4_2": "not run: the MRF segmentation [17] is not implemented here"}
@@ -561,17 +565,26 @@ def build(out, thesis):
     ms.append(Measure("ms_per_frame", "ms/frame", "ms", thesis_ms, fmt="%.0f"))
     cmp = Comparison("4_2", "segmentation: pixel-wise micro-average precision (P) and recall (R) of wall, floor "
                      "and object (%), time per frame", ["method"], ["method"], ms,
-                     "Ours: the strict measure of eval.segmentation (every measured pixel; only kept candidates "
-                     "count as object). ms/frame: the segmentation node alone, on this machine's load; the thesis' "
-                     "run times are as printed (300 ms, 2 s).",
+                     "Ours: the in-range measure of eval.segmentation, the thesis' labels \"floor\", \"wall\" "
+                     "and \"object\" over the points the distance filter keeps (§4.3.2, 3 m): every candidate, "
+                     "kept or rejected, is \"object\". The thesis does not say which pixels it counted; its 65 % "
+                     "object precision means clutter was labelled object, as here. The strict measure (every "
+                     "measured pixel; only kept candidates are object) is the row Geometric, strict. ms/frame: "
+                     "the segmentation node alone, on this machine's load; the thesis' run times are as printed "
+                     "(300 ms, 2 s).",
                      [scale_line("", num(seg.get("samples")), None, thesis.headline("segmentation") or 70, None,
                                  "simulated scenes", "point clouds")])
     names = {"geometric": "Geometric"}
-    for m in SEG_METHODS:
-        vals = {"%s_%s" % (k, c): pct(num(seg.get("eval_%s.%s.%s" % (m, k, c))))
+    def seg_row(name, m, measure):
+        vals = {"%s_%s" % (k, c): pct(num(seg.get("eval_%s.%s%s.%s" % (m, measure, k, c))))
                 for k in ("precision", "recall") for c in order}
         vals["ms_per_frame"] = num(seg.get("eval_%s.ms_per_frame.mean" % m))
-        cmp.rows.append(Row((names.get(m, m),), vals))
+        cmp.rows.append(Row((name,), vals))
+
+    for m in SEG_METHODS:
+        seg_row(names.get(m, m), m, "in_range.")
+        if m == "geometric":
+            seg_row("Geometric, strict", m, "")
     pair_rows(cmp, thesis)
     cmps["4_2"] = cmp
 
@@ -955,8 +968,11 @@ def headline_block(by, meta, thesis, out=None):
     if geo:
         r = geo[0]
         th = tnum((r.thesis or {}).get("recall_object_pct", "")) if r.thesis else None
+        strict = [x for x in by["4_2"].rows if x.key == ("Geometric, strict",) and x.ours is not None]
+        strict_note = ("; strict (every measured pixel, only kept candidates): %s %%" %
+                       fmt_num(strict[0].ours.get("recall_object"))) if strict else ""
         s.append(line("segmentation, object recall (geometric)", r.ours.get("recall_object"), th, note=(
-            "Table 4.2; ours pixel-wise over every measured pixel, only kept candidates count")))
+            "Table 4.2; ours pixel-wise within the 3 m range, every candidate counts" + strict_note)))
         _, th_ms = by["4_2"].thesis_value([m for m in by["4_2"].measures if m.name == "ms_per_frame"][0], r)
         s.append(line("segmentation, time per frame (geometric)", r.ours.get("ms_per_frame"), th_ms, "ms", "%.0f",
                       "Table 4.2; the segmentation node alone, on this run's machine and load"))

@@ -105,9 +105,13 @@ TEST_CASE("reproduce_tables.py puts the thesis' value beside ours in every table
   // Table 6.2 disagreeing with Table A.3: a footnote quoting both.
   CHECK(contains(read_file(f.out + "/table_6_2.md"), "The thesis disagrees with itself: Table A.3 prints avg_labels"));
 
-  // Table 4.2: our two baselines are ours only, the thesis' MRF rows listed as not run.
+  // Table 4.2: the thesis' row beside our in-range measure; the strict measure and our two
+  // baselines are ours only, the thesis' MRF rows listed as not run.
   const std::string t42 = f.out + "/table_4_2.csv";
-  CHECK(lines_of(t42).size() == 7);
+  CHECK(lines_of(t42).size() == 8);
+  CHECK(line_starting(t42, "Geometric,").find(",paired,") != std::string::npos);
+  CHECK(line_starting(t42, "Geometric\\, strict,").empty());  // quoted: the name holds a comma
+  CHECK(line_starting(t42, "\"Geometric, strict\",").find(",ours_only,") != std::string::npos);
   CHECK(line_starting(t42, "pcl_stock,").find(",ours_only,") != std::string::npos);
   CHECK(line_starting(t42, "[17] strong regul.,").find(",not_run,") != std::string::npos);
   // Table 5.1, one row per combination, the thesis' whole percentages beside ours.
