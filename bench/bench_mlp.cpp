@@ -18,7 +18,7 @@
 #include <iostream>
 #include <memory>
 
-#include "mlp_model.h"
+#include "algorithms/mlp_model.h"
 
 using namespace homesight;
 using namespace homesight::classifiers;

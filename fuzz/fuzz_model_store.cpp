@@ -13,8 +13,8 @@
 
 #include "fuzz_util.h"
 #include "homesight/error.h"
-#include "mlp_model.h"
-#include "model_store.h"
+#include "algorithms/mlp_model.h"
+#include "algorithms/model_store.h"
 
 using namespace homesight;
 using namespace homesight::classifiers;

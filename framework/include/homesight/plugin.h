@@ -29,6 +29,22 @@ struct HomesightPluginDescriptor {
 
 #define HOMESIGHT_PLUGIN_SYMBOL "homesight_plugin_descriptor"
 
+// A plugin's registration list: one line per file of src/nodes/, each of which defines
+// `void NS::register_<part>(homesight::Registry&)` next to what it registers. At namespace scope:
+//   #define LADDER_PARTS(X) X(hue_histogram) X(canberra)
+//   HOMESIGHT_PLUGIN_PARTS(ladder, register_all, LADDER_PARTS)  // declares them, defines register_all
+//   HOMESIGHT_PLUGIN("ladder", "1.0.0", register_all)
+#define HOMESIGHT_DECLARE_PART_(PART) void register_##PART(::homesight::Registry& r);
+#define HOMESIGHT_CALL_PART_(PART) register_##PART(r);
+#define HOMESIGHT_PLUGIN_PARTS(NS, FN, LIST)     \
+  namespace NS {                                 \
+  LIST(HOMESIGHT_DECLARE_PART_)                  \
+  }                                              \
+  static void FN(::homesight::Registry& r) {     \
+    using namespace NS;                          \
+    LIST(HOMESIGHT_CALL_PART_)                   \
+  }
+
 // Use once per plugin, at namespace scope:
 //   static void register_all(homesight::Registry& r) { r.node<MyNode>("my.node"); }
 //   HOMESIGHT_PLUGIN("my", "1.0.0", register_all)

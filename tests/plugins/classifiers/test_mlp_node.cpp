@@ -3,7 +3,7 @@
 #include <fstream>
 
 #include "classifier_fixtures.h"
-#include "mlp_model.h"
+#include "algorithms/mlp_model.h"
 
 using namespace homesight;
 using namespace homesight::test;

@@ -8,14 +8,14 @@
 #include <limits>
 #include <map>
 
-#include "bounded_search.h"
+#include "algorithms/bounded_search.h"
+#include "homesight/registry.h"
 #include "homesight/types/histogram.h"
 #include "homesight/types/scores.h"
-#include "model_selection.h"
-#include "model_store.h"
-#include "parallel.h"
-#include "registration.h"
-#include "training_view.h"
+#include "algorithms/model_selection.h"
+#include "algorithms/model_store.h"
+#include "algorithms/parallel.h"
+#include "algorithms/training_view.h"
 
 namespace homesight::classifiers {
 namespace {

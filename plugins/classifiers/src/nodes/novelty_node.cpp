@@ -2,8 +2,8 @@
 #include <atomic>
 
 #include "homesight/node.h"
+#include "homesight/registry.h"
 #include "homesight/types/scores.h"
-#include "registration.h"
 
 namespace homesight::classifiers {
 namespace {

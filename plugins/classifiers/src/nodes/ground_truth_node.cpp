@@ -1,8 +1,8 @@
 // classifiers.ground_truth: what a classifier learns from a training frame besides its histograms
 // (the object, its viewing angle and distance, which segment shows it), kept small so the cache
 // holds it and a refit reads it instead of rendering the frame again.
-#include "registration.h"
-#include "training_view.h"
+#include "algorithms/training_view.h"
+#include "homesight/registry.h"
 
 namespace homesight::classifiers {
 namespace {

@@ -5,12 +5,12 @@
 #include <mutex>
 #include <set>
 
+#include "homesight/registry.h"
 #include "homesight/types/histogram.h"
 #include "homesight/types/scores.h"
-#include "mlp_model.h"
-#include "mlp_training.h"
-#include "registration.h"
-#include "training_view.h"
+#include "algorithms/mlp_model.h"
+#include "algorithms/mlp_training.h"
+#include "algorithms/training_view.h"
 
 namespace homesight::classifiers {
 namespace {
