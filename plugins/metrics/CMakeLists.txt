@@ -1,5 +1,5 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
-file(GLOB_RECURSE metrics_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-homesight_add_plugin(metrics SOURCES ${metrics_sources} LIBS ${OpenCV_LIBS})
-target_include_directories(homesight_metrics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# The bin-wise kernel (src/kernels, headers only) is the interface library
+# homesight_metrics_internals; the metrics (src/nodes, one component per file) make the plugin.
+homesight_add_template_plugin(metrics LIBS ${OpenCV_LIBS})
 target_include_directories(homesight_metrics SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

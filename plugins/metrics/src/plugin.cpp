@@ -1,18 +1,15 @@
 // The metrics plugin: histogram distances (thesis §2.4) as components of kind "metric".
 #include "homesight/plugin.h"
-#include "registration.h"
 
-namespace {
-void register_metrics(homesight::Registry& r) {
-  using namespace homesight::metrics;
-  register_l2(r);
-  register_l1(r);
-  register_chi2(r);
-  register_jeffreys(r);
-  register_squared_chord(r);
-  register_emd(r);
-  register_diffusion(r);
-}
-}  // namespace
+// One line per file of src/nodes/ (each defines homesight::metrics::register_<part>).
+#define METRICS_PARTS(X) \
+  X(l2)                  \
+  X(l1)                  \
+  X(chi2)                \
+  X(jeffreys)            \
+  X(squared_chord)       \
+  X(emd)                 \
+  X(diffusion)  // diffusion, diffusion_sigma1, diffusion_sigma2
+HOMESIGHT_PLUGIN_PARTS(homesight::metrics, register_metrics, METRICS_PARTS)
 
 HOMESIGHT_PLUGIN("metrics", "0.1.0", register_metrics)

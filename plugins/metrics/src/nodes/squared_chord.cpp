@@ -1,7 +1,7 @@
 // squared_chord: the squared-chord distance between histograms.
-#include "bin_wise.h"
+#include "homesight/registry.h"
+#include "kernels/bin_wise.h"
 #include "homesight/components/prepared_metric.h"
-#include "registration.h"
 
 namespace homesight::metrics {
 namespace {

@@ -1,7 +1,7 @@
 // jeffreys: the Jeffreys divergence between histograms.
-#include "bin_wise.h"
+#include "homesight/registry.h"
+#include "kernels/bin_wise.h"
 #include "homesight/components/prepared_metric.h"
-#include "registration.h"
 
 namespace homesight::metrics {
 namespace {

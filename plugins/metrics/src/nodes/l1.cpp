@@ -1,6 +1,6 @@
 // l1: the city-block distance between histograms.
-#include "bin_wise.h"
-#include "registration.h"
+#include "homesight/registry.h"
+#include "kernels/bin_wise.h"
 
 namespace homesight::metrics {
 namespace {

@@ -1,8 +1,8 @@
 // chi2: the χ² statistic between histograms.
 #include <limits>
 
-#include "bin_wise.h"
-#include "registration.h"
+#include "homesight/registry.h"
+#include "kernels/bin_wise.h"
 
 namespace homesight::metrics {
 namespace {

@@ -1,8 +1,8 @@
 // l2: the Euclidean distance between histograms.
 #include <cmath>
 
-#include "bin_wise.h"
-#include "registration.h"
+#include "homesight/registry.h"
+#include "kernels/bin_wise.h"
 
 namespace homesight::metrics {
 namespace {

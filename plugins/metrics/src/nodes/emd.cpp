@@ -7,8 +7,8 @@
 #include <numeric>
 #include <vector>
 
-#include "bin_wise.h"
-#include "registration.h"
+#include "homesight/registry.h"
+#include "kernels/bin_wise.h"
 
 namespace homesight::metrics {
 namespace {
