@@ -1,13 +1,12 @@
 // The eval plugin: measures, pictures and reports.
 #include "homesight/plugin.h"
-#include "registration.h"
 
-namespace {
-void register_eval(homesight::Registry& r) {
-  homesight::eval::register_segmentation_eval(r);
-  homesight::eval::register_recognition_eval(r);
-  homesight::eval::register_truth(r);
-}
-}  // namespace
+// One line per file of src/nodes/ (each defines homesight::eval::register_<part>).
+#define EVAL_PARTS(X)     \
+  X(segmentation_eval)    \
+  X(scene_picture)        \
+  X(recognition_eval)     \
+  X(truth)
+HOMESIGHT_PLUGIN_PARTS(homesight::eval, register_eval, EVAL_PARTS)
 
 HOMESIGHT_PLUGIN("eval", "0.1.0", register_eval)

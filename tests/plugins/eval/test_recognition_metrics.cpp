@@ -1,6 +1,6 @@
 // The recognition measures (plugins/eval/src/recognition_metrics.h) on hand-made views whose
 // every number is worked out in the comments.
-#include "recognition_metrics.h"
+#include "algorithms/recognition_metrics.h"
 #include "test_support.h"
 
 using namespace homesight;

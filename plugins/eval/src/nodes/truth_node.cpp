@@ -5,8 +5,8 @@
 #include "homesight/types/frame.h"
 #include "homesight/types/scores.h"
 #include "homesight/types/segment.h"
-#include "recognition_metrics.h"
-#include "registration.h"
+#include "algorithms/recognition_metrics.h"
+#include "homesight/registry.h"
 
 namespace homesight::eval {
 namespace {

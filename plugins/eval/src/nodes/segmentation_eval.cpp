@@ -13,9 +13,9 @@
 #include "homesight/node.h"
 #include "homesight/params.h"
 #include "homesight/types/timing.h"
-#include "registration.h"
-#include "segmentation_metrics.h"
-#include "segmentation_picture.h"
+#include "homesight/registry.h"
+#include "algorithms/segmentation_metrics.h"
+#include "algorithms/segmentation_picture.h"
 
 namespace homesight::eval {
 namespace {
@@ -124,7 +124,6 @@ class SegmentationEval : public Node {
 
 void register_segmentation_eval(Registry& r) {
   r.node<SegmentationEval>("eval.segmentation");
-  register_scene_picture(r);
 }
 
 }  // namespace homesight::eval

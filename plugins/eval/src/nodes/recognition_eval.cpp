@@ -9,8 +9,8 @@
 #include "homesight/params.h"
 #include "homesight/types/detection.h"
 #include "homesight/types/semantic_map.h"
-#include "recognition_metrics.h"
-#include "registration.h"
+#include "algorithms/recognition_metrics.h"
+#include "homesight/registry.h"
 
 namespace homesight::eval {
 namespace {

@@ -3,7 +3,6 @@
 #include <opencv2/core.hpp>
 #include <string>
 
-#include "homesight/registry.h"
 #include "homesight/types/geometry.h"
 #include "homesight/types/segment.h"
 
@@ -16,7 +15,5 @@ cv::Mat scene_picture(const LabelImage& labels, const Segments* kept);
 cv::Mat label_codes(const LabelImage& labels);
 // Writes `image` as PNG at `path` atomically (temporary file + rename); throws Error(Data).
 void write_png(const cv::Mat& image, const std::string& path);
-
-void register_scene_picture(Registry& r);
 
 }  // namespace homesight::eval
