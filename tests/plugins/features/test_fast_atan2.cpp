@@ -1,7 +1,7 @@
-// SPRH's atan2 (plugins/features/src/common/fast_atan2.h) against the C library's.
+// SPRH's atan2 (plugins/features/src/kernels/fast_atan2.h) against the C library's.
 #include <cmath>
 
-#include "../../../plugins/features/src/common/fast_atan2.h"
+#include "kernels/fast_atan2.h"
 #include "test_support.h"
 
 using homesight::features::fast_atan2;

@@ -1,7 +1,7 @@
-// The SPRH object size: two farthest-point sweeps bound the diameter (plugins/features/src/common/object_size.h).
+// The SPRH object size: two farthest-point sweeps bound the diameter (plugins/features/src/algorithms/object_size.h).
 #include <random>
 
-#include "../../../plugins/features/src/common/object_size.h"
+#include "algorithms/object_size.h"
 #include "test_support.h"
 
 using homesight::features::object_size;

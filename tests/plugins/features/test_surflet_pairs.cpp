@@ -1,4 +1,4 @@
-// SPRH's batched surflet-pair relation (plugins/features/src/common/surflet_pairs.h) against the
+// SPRH's batched surflet-pair relation (plugins/features/src/kernels/surflet_pairs.h) against the
 // relation written pair by pair with Eigen, as the thesis' equations 3.1–3.8 read: bit for bit,
 // on random pairs and on the degenerate ones.
 #include <Eigen/Core>
@@ -7,8 +7,8 @@
 #include <memory>
 #include <random>
 
-#include "../../../plugins/features/src/common/fast_atan2.h"
-#include "../../../plugins/features/src/common/surflet_pairs.cpp"  // the kernel, built into this test
+#include "kernels/fast_atan2.h"
+#include "kernels/surflet_pairs.h"
 #include "test_support.h"
 
 using namespace homesight::features;

@@ -1,8 +1,8 @@
 // features.opponent_color: a 2-D histogram of the opponent colour axes (thesis §2.3, §6.3.1).
 #include <algorithm>
 
-#include "common/feature_node.h"
-#include "registration.h"
+#include "homesight/registry.h"
+#include "nodes/feature_node.h"
 
 namespace homesight::features {
 namespace {

@@ -1,8 +1,8 @@
 // features.hue_saturation: a hue histogram weighted by saturation (thesis §2.3, §5.3.2).
 #include <algorithm>
 
-#include "common/feature_node.h"
-#include "registration.h"
+#include "homesight/registry.h"
+#include "nodes/feature_node.h"
 
 namespace homesight::features {
 namespace {

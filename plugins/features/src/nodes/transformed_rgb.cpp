@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <cmath>
 
-#include "common/feature_node.h"
-#include "registration.h"
+#include "homesight/registry.h"
+#include "nodes/feature_node.h"
 
 namespace homesight::features {
 namespace {

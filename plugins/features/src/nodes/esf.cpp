@@ -4,9 +4,9 @@
 #include <cmath>
 #include <vector>
 
-#include "common/feature_node.h"
-#include "common/rng.h"
-#include "registration.h"
+#include "algorithms/rng.h"
+#include "homesight/registry.h"
+#include "nodes/feature_node.h"
 
 namespace homesight::features {
 namespace {

@@ -1,6 +1,6 @@
-#include "common/surflets.h"
+#include "algorithms/surflets.h"
 
-#include "common/surface.h"
+#include "algorithms/surface.h"
 
 namespace homesight::features {
 

@@ -5,7 +5,7 @@
 #include "homesight/components/spreading.h"
 #include "homesight/error.h"
 #include "homesight/kernels/finite.h"
-#include "registration.h"
+#include "homesight/registry.h"
 
 namespace homesight::features {
 namespace {

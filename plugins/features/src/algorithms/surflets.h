@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/feature_node.h"
+#include "algorithms/segment_view.h"
 
 namespace homesight::features {
 

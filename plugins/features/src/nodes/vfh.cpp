@@ -2,9 +2,9 @@
 #include <pcl/features/vfh.h>
 #include <pcl/search/kdtree.h>
 
-#include "common/feature_node.h"
-#include "common/surface.h"
-#include "registration.h"
+#include "algorithms/surface.h"
+#include "homesight/registry.h"
+#include "nodes/feature_node.h"
 
 namespace homesight::features {
 namespace {

@@ -1,4 +1,4 @@
-#include "common/surface.h"
+#include "algorithms/surface.h"
 
 #include <pcl/common/io.h>
 #include <pcl/features/normal_3d.h>

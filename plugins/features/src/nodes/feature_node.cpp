@@ -1,4 +1,4 @@
-#include "common/feature_node.h"
+#include "nodes/feature_node.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,13 +5,13 @@
 #include <memory>
 #include <vector>
 
-#include "common/feature_node.h"
-#include "common/object_size.h"
-#include "common/rng.h"
-#include "common/surflet_pairs.h"
-#include "common/surface.h"
-#include "common/surflets.h"
-#include "registration.h"
+#include "algorithms/object_size.h"
+#include "algorithms/rng.h"
+#include "algorithms/surface.h"
+#include "algorithms/surflets.h"
+#include "homesight/registry.h"
+#include "kernels/surflet_pairs.h"
+#include "nodes/feature_node.h"
 
 namespace homesight::features {
 namespace {

@@ -5,7 +5,8 @@
 #include <memory>
 #include <vector>
 
-#include "common/feature_node.h"
+#include "algorithms/segment_view.h"
+#include "homesight/contract.h"
 
 namespace homesight::features {
 

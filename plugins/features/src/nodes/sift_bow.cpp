@@ -18,10 +18,10 @@
 #include <cmath>
 #include <limits>
 
-#include "common/feature_node.h"
-#include "common/rng.h"
+#include "algorithms/rng.h"
+#include "homesight/registry.h"
 #include "homesight/serialize.h"
-#include "registration.h"
+#include "nodes/feature_node.h"
 
 namespace homesight::features {
 namespace {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/segment_view.h"
 #include "homesight/components/spreading.h"
 #include "homesight/contract.h"
 #include "homesight/node.h"
@@ -21,16 +22,6 @@ struct FeatureInputs {
   const Frame* frame = nullptr;
   const Segments* segments = nullptr;
   const Normals* normals = nullptr;  // null when the port is not connected
-};
-
-// What a feature sees of one segment.
-struct SegmentView {
-  const Frame& frame;
-  const Segment& segment;
-  const Normals* normals;   // the frame's normals (same size as the cloud), or null
-  std::vector<int> points;  // the segment's indices whose x, y, z are finite
-  std::size_t sample_index;
-  std::size_t segment_index;
 };
 
 class FeatureNode : public Node {
