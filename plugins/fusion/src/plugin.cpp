@@ -1,18 +1,13 @@
-// The fusion plugin: multi-modal votes, multi-view fusion by position and sector, the semantic map.
+// The fusion plugin: multi-modal votes over per-feature scores. Multi-view fusion is the multiview
+// plugin and the semantic map the map plugin; both link this plugin's score algebra.
 #include "homesight/plugin.h"
-#include "registration.h"
 
-namespace {
-void register_fusion(homesight::Registry& r) {
-  homesight::fusion::register_majority(r);
-  homesight::fusion::register_hierarchical(r);
-  homesight::fusion::register_mean_product(r);
-  homesight::fusion::register_veto(r);
-  homesight::fusion::register_multiview(r);
-  homesight::fusion::register_semantic_map(r);
-  homesight::fusion::register_align_to_floor(r);
-  homesight::fusion::register_map_walls(r);
-}
-}  // namespace
+// One line per file of src/nodes/ (each defines homesight::fusion::register_<part>).
+#define FUSION_PARTS(X) \
+  X(majority)           \
+  X(hierarchical)       \
+  X(mean_product)  /* fusion.mean, fusion.product */ \
+  X(veto)
+HOMESIGHT_PLUGIN_PARTS(homesight::fusion, register_fusion, FUSION_PARTS)
 
 HOMESIGHT_PLUGIN("fusion", "0.1.0", register_fusion)

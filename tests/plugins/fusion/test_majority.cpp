@@ -1,6 +1,6 @@
 // fusion.majority (thesis §6.3.3, figure 6-4): strict majority of the per-feature 0/1 votes.
 #include "fusion_fixtures.h"
-#include "multimodal.h"
+#include "algorithms/multimodal.h"
 
 using namespace homesight;
 using namespace homesight::fusiontest;

@@ -7,15 +7,15 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 
+#include "algorithms/map_render.h"
+#include "algorithms/multiview_map.h"
+#include "algorithms/view_decision.h"
 #include "homesight/atomic_file.h"
 #include "homesight/params.h"
+#include "homesight/registry.h"
 #include "homesight/types/frame.h"
 #include "homesight/types/segment.h"
 #include "homesight/types/semantic_map.h"
-#include "map_render.h"
-#include "multiview_map.h"
-#include "registration.h"
-#include "view_decision.h"
 
 namespace homesight::fusion {
 namespace {

@@ -2,14 +2,14 @@
 // of one robot run's candidates by where they stand in the map. Both are `ordered`.
 #include <map>
 
-#include "ground_truth.h"
+#include "algorithms/ground_truth.h"
+#include "algorithms/multiview_map.h"
+#include "algorithms/view_decision.h"
 #include "homesight/params.h"
+#include "homesight/registry.h"
 #include "homesight/types/detection.h"
 #include "homesight/types/frame.h"
 #include "homesight/types/segment.h"
-#include "multiview_map.h"
-#include "registration.h"
-#include "view_decision.h"
 
 namespace homesight::fusion {
 namespace {

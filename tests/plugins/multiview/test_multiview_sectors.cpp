@@ -2,11 +2,11 @@
 // count equally.
 #include <cmath>
 
-#include "fusion_fixtures.h"
+#include "../fusion/fusion_fixtures.h"
 #include "homesight/types/detection.h"
 #include "homesight/types/semantic_map.h"
-#include "multiview_map.h"
-#include "view_decision.h"
+#include "algorithms/multiview_map.h"
+#include "algorithms/view_decision.h"
 
 using namespace homesight;
 using namespace homesight::fusiontest;

@@ -1,8 +1,8 @@
 // fusion.hierarchical — thesis §7.5 (proposed, never built there): features in a tree by invariance.
+#include "algorithms/multimodal.h"
 #include "homesight/params.h"
-#include "multimodal.h"
-#include "node_support.h"
-#include "registration.h"
+#include "homesight/registry.h"
+#include "nodes/node_support.h"
 
 namespace homesight::fusion {
 namespace {

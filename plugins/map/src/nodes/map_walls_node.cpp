@@ -6,12 +6,12 @@
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
 
+#include "algorithms/map_walls.h"
 #include "homesight/params.h"
+#include "homesight/registry.h"
 #include "homesight/types/frame.h"
 #include "homesight/types/geometry.h"
 #include "homesight/types/segment.h"
-#include "map_walls.h"
-#include "registration.h"
 
 namespace homesight::fusion {
 namespace {

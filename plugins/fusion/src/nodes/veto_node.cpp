@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <atomic>
 
+#include "algorithms/score_math.h"
 #include "homesight/params.h"
-#include "node_support.h"
-#include "registration.h"
-#include "score_math.h"
+#include "homesight/registry.h"
+#include "nodes/node_support.h"
 
 namespace homesight::fusion {
 namespace {

@@ -3,9 +3,9 @@
 #include <atomic>
 #include <vector>
 
+#include "algorithms/score_math.h"
 #include "homesight/node.h"
 #include "homesight/types/scores.h"
-#include "score_math.h"
 
 namespace homesight::fusion {
 

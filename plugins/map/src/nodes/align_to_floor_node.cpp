@@ -1,12 +1,12 @@
 // map.align_to_floor — camera poses re-expressed in a map frame standing on the floor.
 #include <optional>
 
-#include "floor_map_frame.h"
+#include "algorithms/floor_map_frame.h"
+#include "homesight/node.h"
 #include "homesight/params.h"
+#include "homesight/registry.h"
 #include "homesight/types/frame.h"
 #include "homesight/types/geometry.h"
-#include "node_support.h"
-#include "registration.h"
 
 namespace homesight::fusion {
 namespace {

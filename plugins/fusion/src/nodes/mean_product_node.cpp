@@ -1,9 +1,9 @@
 // fusion.mean and fusion.product — real-valued score fusion (network softmax, or a network and a
 // nearest-neighbour vote combined), with optional per-input weights.
+#include "algorithms/multimodal.h"
 #include "homesight/params.h"
-#include "multimodal.h"
-#include "node_support.h"
-#include "registration.h"
+#include "homesight/registry.h"
+#include "nodes/node_support.h"
 
 namespace homesight::fusion {
 namespace {

@@ -3,10 +3,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 
-#include "fusion_fixtures.h"
+#include "../fusion/fusion_fixtures.h"
 #include "homesight/types/semantic_map.h"
-#include "map_render.h"
-#include "view_decision.h"
+#include "algorithms/map_render.h"
+#include "algorithms/view_decision.h"
 
 using namespace homesight;
 using namespace homesight::fusiontest;

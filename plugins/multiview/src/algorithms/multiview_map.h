@@ -9,7 +9,7 @@
 #include "homesight/json.h"
 #include "homesight/types/scores.h"
 #include "homesight/types/semantic_map.h"
-#include "score_math.h"
+#include "algorithms/score_math.h"
 
 namespace homesight::fusion {
 

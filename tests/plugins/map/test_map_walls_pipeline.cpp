@@ -5,7 +5,7 @@
 #include <array>
 #include <map>
 
-#include "ground_truth.h"
+#include "algorithms/ground_truth.h"
 #include "homesight/runtime/executor.h"
 #include "homesight/runtime/graph.h"
 #include "test_support.h"

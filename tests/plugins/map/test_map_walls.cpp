@@ -3,9 +3,9 @@
 #include <cmath>
 #include <limits>
 
-#include "fusion_fixtures.h"
+#include "../fusion/fusion_fixtures.h"
 #include "homesight/types/geometry.h"
-#include "map_walls.h"
+#include "algorithms/map_walls.h"
 
 using namespace homesight;
 using namespace homesight::fusiontest;

@@ -13,8 +13,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <set>
 
-#include "fusion_fixtures.h"
-#include "ground_truth.h"
+#include "../fusion/fusion_fixtures.h"
+#include "algorithms/ground_truth.h"
 #include "homesight/node.h"
 #include "homesight/params.h"
 #include "homesight/runtime/executor.h"

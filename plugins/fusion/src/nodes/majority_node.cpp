@@ -1,8 +1,8 @@
 // fusion.majority — thesis §6.3.3, figure 6-4: majority vote of the per-feature 0/1 answers.
+#include "algorithms/multimodal.h"
 #include "homesight/params.h"
-#include "multimodal.h"
-#include "node_support.h"
-#include "registration.h"
+#include "homesight/registry.h"
+#include "nodes/node_support.h"
 
 namespace homesight::fusion {
 namespace {

@@ -1,8 +1,8 @@
 // multiview.position (thesis §5.5): association by position in the map, point-count weighting.
-#include "fusion_fixtures.h"
+#include "../fusion/fusion_fixtures.h"
 #include "homesight/types/detection.h"
 #include "homesight/types/semantic_map.h"
-#include "view_decision.h"
+#include "algorithms/view_decision.h"
 
 using namespace homesight;
 using namespace homesight::fusiontest;

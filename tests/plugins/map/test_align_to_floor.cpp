@@ -2,8 +2,8 @@
 // the floor, so multi-view association works on the floor plane.
 #include <cmath>
 
-#include "floor_map_frame.h"
-#include "fusion_fixtures.h"
+#include "algorithms/floor_map_frame.h"
+#include "../fusion/fusion_fixtures.h"
 #include "homesight/types/geometry.h"
 #include "homesight/types/semantic_map.h"
 
