@@ -1,5 +1,10 @@
 #include "homesight/registry.h"
 
+#include <iostream>
+#include <mutex>
+#include <set>
+
+#include "homesight/alias.h"
 #include "shared_types.h"
 
 namespace homesight {
@@ -45,9 +50,72 @@ void Registry::add_type(TypeOps ops) {
   types_.emplace(ops.name, std::move(ops));
 }
 
+// Aliases (homesight/alias.h). The old name is an entry of nodes_ without a factory (so
+// Registry's layout, which plugins compile against, stays as it is); which type it names is kept
+// here, for the process: an alias is a fact of the plugin's code, the same in every registry.
+namespace {
+std::mutex alias_mutex;
+std::map<std::string, std::string> alias_targets;  // old name -> new name
+std::set<std::string> aliases_warned;
+thread_local bool quiet_alias_lookup = false;  // node_aliases() looks them up without the warning
+
+std::string alias_target(const std::string& old_type) {
+  const std::lock_guard<std::mutex> lock(alias_mutex);
+  auto it = alias_targets.find(old_type);
+  return it == alias_targets.end() ? std::string() : it->second;
+}
+
+// Once per old name and process: loading and running a pipeline looks its types up many times.
+void warn_deprecated(const std::string& old_type, const std::string& new_type) {
+  const std::lock_guard<std::mutex> lock(alias_mutex);
+  if (!aliases_warned.insert(old_type).second) return;
+  std::cerr << "warning: node type '" << old_type << "' is deprecated; use '" << new_type << "'\n";
+}
+}  // namespace
+
+void alias_node(Registry& r, const std::string& old_type, const std::string& new_type) {
+  quiet_alias_lookup = true;
+  const bool taken = r.find_node(old_type) != nullptr;
+  quiet_alias_lookup = false;
+  if (taken) {  // add_node reports the name registered twice, and the alias is not kept
+    Contract c;
+    c.set_type(old_type);
+    r.add_node(std::move(c), {});
+    return;
+  }
+  {
+    const std::lock_guard<std::mutex> lock(alias_mutex);
+    alias_targets[old_type] = new_type;
+  }
+  Contract c;
+  c.set_type(old_type);
+  c.doc("deprecated name of " + new_type);
+  r.add_node(std::move(c), {});
+}
+
+std::vector<std::pair<std::string, std::string>> node_aliases(const Registry& r) {
+  std::map<std::string, std::string> all;
+  {
+    const std::lock_guard<std::mutex> lock(alias_mutex);
+    all = alias_targets;
+  }
+  std::vector<std::pair<std::string, std::string>> out;
+  quiet_alias_lookup = true;
+  for (const auto& [from, to] : all)
+    if (const NodeType* t = r.find_node(from); t && t->contract.type() == to) out.emplace_back(from, to);
+  quiet_alias_lookup = false;
+  return out;
+}
+
 const NodeType* Registry::find_node(const std::string& type) const {
   auto it = nodes_.find(type);
-  return it == nodes_.end() ? nullptr : &it->second;
+  if (it == nodes_.end()) return nullptr;
+  if (it->second.factory) return &it->second;
+  const std::string target = alias_target(type);
+  auto to = target.empty() ? nodes_.end() : nodes_.find(target);
+  if (to == nodes_.end() || !to->second.factory) return nullptr;  // an alias of a type not loaded
+  if (!quiet_alias_lookup) warn_deprecated(type, target);
+  return &to->second;
 }
 const ComponentType* Registry::find_component(const std::string& kind, const std::string& name) const {
   auto it = components_.find(kind + "/" + name);
@@ -60,7 +128,8 @@ const TypeOps* Registry::find_type(const std::string& name) const {
 
 std::vector<std::string> Registry::node_types() const {
   std::vector<std::string> out;
-  for (const auto& [k, v] : nodes_) out.push_back(k);
+  for (const auto& [k, v] : nodes_)
+    if (v.factory) out.push_back(k);  // not the aliases
   return out;
 }
 std::vector<std::string> Registry::component_names(const std::string& kind) const {

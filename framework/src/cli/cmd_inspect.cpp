@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "cli.h"
+#include "homesight/alias.h"
 #include "homesight/json.h"
 
 namespace homesight::cli {
@@ -184,6 +185,12 @@ int cmd_inspect(Args& args, const std::vector<std::string>& plugin_dirs) {
     for (const ComponentType* c : comps)
       std::cout << "  " << c->kind << "/" << c->name << "  [plugin " << c->plugin << "]\n      " << c->doc << "\n";
   }
+  // Old node type names that still load (homesight/alias.h), in the full listing only.
+  if (pos.empty())
+    if (const auto aliases = node_aliases(r); !aliases.empty()) {
+      std::cout << "deprecated names:\n";
+      for (const auto& [from, to] : aliases) std::cout << "  " << from << " -> " << to << "\n";
+    }
   return kExitOk;
 }
 

@@ -51,6 +51,7 @@ void Loader::validate(Graph& g) {
       check_keys(s, "source", kSourceKeys);
       if (const YNode* t = s.body.find("type"); t && t->is_scalar()) c.type = t->text;
       if (const NodeType* t = check_type(s, true)) {
+        c.type = t->contract.type();  // a deprecated alias becomes the type it names
         c.node_type = t;
         std::map<std::string, SourceLocation> unused;
         c.params = check_stanza_params(s, "source", *t, unused, c.explicit_params);
@@ -77,6 +78,7 @@ void Loader::validate(Graph& g) {
     check_keys(s, "node", kNodeKeys);
     if (const YNode* t = s.body.find("type"); t && t->is_scalar()) n.type = t->text;
     if (const NodeType* t = check_type(s, false)) {
+      n.type = t->contract.type();  // a deprecated alias becomes the type it names
       n.node_type = t;
       n.params = check_stanza_params(s, "node", *t, n.param_locations, n.explicit_params);
     }
