@@ -1,4 +1,4 @@
-// Frames per second io.rosbag reads from a bag: BagSource::read (fetch the colour, depth and
+// Frames per second ros.bag reads from a bag: BagSource::read (fetch the colour, depth and
 // CameraInfo messages, deserialise, back-project to the organized cloud, pose from /tf) on the
 // five slambook joinMap views cycled into a 50-frame bag at 10 Hz, on 1 and 2 threads.
 //   build-bench/bin/bench_rosbag                       # the benchmark (BENCHMARKS.md, "ROS 1")
@@ -24,8 +24,8 @@ int main() {
 #include <fstream>
 #include <vector>
 
-#include "bag/bag_source.h"
-#include "formats/images.h"
+#include "algorithms/bag/bag_source.h"
+#include "algorithms/formats/images.h"
 
 namespace {
 
@@ -104,7 +104,7 @@ Fixture& fixture() {
   return f;
 }
 
-// One frame per iteration; the threads share one BagSource (as io.rosbag's samples do) and
+// One frame per iteration; the threads share one BagSource (as ros.bag's samples do) and
 // take the frames in turn.
 void BM_ReadFrame(benchmark::State& state) {
   Fixture& f = fixture();

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <string>
 
-#include "formats/pcd.h"
+#include "algorithms/formats/pcd.h"
 #include "fuzz_util.h"
 #include "homesight/error.h"
 #include "homesight/registry.h"

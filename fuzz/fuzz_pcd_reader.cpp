@@ -1,4 +1,4 @@
-// The PCD reader (plugins/io/src/formats/pcd.cpp): any bytes → an XYZRGBA cloud with as many
+// The PCD reader (plugins/io/src/algorithms/formats/pcd.cpp): any bytes → an XYZRGBA cloud with as many
 // points as its header says, or a data Error naming the file. A cloud that loads is written
 // back (binary) and must load again with the same size.
 #include <cstddef>
@@ -6,7 +6,7 @@
 #include <exception>
 #include <string>
 
-#include "formats/pcd.h"
+#include "algorithms/formats/pcd.h"
 #include "fuzz_util.h"
 #include "homesight/error.h"
 

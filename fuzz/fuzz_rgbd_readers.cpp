@@ -1,4 +1,4 @@
-// The RGB-D readers (plugins/io/src/formats/images.cpp, poses.cpp, rgbd_layouts.cpp). The first
+// The RGB-D readers (plugins/io/src/algorithms/formats/images.cpp, poses.cpp, rgbd_layouts.cpp). The first
 // byte chooses what the rest is:
 //   0  a colour image (PNG/JPEG/...) → load_color, back-projected against a flat depth image
 //   1  a depth image → load_depth, back-projected against a grey colour image
@@ -15,9 +15,9 @@
 #include <opencv2/core.hpp>
 #include <string>
 
-#include "formats/images.h"
-#include "formats/poses.h"
-#include "formats/rgbd_layouts.h"
+#include "algorithms/formats/images.h"
+#include "algorithms/formats/poses.h"
+#include "algorithms/formats/rgbd_layouts.h"
 #include "fuzz_util.h"
 #include "homesight/error.h"
 

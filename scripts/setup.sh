@@ -8,7 +8,7 @@ packages=(g++ cmake ninja-build pkg-config ccache
   libpcl-dev libopencv-dev libyaml-cpp-dev libboost-dev libboost-filesystem-dev libflann-dev
   doctest-dev libeigen3-dev libbenchmark-dev nlohmann-json3-dev
   chromium  # headless, for tests/framework/test_report_browser.cpp (skipped without it)
-  # ROS 1 (plugins/ros: io.rosbag, `homesight bag`, `homesight ros`; tests/plugins/ros skip without it)
+  # ROS 1 (plugins/ros: ros.bag, `homesight bag`, `homesight ros`; tests/plugins/ros skip without it)
   ros-core-dev librosbag-dev libsensor-msgs-dev libvisualization-msgs-dev libnav-msgs-dev
   libtf2-msgs-dev libtf2-dev libtf2-ros-dev libpcl-conversions-dev python3-rosbag python3-roslaunch)
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # bench/ros: what the ROS 1 side costs (BENCHMARKS.md, "ROS 1").
-#  1. Frames per second io.rosbag reads from a bag (bench_rosbag, Google Benchmark, 1 and 2 threads).
+#  1. Frames per second ros.bag reads from a bag (bench_rosbag, Google Benchmark, 1 and 2 threads).
 #  2. End-to-end latency of the live node: `homesight ros` on pipelines/real_livingroom.yaml with an
-#     io.rosbag source (the topics), fed by `rosbag play` of a 50-frame bag at 10 Hz (the five
+#     ros.bag source (the topics), fed by `rosbag play` of a 50-frame bag at 10 Hz (the five
 #     joinMap views cycled), on 1 and 2 threads; latency = message receipt (the colour image) to
 #     the frame's markers published (live.json: median, p95), plus frames dropped when behind.
 # A roscore of its own on a free loopback port; everything is torn down at exit.
@@ -17,18 +17,18 @@ rm -rf "$out"
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 
-echo "== io.rosbag: frames read per second"
+echo "== ros.bag: frames read per second"
 "$bench_bin/bench_rosbag" --benchmark_counters_tabular=true
 
 bag="$out/joinMap50.bag"
 "$bench_bin/bench_rosbag" --write-bag "$bag" 50
-# The living-room pipeline with its source swapped for io.rosbag on that bag.
+# The living-room pipeline with its source swapped for ros.bag on that bag.
 python3 - "$bag" "$out/livingroom_bag.yaml" <<'PY'
 import re, sys
 bag, dst = sys.argv[1], sys.argv[2]
 y = open("pipelines/real_livingroom.yaml").read()
 y, n = re.subn(r"    type: io.rgbd\n(?:    #.*\n)*    params: .*\n",
-           "    type: io.rosbag\n    params: {path: '%s', color_topic: /camera/rgb/image_color, "
+           "    type: ros.bag\n    params: {path: '%s', color_topic: /camera/rgb/image_color, "
            "depth_topic: /camera/depth_registered/image_raw, info_topic: /camera/rgb/camera_info, "
            "world_frame: world}\n" % bag, y)
 assert n == 1, "bench/ros: the io.rgbd source of pipelines/real_livingroom.yaml was not found"

@@ -1,9 +1,9 @@
-# The ros plugin (io.rosbag) and the `homesight bag` / `homesight ros` commands, built only when
+# The ros plugin (ros.bag) and the `homesight bag` / `homesight ros` commands, built only when
 # Debian's ROS 1 packages are installed (scripts/setup.sh installs them). Without them the rest of
 # homesight builds as before, and the ROS tests skip.
 option(HOMESIGHT_ROS "Build the ROS 1 plugin and commands when the packages are found" ON)
 if(NOT HOMESIGHT_ROS)
-  message(STATUS "homesight: ROS 1 support off (HOMESIGHT_ROS=OFF); io.rosbag, `homesight bag` and `homesight ros` are not built")
+  message(STATUS "homesight: ROS 1 support off (HOMESIGHT_ROS=OFF); ros.bag, `homesight bag` and `homesight ros` are not built")
   return()
 endif()
 find_package(PkgConfig QUIET)
@@ -49,28 +49,27 @@ foreach(h sensor_msgs/Image.h sensor_msgs/CameraInfo.h sensor_msgs/PointCloud2.h
 endforeach()
 if(homesight_ros_missing)
   string(REPLACE ";" ", " what "${homesight_ros_missing}")
-  message(STATUS "homesight: ROS 1 not found (missing: ${what}); io.rosbag, `homesight bag` and "
+  message(STATUS "homesight: ROS 1 not found (missing: ${what}); ros.bag, `homesight bag` and "
                  "`homesight ros` are not built. scripts/setup.sh installs the Debian packages.")
   return()
 endif()
-message(STATUS "homesight: ROS 1 found; building io.rosbag, `homesight bag` and `homesight ros`")
+message(STATUS "homesight: ROS 1 found; building ros.bag, `homesight bag` and `homesight ros`")
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 # Bag reading, message conversion, the tf lookups and the live node's subscriptions and messages
-# (src/live/) as a static library: the plugin, the CLI commands and the tests link it. It reuses the io plugin's back-projection and pose helpers
-# (homesight_io_internals, a static library), so a bag frame is built exactly as io.rgbd builds one.
-file(GLOB ros_internal_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/bag/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/live/*.cpp)
-homesight_add_plugin_internals(ros SOURCES ${ros_internal_sources}
-  LIBS homesight_io_internals PkgConfig::HOMESIGHT_ROS ${HOMESIGHT_ROSBAG_STORAGE_LIB} ${HOMESIGHT_ROSLZ4_LIB} ${OpenCV_LIBS})
+# (src/algorithms/bag, src/algorithms/live) as the static library homesight_ros_internals: the
+# plugin (src/nodes, src/plugin.cpp), the CLI commands and the tests link it. It reuses the io
+# plugin's back-projection and pose helpers (homesight_io_internals, a static library), so a bag
+# frame is built exactly as io.rgbd builds one.
+homesight_add_template_plugin(ros
+  INTERNALS_LIBS homesight_io_internals PkgConfig::HOMESIGHT_ROS ${HOMESIGHT_ROSBAG_STORAGE_LIB} ${HOMESIGHT_ROSLZ4_LIB} ${OpenCV_LIBS})
 target_include_directories(homesight_ros_internals SYSTEM PUBLIC ${HOMESIGHT_ROSBAG_INCLUDE} ${homesight_ros_nested_includes}
   ${HOMESIGHT_ROS_MSGS_INCLUDE} ${HOMESIGHT_PCL_CONVERSIONS_INCLUDE} ${OpenCV_INCLUDE_DIRS})
 # Tests that link the internals compile their ROS parts only with this.
 target_compile_definitions(homesight_ros_internals PUBLIC HOMESIGHT_WITH_ROS=1)
 
-homesight_add_plugin(ros SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/plugin.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/rosbag_reader.cpp
-  LIBS homesight_ros_internals)
-
-# The commands are compiled into the homesight program (framework/src/cli dispatches to them when
+# The commands, and the ros.live source node that only `homesight ros` registers (src/cli), are
+# compiled into the homesight program (framework/src/cli dispatches to them when
 # HOMESIGHT_WITH_ROS is defined).
 file(GLOB ros_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 target_sources(homesight PRIVATE ${ros_cli_sources})

@@ -28,7 +28,7 @@ commands:
   merge DIR...       join a sweep's shard directories into table.csv and table.md
   report DIR         write DIR/report.html about a run or sweep directory (self-contained HTML)
   bag BAG            list a ROS 1 bag's topics, types, counts and rates (builds with ROS only)
-  ros PIPELINE       run a pipeline as a live ROS 1 node on its io.rosbag source's topics (ROS only)
+  ros PIPELINE       run a pipeline as a live ROS 1 node on its ros.bag source's topics (ROS only)
 
 options (before or after the command):
   --plugin-path DIR  look for plugins (libhomesight_*.so) in DIR too (repeatable)

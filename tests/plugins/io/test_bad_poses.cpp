@@ -4,7 +4,7 @@
 // they can name by line.
 #include <pcl/io/pcd_io.h>
 
-#include "formats/poses.h"
+#include "algorithms/formats/poses.h"
 #include "homesight/runtime/executor.h"
 #include "homesight/runtime/graph.h"
 #include "io_test_util.h"

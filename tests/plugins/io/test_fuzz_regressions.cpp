@@ -7,7 +7,7 @@
 #include <cstring>
 #include <string>
 
-#include "formats/pcd.h"
+#include "algorithms/formats/pcd.h"
 #include "homesight/error.h"
 #include "test_support.h"
 

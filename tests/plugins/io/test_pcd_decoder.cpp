@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <random>
 
-#include "formats/pcd.h"
+#include "algorithms/formats/pcd.h"
 #include "homesight/types/frame.h"
 #include "test_support.h"
 

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "formats/pcd.h"
+#include "algorithms/formats/pcd.h"
 #include "homesight/error.h"
 #include "homesight/json.h"
 #include "test_support.h"

@@ -6,7 +6,7 @@
 #include <csignal>
 #include <filesystem>
 
-#include "formats/pcd.h"
+#include "algorithms/formats/pcd.h"
 #include "homesight/types/segment.h"
 #include "io_test_util.h"
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "formats/images.h"
+#include "algorithms/formats/images.h"
 #include "homesight/error.h"
 #include "homesight/harness.h"
 #include "homesight/types/frame.h"
@@ -107,13 +107,13 @@ inline void write_joinmap_bag(const std::string& path, const BagOptions& o = {})
   bag.close();
 }
 
-// The io.rosbag parameters for that bag, plus `extra` (YAML flow mapping entries).
+// The ros.bag parameters for that bag, plus `extra` (YAML flow mapping entries).
 inline std::string bag_params(const std::string& bag, const std::string& extra = "") {
   return "{path: '" + bag + "', color_topic: " + kColor + ", depth_topic: " + kDepth + ", info_topic: " + kInfo +
          ", world_frame: world" + (extra.empty() ? "" : ", " + extra) + "}";
 }
 
-// pipelines/real_livingroom.yaml with its io.rgbd source replaced by io.rosbag on `bag`
+// pipelines/real_livingroom.yaml with its io.rgbd source replaced by ros.bag on `bag`
 // (everything after the source untouched), written to `yaml_path`.
 inline void write_livingroom_bag_pipeline(const std::string& bag, const std::string& yaml_path) {
   std::string yaml = homesight::test::read_file(homesight::test::source_dir() + "/pipelines/real_livingroom.yaml");
@@ -122,7 +122,7 @@ inline void write_livingroom_bag_pipeline(const std::string& bag, const std::str
   REQUIRE(at != std::string::npos);
   const auto params_end = yaml.find('\n', yaml.find("    params:", at));
   REQUIRE(params_end != std::string::npos);
-  yaml.replace(at, params_end + 1 - at, "    type: io.rosbag\n    params: " + bag_params(bag) + "\n");
+  yaml.replace(at, params_end + 1 - at, "    type: ros.bag\n    params: " + bag_params(bag) + "\n");
   homesight::test::write_file(yaml_path, yaml);
 }
 

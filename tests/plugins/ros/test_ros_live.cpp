@@ -16,8 +16,8 @@ TEST_CASE("homesight ros (skipped: built without ROS 1)") {
 #include <map>
 #include <mutex>
 
-#include "bag/convert.h"
-#include "live/messages.h"
+#include "algorithms/bag/convert.h"
+#include "algorithms/live/messages.h"
 #include "ros_master.h"
 
 using namespace homesight;
@@ -65,11 +65,11 @@ std::vector<const visualization_msgs::Marker*> of_ns(const visualization_msgs::M
 
 }  // namespace
 
-TEST_CASE("homesight ros refuses a pipeline without an io.rosbag run source, and says when there is no master") {
+TEST_CASE("homesight ros refuses a pipeline without a ros.bag run source, and says when there is no master") {
   const auto folder = test::run_cli({"ros", test::source_dir() + "/pipelines/real_livingroom.yaml"});
   CHECK(folder.exit_code == 2);
   CHECK(contains(folder.err, "real_livingroom.yaml:"));
-  CHECK(contains(folder.err, "needs an io.rosbag run source"));
+  CHECK(contains(folder.err, "needs a ros.bag run source"));
   CHECK(contains(folder.err, "'test' is io.rgbd"));
   if (joinmap().empty()) return;
   test::TempDir tmp("homesight-ros-nomaster");

@@ -12,7 +12,7 @@ TEST_CASE("homesight ros messages (skipped: built without ROS 1)") {
 #include <pcl/point_types.h>
 #include <pcl_conversions/pcl_conversions.h>
 
-#include "live/messages.h"
+#include "algorithms/live/messages.h"
 
 using namespace homesight;
 using visualization_msgs::Marker;

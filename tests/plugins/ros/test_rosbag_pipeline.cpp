@@ -1,4 +1,4 @@
-// pipelines/real_livingroom.yaml with its folder source replaced by io.rosbag reading the same
+// pipelines/real_livingroom.yaml with its folder source replaced by ros.bag reading the same
 // five views from a bag: the same semantic map (objects, positions, views per object).
 #include "ros_test_util.h"
 #include "test_support.h"

@@ -1,18 +1,18 @@
-// io.rosbag on a bag written from the five posed slambook views: the same frames and poses as
+// ros.bag on a bag written from the five posed slambook views: the same frames and poses as
 // io.rgbd reading the folder, depth in mm and in metres, colour and depth out of step within the
 // tolerance, frame_step / start / duration, and errors naming the topic and stamp.
 #include "ros_test_util.h"
 #include "test_support.h"
 
 #ifndef HOMESIGHT_WITH_ROS
-TEST_CASE("io.rosbag (skipped: built without ROS 1)") {
+TEST_CASE("ros.bag (skipped: built without ROS 1)") {
   MESSAGE("ROS 1 packages were not found at configure time; scripts/setup.sh installs them. Skipping the ROS tests.");
 }
 #else
 #include <cmath>
 #include <opencv2/core.hpp>
 
-#include "bag/bag_source.h"
+#include "algorithms/bag/bag_source.h"
 
 using namespace rostest;
 using homesight::ErrorCategory;
@@ -52,7 +52,7 @@ void check_same_frame(const Frame& a, const Frame& b) {
 
 }  // namespace
 
-TEST_CASE("io.rosbag gives io.rgbd's frames and poses on the same images") {
+TEST_CASE("ros.bag gives io.rgbd's frames and poses on the same images") {
   if (joinmap().empty()) {
     MESSAGE("real data not found; skipping");
     return;
@@ -62,7 +62,7 @@ TEST_CASE("io.rosbag gives io.rgbd's frames and poses on the same images") {
   write_joinmap_bag(bag);
 
   NodeHarness folder = rgbd_folder();
-  NodeHarness reader(registry(), "io.rosbag", bag_params(bag));
+  NodeHarness reader(registry(), "ros.bag", bag_params(bag));
   const auto fs = enumerate(folder);
   const auto bs = enumerate(reader);
   REQUIRE(bs.size() == 5);
@@ -83,7 +83,7 @@ TEST_CASE("io.rosbag gives io.rgbd's frames and poses on the same images") {
   SUBCASE("depth in metres (32FC1) and depth 10 ms after colour give the same frames") {
     const std::string bag2 = tmp / "metres.bag";
     write_joinmap_bag(bag2, {0.01, "32FC1", true});
-    NodeHarness r2(registry(), "io.rosbag", bag_params(bag2));
+    NodeHarness r2(registry(), "ros.bag", bag_params(bag2));
     const auto s2 = enumerate(r2);
     REQUIRE(s2.size() == 5);
     const Frame a = read_one(r2, s2[3]);
@@ -96,7 +96,7 @@ TEST_CASE("io.rosbag gives io.rgbd's frames and poses on the same images") {
         ++differ;
     CHECK(differ == 0);
     // Beyond the tolerance each colour image has no depth partner: a data error per sample.
-    NodeHarness tight(registry(), "io.rosbag", bag_params(bag2, "sync_tolerance: 0.005"));
+    NodeHarness tight(registry(), "ros.bag", bag_params(bag2, "sync_tolerance: 0.005"));
     const auto s3 = enumerate(tight);
     REQUIRE(s3.size() == 5);
     const Error e = error_of([&] { read_one(tight, s3[1]); });
@@ -107,11 +107,11 @@ TEST_CASE("io.rosbag gives io.rgbd's frames and poses on the same images") {
   }
 
   SUBCASE("frame_step, start and duration pick stamps") {
-    NodeHarness step(registry(), "io.rosbag", bag_params(bag, "frame_step: 2"));
+    NodeHarness step(registry(), "ros.bag", bag_params(bag, "frame_step: 2"));
     const auto s = enumerate(step);
     REQUIRE(s.size() == 3);
     CHECK(s[1].id == "1001.000000000");
-    NodeHarness window(registry(), "io.rosbag", bag_params(bag, "start: 0.6, duration: 1.0"));
+    NodeHarness window(registry(), "ros.bag", bag_params(bag, "start: 0.6, duration: 1.0"));
     const auto w = enumerate(window);
     REQUIRE(w.size() == 2);
     CHECK(w[0].id == "1001.000000000");
@@ -119,14 +119,14 @@ TEST_CASE("io.rosbag gives io.rgbd's frames and poses on the same images") {
   }
 
   SUBCASE("without world_frame there are no poses") {
-    NodeHarness r(registry(), "io.rosbag",
+    NodeHarness r(registry(), "ros.bag",
                   std::string("{path: '") + bag + "', color_topic: " + kColor + ", depth_topic: " + kDepth + ", info_topic: " + kInfo + "}");
     const auto s = enumerate(r);
     CHECK_FALSE(read_one(r, s[0]).has_pose);
   }
 }
 
-TEST_CASE("io.rosbag: unknown topics are config errors listing the bag's topics; bad messages fail their sample") {
+TEST_CASE("ros.bag: unknown topics are config errors listing the bag's topics; bad messages fail their sample") {
   if (joinmap().empty()) {
     MESSAGE("real data not found; skipping");
     return;
@@ -136,7 +136,7 @@ TEST_CASE("io.rosbag: unknown topics are config errors listing the bag's topics;
   write_joinmap_bag(bag, {0.0, "bad", true});
 
   {
-    NodeHarness r(registry(), "io.rosbag",
+    NodeHarness r(registry(), "ros.bag",
                   std::string("{path: '") + bag + "', color_topic: /camera/rgb/image_raw, depth_topic: " + kDepth + ", info_topic: " + kInfo + "}");
     const Error e = error_of([&] { enumerate(r); });
     CHECK(e.category() == ErrorCategory::Config);
@@ -146,21 +146,21 @@ TEST_CASE("io.rosbag: unknown topics are config errors listing the bag's topics;
     CHECK(contains(e.what(), "/tf (tf2_msgs/TFMessage)"));
   }
   {
-    NodeHarness r(registry(), "io.rosbag",
+    NodeHarness r(registry(), "ros.bag",
                   std::string("{path: '") + bag + "', color_topic: " + kInfo + ", depth_topic: " + kDepth + ", info_topic: " + kInfo + "}");
     const Error e = error_of([&] { enumerate(r); });
     CHECK(e.category() == ErrorCategory::Config);
     CHECK(contains(e.what(), "is sensor_msgs/CameraInfo, not sensor_msgs/Image"));
   }
   {
-    NodeHarness r(registry(), "io.rosbag", bag_params(tmp / "missing.bag"));
+    NodeHarness r(registry(), "ros.bag", bag_params(tmp / "missing.bag"));
     const Error e = error_of([&] { enumerate(r); });
     CHECK(e.category() == ErrorCategory::Config);
     CHECK(e.param() == "path");
   }
   {
     // The third view's depth message has an encoding nobody can read: only that sample fails.
-    NodeHarness r(registry(), "io.rosbag", bag_params(bag));
+    NodeHarness r(registry(), "ros.bag", bag_params(bag));
     const auto s = enumerate(r);
     REQUIRE(s.size() == 5);
     CHECK(read_one(r, s[1]).cloud);
@@ -173,7 +173,7 @@ TEST_CASE("io.rosbag: unknown topics are config errors listing the bag's topics;
   }
   {
     // tf asked for a frame the bag's /tf does not have: each sample's data error names /tf.
-    NodeHarness r(registry(), "io.rosbag", bag_params(bag, "camera_frame: base_link"));
+    NodeHarness r(registry(), "ros.bag", bag_params(bag, "camera_frame: base_link"));
     const auto s = enumerate(r);
     const Error e = error_of([&] { read_one(r, s[0]); });
     CHECK(e.category() == ErrorCategory::Data);
@@ -259,7 +259,7 @@ void write_small_bag(const std::string& path) {
 
 }  // namespace
 
-TEST_CASE("io.rosbag interpolates /tf and odometry at the image stamp; PointCloud2 topics") {
+TEST_CASE("ros.bag interpolates /tf and odometry at the image stamp; PointCloud2 topics") {
   homesight::test::TempDir tmp("homesight-rosbag-small");
   const std::string bag = tmp / "small.bag";
   write_small_bag(bag);
@@ -268,7 +268,7 @@ TEST_CASE("io.rosbag interpolates /tf and odometry at the image stamp; PointClou
   // Halfway in time: halfway along x, 45° about z.
   const Eigen::AngleAxisd half(M_PI / 4, Eigen::Vector3d::UnitZ());
   {
-    NodeHarness r(registry(), "io.rosbag", "{" + images + ", world_frame: map}");
+    NodeHarness r(registry(), "ros.bag", "{" + images + ", world_frame: map}");
     const auto s = enumerate(r);
     REQUIRE(s.size() == 1);
     CHECK(s[0].id == "1.250000000");
@@ -286,7 +286,7 @@ TEST_CASE("io.rosbag interpolates /tf and odometry at the image stamp; PointClou
   }
   {
     // The camera 0.3 m above the base, looking along the base's x axis.
-    NodeHarness r(registry(), "io.rosbag", "{" + images + ", odom_topic: /odom, mounting: [0, 0, 0.3, -0.5, 0.5, -0.5, 0.5]}");
+    NodeHarness r(registry(), "ros.bag", "{" + images + ", odom_topic: /odom, mounting: [0, 0, 0.3, -0.5, 0.5, -0.5, 0.5]}");
     const auto s = enumerate(r);
     const Frame f = read_one(r, s[0]);
     REQUIRE(f.has_pose);
@@ -303,7 +303,7 @@ TEST_CASE("io.rosbag interpolates /tf and odometry at the image stamp; PointClou
     CHECK(z.y() == doctest::Approx(std::sin(M_PI / 4)));
   }
   {
-    NodeHarness r(registry(), "io.rosbag", std::string("{path: '") + bag + "', cloud_topic: /camera/points, info_topic: " + kInfo + "}");
+    NodeHarness r(registry(), "ros.bag", std::string("{path: '") + bag + "', cloud_topic: /camera/points, info_topic: " + kInfo + "}");
     const auto s = enumerate(r);
     REQUIRE(s.size() == 1);
     const Frame f = read_one(r, s[0]);
@@ -316,5 +316,22 @@ TEST_CASE("io.rosbag interpolates /tf and odometry at the image stamp; PointClou
     CHECK((*f.cloud)[5].r == 200);
     CHECK((*f.cloud)[5].b == 5);
   }
+}
+
+TEST_CASE("io.rosbag, the old name of ros.bag, still loads, and inspect says to use ros.bag") {
+  homesight::test::TempDir tmp("homesight-rosbag-alias");
+  NodeHarness old_name(registry(), "io.rosbag", bag_params(tmp / "missing.bag"));
+  CHECK(old_name.contract().type() == "ros.bag");
+  const Error e = error_of([&] { enumerate(old_name); });
+  CHECK(e.param() == "path");  // the same node: ros.bag's parameters and checks
+
+  const auto one = homesight::test::run_cli({"inspect", "io.rosbag"});
+  CHECK(one.exit_code == 0);
+  CHECK(contains(one.out, "ros.bag  [plugin ros]"));
+  CHECK(contains(one.err, "warning: node type 'io.rosbag' is deprecated; use 'ros.bag'"));
+  const auto all = homesight::test::run_cli({"inspect"});
+  CHECK(all.exit_code == 0);
+  CHECK(contains(all.out, "deprecated names:\n  io.rosbag -> ros.bag\n"));
+  CHECK(!contains(all.out, "io.rosbag  [plugin"));
 }
 #endif

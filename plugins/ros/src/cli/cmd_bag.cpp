@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "bag/bag_source.h"
+#include "algorithms/bag/bag_source.h"
 #include "cli/cli.h"
 #include "homesight/error.h"
 
@@ -13,7 +13,7 @@ namespace {
 const char* kBagUsage = R"(usage: homesight bag BAG
 
 Lists a ROS 1 bag's topics with their message types, message counts and mean rates (from the
-receipt times), and the bag's start, end and duration: the topic names io.rosbag's color_topic,
+receipt times), and the bag's start, end and duration: the topic names ros.bag's color_topic,
 depth_topic, info_topic, cloud_topic and odom_topic take (docs/ros.md).
 Exit 0 ok, 2 when BAG is missing or not a bag.
 )";

@@ -1,5 +1,5 @@
 // homesight ros PIPELINE: the pipeline as a live ROS 1 node. It subscribes to the topics the
-// pipeline's io.rosbag run source names, runs each frame through the run phase (trained state as
+// pipeline's ros.bag run source names, runs each frame through the run phase (trained state as
 // `run` gets it: --state DIR, else the cache, else a fit) and publishes the candidates, the
 // semantic map and the candidates' points. SIGINT / SIGTERM end it cleanly: the frames in flight
 // finish and the run directory is written as `run` writes it, plus live.json.
@@ -12,14 +12,14 @@
 #include <iostream>
 #include <thread>
 
-#include "bag/bag_params.h"
+#include "algorithms/bag/bag_params.h"
+#include "algorithms/live/live_feed.h"
+#include "algorithms/live/messages.h"
 #include "cli/cli.h"
 #include "executor/files.h"
 #include "homesight/error.h"
 #include "homesight/runtime/executor.h"
 #include "homesight/runtime/graph.h"
-#include "live/live_feed.h"
-#include "live/messages.h"
 
 namespace homesight::cli {
 
@@ -28,9 +28,9 @@ namespace {
 const char* kRosUsage = R"(usage: homesight ros PIPELINE [options]
 
 Runs PIPELINE as a live ROS 1 node on the master at $ROS_MASTER_URI. Its run source must be an
-io.rosbag source: the live node subscribes to the topics that source names (color_topic +
+ros.bag source: the live node subscribes to the topics that source names (color_topic +
 depth_topic + info_topic, or cloud_topic; poses from /tf with world_frame / camera_frame, or
-odom_topic + mounting), converts each frame exactly as io.rosbag does and runs it through the
+odom_topic + mounting), converts each frame exactly as ros.bag does and runs it through the
 pipeline. Publishes per frame (docs/ros.md has the conventions):
   /homesight/objects   visualization_msgs/MarkerArray  each candidate: box, label, score, centroid
   /homesight/markers   visualization_msgs/MarkerArray  the semantic map's objects with labels
@@ -154,8 +154,8 @@ int cmd_ros(Args& args, const std::vector<std::string>& plugin_dirs) {
   // of the same name still reads its bag).
   const SourceConfig* bag_source = g.find_source(g.settings.run_source);
   if (!bag_source) throw config_error("no run source '" + g.settings.run_source + "' in " + pos[0]);
-  if (bag_source->type != "io.rosbag")
-    throw config_error("homesight ros needs an io.rosbag run source (its parameters name the topics to subscribe to); '" +
+  if (bag_source->type != "ros.bag")
+    throw config_error("homesight ros needs a ros.bag run source (its parameters name the topics to subscribe to); '" +
                        bag_source->name + "' is " + bag_source->type)
         .at(bag_source->location);
   SourceConfig live = *bag_source;
