@@ -44,8 +44,7 @@ TEST_CASE("an alias resolves to the new type, once with a warning naming it, and
   CHECK(t == r.find_node("alias_test.new_name"));
   CHECK(t->contract.type() == "alias_test.new_name");
   CHECK(r.create("alias_test.old_name") != nullptr);
-  CHECK(cerr.text() ==
-        "warning: node type 'alias_test.old_name' is deprecated; use 'alias_test.new_name'\n");  // once
+  CHECK(cerr.text() == "warning: node type 'alias_test.old_name' is deprecated; use 'alias_test.new_name'\n");  // once
 
   const auto types = r.node_types();
   CHECK(std::find(types.begin(), types.end(), "alias_test.new_name") != types.end());

@@ -36,13 +36,13 @@ struct HomesightPluginDescriptor {
 //   HOMESIGHT_PLUGIN("ladder", "1.0.0", register_all)
 #define HOMESIGHT_DECLARE_PART_(PART) void register_##PART(::homesight::Registry& r);
 #define HOMESIGHT_CALL_PART_(PART) register_##PART(r);
-#define HOMESIGHT_PLUGIN_PARTS(NS, FN, LIST)     \
-  namespace NS {                                 \
-  LIST(HOMESIGHT_DECLARE_PART_)                  \
-  }                                              \
-  static void FN(::homesight::Registry& r) {     \
-    using namespace NS;                          \
-    LIST(HOMESIGHT_CALL_PART_)                   \
+#define HOMESIGHT_PLUGIN_PARTS(NS, FN, LIST) \
+  namespace NS {                             \
+  LIST(HOMESIGHT_DECLARE_PART_)              \
+  }                                          \
+  static void FN(::homesight::Registry& r) { \
+    using namespace NS;                      \
+    LIST(HOMESIGHT_CALL_PART_)               \
   }
 
 // Use once per plugin, at namespace scope:

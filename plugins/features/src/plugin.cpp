@@ -3,14 +3,14 @@
 #include "homesight/plugin.h"
 
 // One line per file of src/nodes/ (each defines homesight::features::register_<part>).
-#define FEATURES_PARTS(X) \
-  X(spreading)  /* spreading components: none, linear */ \
-  X(sprh)                 \
-  X(opponent_color)       \
-  X(transformed_rgb)      \
-  X(hue_saturation)       \
-  X(sift_bow)             \
-  X(vfh)                  \
+#define FEATURES_PARTS(X)                               \
+  X(spreading) /* spreading components: none, linear */ \
+  X(sprh)                                               \
+  X(opponent_color)                                     \
+  X(transformed_rgb)                                    \
+  X(hue_saturation)                                     \
+  X(sift_bow)                                           \
+  X(vfh)                                                \
   X(esf)
 HOMESIGHT_PLUGIN_PARTS(homesight::features, register_features, FEATURES_PARTS)
 

@@ -3,10 +3,10 @@
 #include "homesight/plugin.h"
 
 // One line per file of src/nodes/ (each defines homesight::fusion::register_<part>).
-#define FUSION_PARTS(X) \
-  X(majority)           \
-  X(hierarchical)       \
-  X(mean_product)  /* fusion.mean, fusion.product */ \
+#define FUSION_PARTS(X)                             \
+  X(majority)                                       \
+  X(hierarchical)                                   \
+  X(mean_product) /* fusion.mean, fusion.product */ \
   X(veto)
 HOMESIGHT_PLUGIN_PARTS(homesight::fusion, register_fusion, FUSION_PARTS)
 

@@ -3,9 +3,9 @@
 #include "homesight/plugin.h"
 
 // One line per file of src/nodes/ (each defines homesight::fusion::register_<part>).
-#define MAP_PARTS(X)    \
-  X(semantic_map)       \
-  X(align_to_floor)     \
+#define MAP_PARTS(X) \
+  X(semantic_map)    \
+  X(align_to_floor)  \
   X(map_walls)  // map.walls (+ the MapWalls type)
 HOMESIGHT_PLUGIN_PARTS(homesight::fusion, register_map, MAP_PARTS)
 

@@ -2,8 +2,7 @@
 #include "homesight/plugin.h"
 
 // One line per file of src/nodes/ (each defines homesight::fusion::register_<part>).
-#define MULTIVIEW_PARTS(X) \
-  X(multiview)  // multiview.position, multiview.sectors (+ the ViewDecisions type)
+#define MULTIVIEW_PARTS(X) X(multiview)  // multiview.position, multiview.sectors (+ the ViewDecisions type)
 HOMESIGHT_PLUGIN_PARTS(homesight::fusion, register_multiview_plugin, MULTIVIEW_PARTS)
 
 HOMESIGHT_PLUGIN("multiview", "0.1.0", register_multiview_plugin)
