@@ -15,7 +15,7 @@
 #include "homesight/types/scores.h"
 #include "homesight/types/segment.h"
 #include "test_support.h"
-#include "../../examples/authoring/src/extents.h"
+#include "../../examples/authoring/src/algorithms/extents.h"
 
 using namespace homesight;
 

@@ -1,15 +1,14 @@
 // The plugin's one exported symbol: its descriptor (ABI version, name, version, build tag and
 // the register function the loader calls once).
 #include "homesight/plugin.h"
-#include "ladder.h"
 
-namespace {
-void register_all(homesight::Registry& r) {
-  ladder::register_step1(r);
-  ladder::register_step2(r);
-  ladder::register_step3(r);
-  ladder::register_step4(r);
-}
-}  // namespace
+// The registration list: one line per file of src/nodes/, each of which defines
+// ladder::register_<part> next to what it registers.
+#define LADDER_PARTS(X)                                     \
+  X(step1)  /* ladder.hue_histogram: a stateless node */    \
+  X(step2)  /* metric ladder_canberra: a component */       \
+  X(step3)  /* ladder.nearest_centroid: a trainable node */ \
+  X(step4)  // ladder.Extents, ladder.extent, ladder.size_filter
+HOMESIGHT_PLUGIN_PARTS(ladder, register_all, LADDER_PARTS)
 
 HOMESIGHT_PLUGIN("ladder", "1.0.0", register_all)

@@ -3,10 +3,10 @@
 #include <cmath>
 
 #include "homesight/node.h"
+#include "homesight/registry.h"
 #include "homesight/types/frame.h"
 #include "homesight/types/histogram.h"
 #include "homesight/types/segment.h"
-#include "ladder.h"
 
 namespace ladder {
 namespace {

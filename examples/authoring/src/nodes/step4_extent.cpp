@@ -4,12 +4,12 @@
 #include <cmath>
 #include <limits>
 
-#include "extents.h"
+#include "algorithms/extents.h"
 #include "homesight/node.h"
+#include "homesight/registry.h"
 #include "homesight/serialize.h"
 #include "homesight/types/frame.h"
 #include "homesight/types/segment.h"
-#include "ladder.h"
 
 namespace ladder {
 namespace {

@@ -9,11 +9,11 @@
 
 #include "homesight/components/metric.h"
 #include "homesight/node.h"
+#include "homesight/registry.h"
 #include "homesight/serialize.h"
 #include "homesight/types/frame.h"
 #include "homesight/types/histogram.h"
 #include "homesight/types/scores.h"
-#include "ladder.h"
 
 namespace ladder {
 namespace {

@@ -2,7 +2,7 @@
 // `component:metric` parameter can choose it by name (`metric: ladder_canberra`): the
 // classifiers plugin's classifiers.knn as well as step 3's ladder.nearest_centroid.
 #include "homesight/components/metric.h"
-#include "ladder.h"
+#include "homesight/registry.h"
 
 namespace ladder {
 namespace {
