@@ -54,7 +54,13 @@ PortValues NodeHarness::process() {
   return out;
 }
 
-void NodeHarness::fit(const std::vector<TrainingSample>& samples) { node_->fit(samples); }
+// As a fit pass does: the streaming calls, in sample order, until the node has enough.
+void NodeHarness::fit(const std::vector<TrainingSample>& samples) {
+  node_->fit_start();
+  for (const auto& s : samples)
+    if (!node_->fit_sample(s)) break;
+  node_->fit_finish();
+}
 
 TrainingSample NodeHarness::training_sample(SampleInfo info) const {
   return TrainingSample{std::move(info), PortValues(&contract_->inputs())};

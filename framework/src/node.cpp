@@ -1,6 +1,7 @@
 #include "homesight/node.h"
 
 #include <filesystem>
+#include <utility>
 
 namespace homesight {
 
@@ -39,20 +40,9 @@ std::string ProcessContext::artifact_dir() const {
 
 Node::~Node() = default;
 void Node::configure(const Params&) {}
-// A streaming node called with the whole set (a test, the harness) streams it, so it need not
-// write fit() as well.
-void Node::fit(const std::vector<TrainingSample>& samples) {
-  if (!fit_streams()) return;
-  fit_start();
-  for (const auto& s : samples)
-    if (!fit_sample(s)) break;
-  fit_finish();
-}
-bool Node::fit_streams() const { return false; }
 void Node::fit_start() {}
-bool Node::fit_sample(const TrainingSample&) {
-  throw internal_error("fit_sample() called on a node that does not stream its fit (fit_streams() is false)");
-}
+// A trainable node that overrides nothing learns nothing, but still sees the whole pass.
+bool Node::fit_sample(const TrainingSample&) { return true; }
 void Node::fit_finish() {}
 void Node::save_state(std::ostream&) const {}
 void Node::load_state(std::istream&) {}
@@ -61,5 +51,12 @@ void Node::add_to_report(const SampleInfo&, const Json&) {}
 Json Node::fit_report() const { return nullptr; }
 Json Node::report() { return nullptr; }
 void Node::write_artifacts(const std::string&) {}
+
+void BatchLearner::fit_start() { samples_.clear(); }
+bool BatchLearner::fit_sample(const TrainingSample& sample) {
+  samples_.push_back(sample);
+  return true;
+}
+void BatchLearner::fit_finish() { fit_all(std::exchange(samples_, {})); }
 
 }  // namespace homesight

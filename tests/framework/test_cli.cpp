@@ -83,7 +83,7 @@ TEST_CASE("every subcommand has --help; unknown commands and options are config 
   CHECK(o.exit_code == 2);
 }
 
-TEST_CASE("an error thrown by a plugin's fit() is reported, and the CLI exits cleanly after unloading it") {
+TEST_CASE("an error thrown by a plugin's fit is reported, and the CLI exits cleanly after unloading it") {
   test::TempDir tmp("homesight-cli-fit-error");
   test::write_file(tmp / "p.yaml", R"(pipeline: fit_error
 sources:

@@ -145,7 +145,7 @@ nodes:
   CHECK(s.exit_code() == 3);
 }
 
-TEST_CASE("a streaming node gets every training sample in sample order, one at a time, and no fit()") {
+TEST_CASE("a streaming node gets every training sample in sample order, one at a time") {
   const std::string yaml = R"(
 pipeline: fit_streaming
 sources:
@@ -166,7 +166,6 @@ nodes:
     CHECK(m["in_order"] == true);
     CHECK(m["starts"] == 1);
     CHECK(m["finishes"] == 1);
-    CHECK(m["whole_fits"] == 0);
     CHECK(m["mean"].get<double>() == doctest::Approx(39.0));  // mean of 0, 2, ..., 78
     CHECK(s.results["nodes"]["collect"]["values"][0].get<double>() == doctest::Approx(200.0 - 39.0));
     CHECK(profile_row(tmp / "run", "model")["state"] == "fit");

@@ -36,15 +36,15 @@ class Lister : public Node {
   Json seen_ = Json::array();
 };
 
-// Trainable: counts its training samples in fit(), which its state does not hold.
-class CountingModel : public Node {
+// Trainable: counts its training samples, which its state does not hold.
+class CountingModel : public BatchLearner {
  public:
   static void declare(Contract& c) {
     c.input<testing::Number>("x", "input");
     c.output<testing::Number>("y", "x");
     c.trainable();
   }
-  void fit(const std::vector<TrainingSample>& samples) override { fitted_ = samples.size(); }
+  void fit_all(std::vector<TrainingSample> samples) override { fitted_ = samples.size(); }
   void save_state(std::ostream& os) const override { os << "fitted"; }
   void load_state(std::istream&) override {}
   void process(ProcessContext& ctx) override { ctx.output("y", ctx.input("x")); }

@@ -40,7 +40,6 @@ class NearestCentroid : public Node {
   }
 
   // --- fit: the executor calls fit_start, fit_sample per training sample (in order), fit_finish.
-  bool fit_streams() const override { return true; }
   void fit_start() override {
     sums_.clear();
     histograms_ = unlabelled_ = 0;

@@ -25,6 +25,7 @@ class NodeHarness {
   PortValues process();  // runs one sample; inputs are cleared afterwards
   // What ProcessContext::fitting() says in process() (false, as in a run, until set).
   NodeHarness& fitting(bool on) { fitting_ = on; return *this; }
+  // Fits the node on `samples` through fit_start / fit_sample / fit_finish, as a fit pass does.
   void fit(const std::vector<TrainingSample>& samples);
   std::vector<TrainingSample>& training() { return training_; }
   // Make a TrainingSample with this node's input ports, for fit().

@@ -94,7 +94,7 @@ class ProcessContext {
   Json* report_;
 };
 
-// One training sample as a trainable node sees it in fit().
+// One training sample as a trainable node sees it in fit_sample().
 struct TrainingSample {
   SampleInfo info;
   PortValues inputs;
@@ -107,16 +107,13 @@ class Node {
   virtual void configure(const Params& params);
   virtual void process(ProcessContext& ctx) = 0;
 
-  // Trainable nodes: learn from every training sample's inputs (in sample order), then persist.
-  virtual void fit(const std::vector<TrainingSample>& samples);
-  // Streaming fit, for training sets too big to keep (thousands of frames of 10 MB each): a node
-  // whose fit_streams() is true gets fit_start(), then fit_sample() once per training sample in
-  // sample order, then fit_finish(); the executor never calls its fit() (whose default, for
-  // direct callers such as tests, runs that same loop). It keeps only what its model needs of
-  // each sample, so the executor holds one sample at a time instead of the whole training set.
-  // fit_sample() returns false once the node has seen enough (a floor calibration's first
-  // frames): it is offered no more samples, and a fit pass whose nodes all have enough stops.
-  virtual bool fit_streams() const;
+  // Trainable nodes learn by streaming, for training sets too big to keep (thousands of frames
+  // of 10 MB each): fit_start(), then fit_sample() once per training sample in sample order,
+  // then fit_finish(). A node keeps only what its model needs of each sample, so the executor
+  // holds one sample at a time instead of the whole training set. fit_sample() returns false
+  // once the node has seen enough (a floor calibration's first frames): it is offered no more
+  // samples, and a fit pass whose nodes all have enough stops. A learner that needs every sample
+  // at once derives from BatchLearner instead.
   virtual void fit_start();
   virtual bool fit_sample(const TrainingSample& sample);
   virtual void fit_finish();
@@ -128,7 +125,7 @@ class Node {
   // In the run, once per sample that reached the node (ran, or came from the cache), in sample
   // order, from one thread at a time: the share ProcessContext::report() was given (never null).
   virtual void add_to_report(const SampleInfo& sample, const Json& share);
-  // After fit() / fit_finish(): what fitting found that the state does not hold (samples
+  // After fit_finish(): what fitting found that the state does not hold (samples
   // skipped, ...). It is kept with the cached state and added to report()'s keys in
   // results.json, so a model read from the cache reports what its fit found.
   virtual Json fit_report() const;
@@ -138,6 +135,20 @@ class Node {
   virtual Json report();
   // Artifacts (files) a node wants to write at the end of the run, into `dir`.
   virtual void write_artifacts(const std::string& dir);
+};
+
+// A trainable node that learns from the whole training set at once: the streaming calls gather
+// the samples (their values are shared, not copied) and hand them to fit_all() at the end.
+class BatchLearner : public Node {
+ public:
+  void fit_start() final;
+  bool fit_sample(const TrainingSample& sample) final;
+  void fit_finish() final;
+  // Every training sample that reached the node, in sample order.
+  virtual void fit_all(std::vector<TrainingSample> samples) = 0;
+
+ private:
+  std::vector<TrainingSample> samples_;
 };
 
 // A source enumerates samples, then produces each one's outputs in process() (random access,

@@ -7,7 +7,9 @@
 #include "homesight/registry.h"
 
 // Bump when anything in the SDK headers changes layout or meaning.
-#define HOMESIGHT_ABI_VERSION 3u  // 2: streaming fit (Node::fit_streams); 3: report shares (Node::add_to_report)
+// 2: streaming fit; 3: report shares (Node::add_to_report); 4: one fit API, the streaming one
+// (Node::fit and Node::fit_streams gone, BatchLearner added).
+#define HOMESIGHT_ABI_VERSION 4u
 
 #ifndef HOMESIGHT_PLUGIN_ABI
 #define HOMESIGHT_PLUGIN_ABI HOMESIGHT_ABI_VERSION

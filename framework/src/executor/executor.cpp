@@ -431,18 +431,16 @@ void Executor::fit_wave(const std::vector<std::size_t>& wave) {
   if (to_fit.empty()) return;
   const PhasePlan plan = to_fit.size() == wave.size() ? keys : build_plan(graph_, nodes_, *fit_source_, to_fit, {}, use_cache_);
 
-  // A streaming node sees each training sample as it completes (in sample order) and the sample
-  // is dropped at once; the others get the whole set at the end.
+  // Each node sees each training sample as it completes (in sample order) and the sample is
+  // dropped at once: what a node keeps of it is the node's business.
   struct Target {
     Instance* node;
-    bool streams;
-    std::vector<TrainingSample> training;
     std::chrono::duration<double, std::milli> time{0};
     std::exception_ptr failure;  // thrown by fit_sample: no later sample is offered
     bool enough = false;         // fit_sample said so: no later sample is offered
   };
   std::vector<Target> targets;
-  for (std::size_t k : to_fit) targets.push_back({&nodes_[k], nodes_[k].node->fit_streams(), {}, {}, nullptr, false});
+  for (std::size_t k : to_fit) targets.push_back({&nodes_[k], {}, nullptr, false});
   std::atomic<bool> all_enough{false};
   auto timed = [](Target& t, auto&& f) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -450,18 +448,11 @@ void Executor::fit_wave(const std::vector<std::size_t>& wave) {
     t.time += std::chrono::steady_clock::now() - t0;
   };
   reset_all();
-  for (auto& t : targets) {
-    if (t.streams) timed(t, [&] { t.node->node->fit_start(); });
-    else t.training.reserve(fit_source_->samples.size());
-  }
+  for (auto& t : targets) timed(t, [&] { t.node->node->fit_start(); });
   execute_pass(plan, *fit_source_, nullptr, [&](SampleResult& r) {
     for (std::size_t i = 0; i < targets.size(); ++i) {
       if (i >= r.has_training.size() || !r.has_training[i]) continue;
       Target& t = targets[i];
-      if (!t.streams) {
-        t.training.push_back(std::move(r.training[i]));
-        continue;
-      }
       if (!t.failure && !t.enough) {
         try {
           timed(t, [&] { t.enough = !t.node->node->fit_sample(r.training[i]); });
@@ -472,7 +463,7 @@ void Executor::fit_wave(const std::vector<std::size_t>& wave) {
       r.training[i] = TrainingSample();
     }
     bool done = true;
-    for (const auto& t : targets) done = done && t.streams && (t.enough || t.failure);
+    for (const auto& t : targets) done = done && (t.enough || t.failure);
     if (done) all_enough = true;
   }, &all_enough);
   if (interrupted_ || abort_error_) return;
@@ -480,8 +471,7 @@ void Executor::fit_wave(const std::vector<std::size_t>& wave) {
     if (t.failure) std::rethrow_exception(t.failure);
   for (auto& t : targets) {
     Instance& node = *t.node;
-    timed(t, [&] { t.streams ? node.node->fit_finish() : node.node->fit(t.training); });
-    t.training = std::vector<TrainingSample>();
+    timed(t, [&] { node.node->fit_finish(); });
     node.fit_ms = t.time.count();
     std::ostringstream os;
     as_node_error(node.name, [&] {

@@ -148,9 +148,8 @@ class KnnNode : public Node {
     keep_all_ = p.string("selection") == "all";
   }
 
-  // The fit streams (Node::fit_streams): each training sample leaves only its object's histogram
-  // and physical facts behind, so thousands of training frames fit in memory.
-  bool fit_streams() const override { return true; }
+  // Each training sample leaves only its object's histogram and physical facts behind, so
+  // thousands of training frames fit in memory.
 
   void fit_start() override {
     fit_store_ = ModelStore();

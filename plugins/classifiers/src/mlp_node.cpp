@@ -123,9 +123,8 @@ class MlpNode : public Node {
     export_ = p.string("export");
   }
 
-  // The fit streams (Node::fit_streams): a training sample leaves only its view's concatenated
-  // histograms behind, so thousands of training frames fit in memory.
-  bool fit_streams() const override { return true; }
+  // A training sample leaves only its view's concatenated histograms behind, so thousands of
+  // training frames fit in memory.
 
   void fit_start() override {
     fit_labels_.clear();

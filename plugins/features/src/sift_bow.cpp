@@ -131,8 +131,7 @@ class SiftBow : public FeatureNode {
     seed_ = static_cast<std::uint64_t>(p.integer("seed"));
   }
 
-  // The fit streams (Node::fit_streams): a training sample leaves only its SIFT descriptors.
-  bool fit_streams() const override { return true; }
+  // A training sample leaves only its SIFT descriptors behind.
   void fit_start() override { fit_parts_.clear(); }
   bool fit_sample(const TrainingSample& sample) override {
     const FeatureInputs in = read_inputs(sample.inputs, "features.sift_bow", sample.info.id);

@@ -70,9 +70,8 @@ class CalibrateFloor : public Node {
     node_ = p.node();
   }
 
-  // The fit streams (Node::fit_streams): only the first calibration_frames frames are kept, and
-  // the pass stops there (at once in modes 'given' and 'auto', which learn nothing).
-  bool fit_streams() const override { return true; }
+  // Only the first calibration_frames frames are kept, and the pass stops there (at once in
+  // modes 'given' and 'auto', which learn nothing).
   void fit_start() override { calibration_.clear(); }
   bool fit_sample(const TrainingSample& s) override {
     if (mode_ != "fit") return false;
@@ -132,7 +131,9 @@ class CalibrateFloor : public Node {
       if (!found.found) log_.add(ctx, "no floor found in the frame: " + found.reason);
     } else {
       if (!have_plane_)
-        throw internal_error("the floor is not calibrated: fit() did not run (mode 'fit')").node(ctx.node()).sample(ctx.sample().id);
+        throw internal_error("the floor is not calibrated: its fit did not run (mode 'fit')")
+            .node(ctx.node())
+            .sample(ctx.sample().id);
       out = to_plane(plane_, true);
     }
     ctx.out<Plane>("plane", out);
