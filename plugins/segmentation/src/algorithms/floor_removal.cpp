@@ -1,30 +1,42 @@
 #include "algorithms/floor_removal.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
 
+#include "algorithms/labels.h"
+
 namespace homesight::seg {
+
+namespace {
+
+// The chain's stages take index lists, the kernels runs of points: the listed points are copied
+// a chunk at a time (the composite runs the kernels on the frame's pixels in place).
+constexpr std::size_t kListChunk = 256;
+
+std::size_t gather_chunk(const CloudView& view, const std::vector<int>& points, std::size_t c0,
+                         pcl::PointXYZRGBA* chunk) {
+  const std::size_t m = std::min(kListChunk, points.size() - c0);
+  for (std::size_t k = 0; k < m; ++k) chunk[k] = view.points[points[c0 + k]];
+  return m;
+}
+
+}  // namespace
 
 std::vector<int> floor_band(const CloudView& view, const std::vector<int>& points, const PlaneCoefficients& calibrated,
                             double band) {
   std::vector<int> out;
   out.reserve(points.size());
   const PlaneF plane = plane_f(calibrated);
-  const float b = float(band);
-  for (int i : points) {
-    const auto& p = view.points[i];
-    if (in_band(plane, p.x, p.y, p.z, b)) out.push_back(i);
-  }
-  return out;
-}
-
-FloorPlane floor_from_support(const PlaneAccumulator& support, const PlaneCoefficients& calibrated, const FloorSettings& s) {
-  FloorPlane out{calibrated, false, support.count()};
-  PlaneCoefficients pca;
-  if (support.count() > std::size_t(std::max<long long>(0, s.min_points)) && support.plane(pca)) {
-    out.plane = orient_like(pca, calibrated.head<3>());
-    out.refined = true;
+  const float b = float(band), zmax = std::numeric_limits<float>::infinity();  // the points are filtered already
+  pcl::PointXYZRGBA chunk[kListChunk];
+  std::uint8_t mark[kListChunk], labels[kListChunk];
+  for (std::size_t c0 = 0; c0 < points.size(); c0 += kListChunk) {
+    const std::size_t m = gather_chunk(view, points, c0, chunk);
+    range_band_marks(chunk, m, zmax, plane, b, mark, labels);
+    for (std::size_t k = 0; k < m; ++k)
+      if (mark[k] == kInBand) out.push_back(points[c0 + k]);
   }
   return out;
 }
@@ -33,13 +45,7 @@ void add_band_support(const NormalRow& sums, const pcl::PointXYZRGBA* P, const s
                       const Eigen::Vector3f& nf, float min_dot, RowNormals& normals, PlaneAccumulator& support) {
   normals.list(0, width, [m](int u) { return m[u] == kInBand; });
   normals.compute(sums, P);
-  PlaneAccumulator a = support;  // a local copy the compiler keeps in registers, written back per row
-  for (int j = 0; j < normals.size(); ++j) {
-    const pcl::PointXYZRGBA& p = P[normals.column(j)];
-    const bool ok = normals.ok(j), agrees = floor_like(normals.nx(j), normals.ny(j), normals.nz(j), nf, min_dot);
-    a.add_if(ok & agrees, p.x, p.y, p.z);
-  }
-  support = a;
+  add_floor_support(P, normals.band(), nf, min_dot, support);
 }
 
 FloorSplit split_by_floor(const CloudView& view, const std::vector<int>& points, const PlaneCoefficients& floor,
@@ -48,12 +54,22 @@ FloorSplit split_by_floor(const CloudView& view, const std::vector<int>& points,
   out.remaining.reserve(points.size());
   const PlaneF plane = plane_f(floor);
   const float margin = float(s.margin), top = float(s.max_height);
-  for (int i : points) {
-    const auto& p = view.points[i];
-    const float h = plane.height(p.x, p.y, p.z);
-    if (is_floor(h, margin)) out.floor.push_back(i);
-    else if (is_high(h, margin, top)) out.high.push_back(i);
-    else out.remaining.push_back(i);
+  pcl::PointXYZRGBA chunk[kListChunk];
+  std::uint8_t mark[kListChunk], labels[kListChunk], rest[kListChunk];
+  std::fill(mark, mark + kListChunk, std::uint8_t(kInRange));
+  for (std::size_t c0 = 0; c0 < points.size(); c0 += kListChunk) {
+    const std::size_t m = gather_chunk(view, points, c0, chunk);
+    std::fill(labels, labels + m, std::uint8_t(kRejected));
+    floor_split_marks(chunk, mark, m, plane, margin, top, labels, rest);
+    for (std::size_t k = 0; k < m; ++k) {
+      const int i = points[c0 + k];
+      if (labels[k] == kFloor)
+        out.floor.push_back(i);
+      else if (rest[k])
+        out.remaining.push_back(i);
+      else
+        out.high.push_back(i);
+    }
   }
   return out;
 }

@@ -55,8 +55,7 @@ FloorPlane mark_and_refine(const CloudView& view, const PlaneCoefficients& calib
         });
   }
   mark_to(size);
-  if (range.band <= std::size_t(std::max<long long>(0, s.floor.min_points))) return FloorPlane{calibrated, false, 0};
-  return floor_from_support(acc, calibrated, s.floor);
+  return floor_from_support(acc, range.band, calibrated, s.floor);
 }
 
 }  // namespace

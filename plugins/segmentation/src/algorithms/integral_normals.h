@@ -30,6 +30,7 @@
 #include "algorithms/cloud_view.h"
 #include "algorithms/settings.h"
 #include "homesight/kernels/simd.h"
+#include "kernels/floor_support.h"
 
 namespace homesight::seg {
 
@@ -198,6 +199,10 @@ class RowNormals {
   float nx(int j) const { return nx_[std::size_t(j)]; }
   float ny(int j) const { return ny_[std::size_t(j)]; }
   float nz(int j) const { return nz_[std::size_t(j)]; }
+  // The listed pixels with their normals, for the floor support kernel.
+  BandNormals band() const {
+    return BandNormals{columns_.data(), nx_.data(), ny_.data(), nz_.data(), ok_.data(), std::size_t(size_)};
+  }
 
  private:
   std::vector<int> columns_;
