@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kernels/plane_inliers.h"
+
 namespace homesight::seg {
 
 PlaneCoefficients orient_towards_camera(PlaneCoefficients pl) {
@@ -51,40 +53,8 @@ bool plane_through(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eig
   return true;
 }
 
-// The inlier test, as signed_distance() computes it, over the set's arrays.
-inline bool inlier(float a, float b, float c, float d, float x, float y, float z, float threshold) {
-  return std::fabs(a * x + b * y + c * z + d) <= threshold;
-}
-
-std::size_t count_inliers(const PointSet& pts, const PlaneCoefficients& pl, float threshold) {
-  const float a = pl[0], b = pl[1], c = pl[2], d = pl[3];
-  const float* X = pts.x.data();
-  const float* Y = pts.y.data();
-  const float* Z = pts.z.data();
-  std::uint32_t n = 0;  // 32 bits: the loop vectorises 4 points wide
-  for (std::size_t k = 0; k < pts.size(); ++k) n += inlier(a, b, c, d, X[k], Y[k], Z[k], threshold);
-  return n;
-}
-
-// The loop both splits share: every point is written to both sides and kept on the one it
-// belongs to (no branch per point: walls and objects interleave; each side has a spare slot for
-// the last write). write_in(j, k) puts point k at position j of the inliers.
-template <class WriteIn>
-std::size_t split_points(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers, PointSet& out,
-                         WriteIn write_in) {
-  const std::size_t n = pts.size();
-  out.resize(n - inliers + 1);
-  const float a = pl[0], b = pl[1], c = pl[2], d = pl[3];
-  std::size_t na = 0, nb = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const float x = pts.x[k], y = pts.y[k], z = pts.z[k];
-    const bool t = inlier(a, b, c, d, x, y, z, threshold);
-    write_in(na, k);
-    out.index[nb] = pts.index[k], out.x[nb] = x, out.y[nb] = y, out.z[nb] = z;
-    na += t, nb += !t;
-  }
-  out.resize(nb);
-  return na;
+std::size_t inliers_in(const PointSet& pts, const PlaneCoefficients& pl, float threshold) {
+  return count_inliers(pts.x.data(), pts.y.data(), pts.z.data(), pts.size(), plane_f(pl), threshold);
 }
 
 }  // namespace
@@ -92,15 +62,24 @@ std::size_t split_points(const PointSet& pts, const PlaneCoefficients& pl, float
 void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers, PointSet& in,
                     PointSet& out) {
   in.resize(inliers + 1);
-  in.resize(split_points(pts, pl, threshold, inliers, out, [&](std::size_t j, std::size_t k) {
-    in.index[j] = pts.index[k], in.x[j] = pts.x[k], in.y[j] = pts.y[k], in.z[j] = pts.z[k];
-  }));
+  out.resize(pts.size() - inliers + 1);
+  const std::size_t na =
+      split_inliers(pts.index.data(), pts.x.data(), pts.y.data(), pts.z.data(), pts.size(), plane_f(pl), threshold,
+                    PointArrays{in.index.data(), in.x.data(), in.y.data(), in.z.data()},
+                    PointArrays{out.index.data(), out.x.data(), out.y.data(), out.z.data()});
+  in.resize(na);
+  out.resize(pts.size() - na);
 }
 
 void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers,
                     std::vector<int>& in_index, PointSet& out) {
   in_index.resize(inliers + 1);
-  in_index.resize(split_points(pts, pl, threshold, inliers, out, [&](std::size_t j, std::size_t k) { in_index[j] = pts.index[k]; }));
+  out.resize(pts.size() - inliers + 1);
+  const std::size_t na = split_inliers(pts.index.data(), pts.x.data(), pts.y.data(), pts.z.data(), pts.size(),
+                                       plane_f(pl), threshold, PointArrays{in_index.data(), nullptr, nullptr, nullptr},
+                                       PointArrays{out.index.data(), out.x.data(), out.y.data(), out.z.data()});
+  in_index.resize(na);
+  out.resize(pts.size() - na);
 }
 
 RansacPlane ransac_plane(const PointSet& candidates, const RansacSettings& s, std::mt19937_64& rng) {
@@ -129,9 +108,7 @@ RansacPlane ransac_plane(const PointSet& candidates, const RansacSettings& s, st
     PlaneCoefficients h;
     const std::size_t a = pick_sample(rng), b = pick_sample(rng), c = pick_sample(rng);
     if (!plane_through(sample(a), sample(b), sample(c), h)) continue;
-    const float ha = h[0], hb = h[1], hc = h[2], hd = h[3];
-    std::uint32_t score = 0;  // 32 bits: the loop vectorises 4 points wide
-    for (std::size_t k = 0; k < m; ++k) score += inlier(ha, hb, hc, hd, sx[k], sy[k], sz[k], thr);
+    const std::size_t score = count_inliers(sx.data(), sy.data(), sz.data(), m, plane_f(h), thr);
     if (score > best_score) {
       best_score = score;
       best = h;
@@ -146,17 +123,11 @@ RansacPlane ransac_plane(const PointSet& candidates, const RansacSettings& s, st
 
   // Least squares on the best hypothesis' inliers; keep the refit when it holds at least as many.
   PlaneAccumulator acc;
-  {
-    const float a = best[0], b = best[1], c = best[2], d = best[3];
-    for (std::size_t k = 0; k < n; ++k) {
-      const float x = candidates.x[k], y = candidates.y[k], z = candidates.z[k];
-      if (inlier(a, b, c, d, x, y, z, thr)) acc.add(x, y, z);
-    }
-  }
+  add_inliers(candidates.x.data(), candidates.y.data(), candidates.z.data(), n, plane_f(best), thr, acc);
   result.count = acc.count();
   PlaneCoefficients refined;
   if (acc.count() >= 3 && acc.plane(refined)) {
-    const std::size_t again = count_inliers(candidates, refined, thr);
+    const std::size_t again = inliers_in(candidates, refined, thr);
     if (again >= result.count) best = refined, result.count = again;
   }
   result.found = result.count >= 3;

@@ -4,30 +4,9 @@
 #include <cmath>
 
 #include "algorithms/flat_hash.h"
-#include "homesight/kernels/simd.h"
+#include "kernels/voxel_cells.h"
 
 namespace homesight::seg {
-
-namespace {
-
-// Each point's cell floor(p / leaf), the coordinates clamped to the ±2^20 cells a key holds and
-// offset by FlatIdMap::kCellOffset (as unsigned: FlatIdMap::offset_cell_key packs them): floor by
-// truncation and correction, so that the loop vectorises (HOMESIGHT_KERNEL, simd.h).
-HOMESIGHT_KERNEL void cells_of(std::size_t n, float inv, const float* __restrict x, const float* __restrict y,
-                                        const float* __restrict z, std::uint32_t* __restrict cx, std::uint32_t* __restrict cy,
-                                        std::uint32_t* __restrict cz) {
-  constexpr std::int32_t kOffset = FlatIdMap::kCellOffset;
-  const float lim = float(kOffset) - 1.f;
-  auto cell = [lim](float v) {
-    v = v < -lim ? -lim : v;
-    v = v > lim ? lim : v;
-    const std::int32_t t = std::int32_t(v);
-    return std::uint32_t(t - std::int32_t(v < float(t)) + kOffset);
-  };
-  for (std::size_t k = 0; k < n; ++k) cx[k] = cell(x[k] * inv), cy[k] = cell(y[k] * inv), cz[k] = cell(z[k] * inv);
-}
-
-}  // namespace
 
 VoxelSet voxelize(const CloudView& view, const std::vector<int>& points, double leaf) {
   return voxelize(view, gather(view, points), leaf);
@@ -49,7 +28,7 @@ VoxelSet voxelize(const CloudView& /*view*/, const PointSet& points, double leaf
   thread_local Buffer<std::uint32_t> cell_buffer;
   cell_buffer.resize(3 * n);
   std::uint32_t *cells_x = cell_buffer.data(), *cells_y = cells_x + n, *cells_z = cells_y + n;
-  cells_of(n, float(1.0 / leaf), points.x.data(), points.y.data(), points.z.data(), cells_x, cells_y, cells_z);
+  voxel_cells(n, float(1.0 / leaf), points.x.data(), points.y.data(), points.z.data(), cells_x, cells_y, cells_z);
   // Every point's cell from the hash map, then the centroid sums in the points' order. (Trying
   // the previous point's and the pixel above's cell first saved hash probes but not time: voxel
   // runs along a row are a few pixels long, and the branches were mispredicted.)
@@ -63,12 +42,9 @@ VoxelSet voxelize(const CloudView& /*view*/, const PointSet& points, double leaf
   for (std::size_t k = 0; k < n; ++k) sums[std::size_t(voxel_of[k])] += Eigen::Vector3d(points.x[k], points.y[k], points.z[k]);
   const std::size_t nv = cells.size();
   // Counting sort of the points by voxel (stable, so members stay ascending).
-  out.offsets.assign(nv + 1, 0);
-  for (int v : voxel_of) ++out.offsets[std::size_t(v) + 1];
-  for (std::size_t v = 0; v < nv; ++v) out.offsets[v + 1] += out.offsets[v];
+  out.offsets.resize(nv + 1);
   out.members.resize(n);
-  std::vector<int> fill(out.offsets.begin(), out.offsets.end() - 1);
-  for (std::size_t k = 0; k < n; ++k) out.members[std::size_t(fill[std::size_t(voxel_of[k])]++)] = points.index[k];
+  voxel_members(voxel_of.data(), points.index.data(), n, nv, out.offsets.data(), out.members.data());
   out.centroids.resize(nv);
   for (std::size_t v = 0; v < nv; ++v) out.centroids[v] = (sums[v] / double(out.points(v))).cast<float>();
   out.sorted_points.assign(points.index.begin(), points.index.end());

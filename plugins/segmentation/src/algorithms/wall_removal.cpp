@@ -4,21 +4,14 @@
 #include <cmath>
 #include <iterator>
 
+#include "kernels/behind_plane.h"
+
 namespace homesight::seg {
 
 std::size_t points_behind(const CloudView& view, const PlaneCoefficients& plane, double margin, std::size_t sample) {
   if (view.size == 0) return 0;
-  const Eigen::Vector3f n = plane.head<3>();
-  // Orient the plane so that the camera (the origin) is on its positive side.
-  const float sign = plane[3] >= 0.0f ? 1.0f : -1.0f;
   const std::size_t stride = std::max<std::size_t>(1, view.size / std::max<std::size_t>(1, sample));
-  std::size_t behind = 0;
-  for (std::size_t i = 0; i < view.size; i += stride) {
-    const auto& p = view.points[i];
-    // NaN compares false: unmeasured pixels are never behind.
-    behind += sign * (n.x() * p.x + n.y() * p.y + n.z() * p.z + plane[3]) < -float(margin);
-  }
-  return behind * stride;
+  return count_behind(view.points, view.size, stride, facing_camera(plane_f(plane)), float(margin)) * stride;
 }
 
 bool is_wall(const CloudView& view, const PlaneCoefficients& plane,
