@@ -19,7 +19,9 @@ TEST_CASE("count_behind equals its scalar reference") {
     for (float margin : {0.f, 0.1f, 10.f})
       for (std::size_t stride : {1, 2, 7, 250})
         for (std::size_t n : {0, 1, 2, 999, 5000}) {
-          CAPTURE(margin), CAPTURE(stride), CAPTURE(n);
+          CAPTURE(margin);
+          CAPTURE(stride);
+          CAPTURE(n);
           const PlaneF facing = facing_camera(plane);
           CHECK(count_behind(points.data(), n, stride, facing, margin) ==
                 count_behind_reference(points.data(), n, stride, facing, margin));

@@ -71,7 +71,9 @@ TEST_CASE("add_floor_support equals its scalar reference") {
   for (float min_dot : {0.9f, 0.5f, -1.f})
     for (std::size_t begin : {0, 1, 5})
       for (std::size_t n : {0, 1, 3, 17, 1000}) {
-        CAPTURE(min_dot), CAPTURE(begin), CAPTURE(n);
+        CAPTURE(min_dot);
+        CAPTURE(begin);
+        CAPTURE(n);
         PlaneAccumulator kernel, reference;
         add_floor_support(points.data(), band.view(begin, n), nf, min_dot, kernel);
         add_floor_support_reference(points.data(), band.view(begin, n), nf, min_dot, reference);

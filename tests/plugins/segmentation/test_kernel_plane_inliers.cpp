@@ -50,7 +50,9 @@ void check_all(const Arrays& a) {
       for (std::size_t begin : {std::size_t(0), std::size_t(1)})
         for (std::size_t n : {0, 1, 2, 7, 64, 1001}) {
           if (begin + n > a.size()) continue;
-          CAPTURE(thr), CAPTURE(begin), CAPTURE(n);
+          CAPTURE(thr);
+          CAPTURE(begin);
+          CAPTURE(n);
           const float *x = a.x.data() + begin, *y = a.y.data() + begin, *z = a.z.data() + begin;
           const int* index = a.index.data() + begin;
           const std::size_t count = count_inliers(x, y, z, n, pl, thr);

@@ -22,7 +22,8 @@ TEST_CASE("voxel_cells equals its scalar reference") {
   for (float e : edges) x.push_back(e), y.push_back(-e), z.push_back(e);
   for (float leaf : {0.02f, 0.05f, 1.f})
     for (std::size_t n : {std::size_t(0), std::size_t(1), std::size_t(5), x.size()}) {
-      CAPTURE(leaf), CAPTURE(n);
+      CAPTURE(leaf);
+      CAPTURE(n);
       const std::size_t begin = x.size() - n;  // the edge cases are at the end
       std::vector<std::uint32_t> kx(n), ky(n), kz(n), rx(n), ry(n), rz(n);
       voxel_cells(n, 1.f / leaf, x.data() + begin, y.data() + begin, z.data() + begin, kx.data(), ky.data(), kz.data());
@@ -45,7 +46,8 @@ TEST_CASE("voxel_members equals its scalar reference: a stable counting sort") {
   std::mt19937 rng(52);
   for (std::size_t voxels : {1, 3, 200})
     for (std::size_t n : {0, 1, 2, 1000}) {
-      CAPTURE(voxels), CAPTURE(n);
+      CAPTURE(voxels);
+      CAPTURE(n);
       std::vector<int> voxel_of(n), index(n);
       std::uniform_int_distribution<int> pick(0, int(voxels) - 1);
       for (std::size_t k = 0; k < n; ++k) voxel_of[k] = pick(rng), index[k] = int(2 * k + (rng() % 2));

@@ -33,7 +33,7 @@ FloorPlane refine_floor(const CloudView& view, const std::vector<int>& band, con
     constexpr std::size_t kChunk = 256;
     float nx[kChunk], ny[kChunk], nz[kChunk];
     std::uint8_t ok[kChunk];
-    Eigen::Vector3f n;
+    Eigen::Vector3f n = Eigen::Vector3f::Zero();
     for (std::size_t c0 = 0; c0 < band.size(); c0 += kChunk) {
       const std::size_t m = std::min(kChunk, band.size() - c0);
       for (std::size_t k = 0; k < m; ++k) {
