@@ -133,7 +133,7 @@ std::vector<View> read_views(const std::string& path) {
   return views;
 }
 
-// The distances of the simulator's offline preset (plugins/io/src/simulator/presets.cpp): K
+// The distances of the simulator's offline preset (plugins/io/src/algorithms/simulator/presets.cpp): K
 // evenly spaced over 1-4 m, visited out and back.
 double offline_distance(int v, int views) {
   const int out = (views + 1) / 2;

@@ -12,8 +12,8 @@
 #include <memory>
 #include <mutex>
 
-#include "simulator/presets.h"
-#include "simulator/scene.h"
+#include "algorithms/simulator/presets.h"
+#include "algorithms/simulator/scene.h"
 
 using namespace homesight::io::sim;
 

@@ -1,4 +1,4 @@
-// io.dataset (plugins/io/src/simulator/dataset_nodes.cpp, dataset_format.cpp): any index.jsonl
+// io.dataset (plugins/io/src/nodes/dataset_nodes.cpp, algorithms/simulator/dataset_format.cpp): any index.jsonl
 // and files → every listed sample reads into a Frame or fails with a data Error naming a file;
 // enumerate fails only with a data Error naming index.jsonl. The input is split at "\n@@\n"
 // into index.jsonl, cloud/a.pcd, instance/a.png and class/a.png of a dataset in the scratch

@@ -2,9 +2,9 @@
 // rendered into a recycled cloud is the frame rendered into a new one.
 #include <cstring>
 
-#include "simulator/cloud_pool.h"
-#include "simulator/kinect.h"
-#include "simulator/scene.h"
+#include "algorithms/simulator/cloud_pool.h"
+#include "algorithms/simulator/kinect.h"
+#include "algorithms/simulator/scene.h"
 #include "test_support.h"
 
 using namespace homesight;

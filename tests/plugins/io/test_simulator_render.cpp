@@ -1,12 +1,12 @@
 // The simulator's ray caster: exact primitive intersections, the BVH against brute force, the
 // tiled frustum traversal against per-ray casting, and the camera mount.
-#include "simulator/bvh.h"
-#include "simulator/geometry.h"
-#include "simulator/kinect.h"
-#include "simulator/object_library.h"
-#include "simulator/presets.h"
-#include "simulator/room.h"
-#include "simulator/scene.h"
+#include "algorithms/simulator/bvh.h"
+#include "algorithms/simulator/geometry.h"
+#include "algorithms/simulator/kinect.h"
+#include "algorithms/simulator/object_library.h"
+#include "algorithms/simulator/presets.h"
+#include "algorithms/simulator/room.h"
+#include "algorithms/simulator/scene.h"
 #include "test_support.h"
 
 using namespace homesight;

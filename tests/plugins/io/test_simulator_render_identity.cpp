@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <string>
 
-#include "simulator/presets.h"
+#include "algorithms/simulator/presets.h"
 #include "test_support.h"
 
 using namespace homesight;

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "simulator/rng.h"
-#include "simulator/textures.h"
+#include "algorithms/simulator/rng.h"
+#include "algorithms/simulator/textures.h"
 #include "test_support.h"
 
 using namespace homesight::io::sim;

@@ -1,7 +1,7 @@
 // segmentation.pcl_stock and segmentation.pcl_organized — the baselines of the comparison.
 #include "algorithms/pcl_baselines.h"
 #include "nodes/node_support.h"
-#include "nodes/registration.h"
+#include "homesight/registry.h"
 #include "nodes/segmenter_ports.h"
 #include "nodes/table41.h"
 

@@ -9,7 +9,6 @@
 #include "homesight/json.h"
 #include "homesight/registry.h"
 #include "nodes/node_support.h"
-#include "nodes/registration.h"
 
 namespace homesight::seg {
 namespace {

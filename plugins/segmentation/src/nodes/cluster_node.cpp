@@ -2,7 +2,7 @@
 #include "algorithms/euclidean_clustering.h"
 #include "homesight/types/segment.h"
 #include "nodes/node_support.h"
-#include "nodes/registration.h"
+#include "homesight/registry.h"
 #include "nodes/table41.h"
 
 namespace homesight::seg {

@@ -1,7 +1,7 @@
 // segmentation.distance_filter — thesis §4.3.2.
 #include "algorithms/distance_filter.h"
 #include "nodes/node_support.h"
-#include "nodes/registration.h"
+#include "homesight/registry.h"
 #include "nodes/table41.h"
 
 namespace homesight::seg {

@@ -3,7 +3,7 @@
 #include "algorithms/floor_removal.h"
 #include "algorithms/geometric_segmenter.h"
 #include "nodes/node_support.h"
-#include "nodes/registration.h"
+#include "homesight/registry.h"
 #include "nodes/table41.h"
 
 namespace homesight::seg {

@@ -1,7 +1,7 @@
 // segmentation.geometric — the chapter 4 chain as one node.
 #include "algorithms/geometric_segmenter.h"
 #include "nodes/node_support.h"
-#include "nodes/registration.h"
+#include "homesight/registry.h"
 #include "nodes/segmenter_ports.h"
 #include "nodes/table41.h"
 

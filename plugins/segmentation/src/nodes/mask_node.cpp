@@ -7,7 +7,7 @@
 
 #include "homesight/types/segment.h"
 #include "nodes/node_support.h"
-#include "nodes/registration.h"
+#include "homesight/registry.h"
 
 namespace homesight::seg {
 namespace {

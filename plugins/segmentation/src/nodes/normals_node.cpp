@@ -11,7 +11,7 @@
 #include "homesight/cloud_pool.h"
 #include "homesight/types/segment.h"
 #include "nodes/node_support.h"
-#include "nodes/registration.h"
+#include "homesight/registry.h"
 #include "nodes/table41.h"
 
 namespace homesight::seg {

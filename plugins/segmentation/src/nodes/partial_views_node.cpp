@@ -6,7 +6,7 @@
 #include "algorithms/partial_views.h"
 #include "homesight/types/segment.h"
 #include "nodes/node_support.h"
-#include "nodes/registration.h"
+#include "homesight/registry.h"
 
 namespace homesight::seg {
 namespace {

@@ -2,7 +2,7 @@
 #include "algorithms/floor_projection.h"
 #include "homesight/types/segment.h"
 #include "nodes/node_support.h"
-#include "nodes/registration.h"
+#include "homesight/registry.h"
 
 namespace homesight::seg {
 namespace {

@@ -4,7 +4,7 @@
 #include "algorithms/geometric_segmenter.h"
 #include "algorithms/label_image.h"
 #include "nodes/node_support.h"
-#include "nodes/registration.h"
+#include "homesight/registry.h"
 #include "nodes/table41.h"
 #include "nodes/voxel_segments.h"
 

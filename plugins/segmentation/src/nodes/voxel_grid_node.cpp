@@ -2,7 +2,7 @@
 #include "algorithms/candidate_rejection.h"
 #include "algorithms/voxel_grid.h"
 #include "nodes/node_support.h"
-#include "nodes/registration.h"
+#include "homesight/registry.h"
 #include "nodes/table41.h"
 #include "nodes/voxel_segments.h"
 

@@ -1,7 +1,7 @@
 // segmentation.wall_removal — thesis §4.3.3, Algorithm 2.
 #include "algorithms/wall_removal.h"
 #include "nodes/node_support.h"
-#include "nodes/registration.h"
+#include "homesight/registry.h"
 #include "nodes/table41.h"
 
 namespace homesight::seg {

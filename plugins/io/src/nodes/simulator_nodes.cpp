@@ -1,7 +1,6 @@
 // Registration of the simulator part of the io plugin: the simulated Kinect home and the
 // homesight dataset format.
-#include "nodes.h"
-#include "registration.h"
+#include "nodes/simulator_nodes.h"
 
 namespace homesight::io {
 void register_simulator(Registry& r) {

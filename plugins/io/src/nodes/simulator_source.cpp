@@ -7,9 +7,9 @@
 
 #include "homesight/error.h"
 #include "homesight/types/frame.h"
-#include "nodes.h"
-#include "object_library.h"
-#include "presets.h"
+#include "nodes/simulator_nodes.h"
+#include "algorithms/simulator/object_library.h"
+#include "algorithms/simulator/presets.h"
 
 namespace homesight::io::sim {
 

@@ -10,9 +10,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#include "formats/files.h"
-#include "formats/images.h"
-#include "formats/pcd.h"
+#include "algorithms/formats/files.h"
+#include "algorithms/formats/images.h"
+#include "algorithms/formats/pcd.h"
 #include "homesight/atomic_file.h"
 #include "homesight/error.h"
 

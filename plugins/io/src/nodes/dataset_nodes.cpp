@@ -7,9 +7,9 @@
 #include <set>
 #include <unordered_map>
 
-#include "dataset_format.h"
+#include "algorithms/simulator/dataset_format.h"
 #include "homesight/error.h"
-#include "nodes.h"
+#include "nodes/simulator_nodes.h"
 
 namespace homesight::io::sim {
 

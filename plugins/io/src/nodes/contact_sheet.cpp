@@ -10,7 +10,7 @@
 
 #include "homesight/atomic_file.h"
 #include "homesight/error.h"
-#include "nodes.h"
+#include "nodes/simulator_nodes.h"
 
 namespace homesight::io::sim {
 

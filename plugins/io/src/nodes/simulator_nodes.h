@@ -3,7 +3,7 @@
 #include "homesight/contract.h"
 #include "homesight/params.h"
 #include "homesight/registry.h"
-#include "kinect.h"
+#include "algorithms/simulator/kinect.h"
 
 namespace homesight::io::sim {
 

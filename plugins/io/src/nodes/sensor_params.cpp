@@ -1,6 +1,6 @@
 // The Kinect v1 model as node parameters: every number of the sensor can be overridden from a
 // pipeline, so a pipeline can model another sensor or mounting (docs/simulator.md).
-#include "nodes.h"
+#include "nodes/simulator_nodes.h"
 
 namespace homesight::io::sim {
 
