@@ -281,8 +281,9 @@ NodeHarness& knn(int f, const std::string& search) {
   const std::string key = std::to_string(f) + search;
   auto& n = nodes[key];
   if (!n) {
-    n = std::make_unique<NodeHarness>(registry(), "classifiers.knn",
-                                      "threads: 2\nsearch: " + search + "\nmodels_dir: " + temp_dir() + "/" + kFeatures[f]);
+    n = std::make_unique<NodeHarness>(
+        registry(), "classifiers.knn",
+        "threads: 2\nsearch: " + search + "\nmodels_dir: " + temp_dir() + "/" + kFeatures[f]);
     n->fit(training(*n, {f}));
   }
   return *n;
@@ -403,7 +404,7 @@ void mlp_inference(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(model_selection)->Arg(0)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
-BENCHMARK_CAPTURE(search_three, auto, std::string("auto"))->Unit(benchmark::kMicrosecond)->Iterations(2000);
+BENCHMARK_CAPTURE(search_three, auto, std::string("auto")) -> Unit(benchmark::kMicrosecond) -> Iterations(2000);
 BENCHMARK_CAPTURE(search_three, kdtree, std::string("kdtree"))->Unit(benchmark::kMicrosecond)->Iterations(2000);
 BENCHMARK_CAPTURE(search_three, scan, std::string("scan"))->Unit(benchmark::kMicrosecond)->Iterations(2000);
 BENCHMARK(search_feature)->ArgsProduct({{0, 1, 2}, {1, 0}})->Unit(benchmark::kMicrosecond)->Iterations(2000);

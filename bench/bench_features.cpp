@@ -84,11 +84,17 @@ static void BM_Sprh(benchmark::State& s) { run(s, "features.sprh", "", true); }
 static void BM_SprhLinearSpreading(benchmark::State& s) { run(s, "features.sprh", "spreading: linear", true); }
 static void BM_SprhEstimatedNormals(benchmark::State& s) { run(s, "features.sprh", "", false); }
 static void BM_OpponentColor(benchmark::State& s) { run(s, "features.opponent_color", "", false); }
-static void BM_OpponentColorLinear(benchmark::State& s) { run(s, "features.opponent_color", "spreading: linear", false); }
+static void BM_OpponentColorLinear(benchmark::State& s) {
+  run(s, "features.opponent_color", "spreading: linear", false);
+}
 static void BM_TransformedRgb(benchmark::State& s) { run(s, "features.transformed_rgb", "", false); }
-static void BM_TransformedRgbLinear(benchmark::State& s) { run(s, "features.transformed_rgb", "spreading: linear", false); }
+static void BM_TransformedRgbLinear(benchmark::State& s) {
+  run(s, "features.transformed_rgb", "spreading: linear", false);
+}
 static void BM_HueSaturation(benchmark::State& s) { run(s, "features.hue_saturation", "", false); }
-static void BM_HueSaturationLinear(benchmark::State& s) { run(s, "features.hue_saturation", "spreading: linear", false); }
+static void BM_HueSaturationLinear(benchmark::State& s) {
+  run(s, "features.hue_saturation", "spreading: linear", false);
+}
 static void BM_Vfh(benchmark::State& s) { run(s, "features.vfh", "", true); }
 static void BM_Esf(benchmark::State& s) { run(s, "features.esf", "", false); }
 

@@ -59,8 +59,9 @@ RunOptions options(int threads, bool cache) {
 }
 
 std::string noop_chain(long long samples, int length) {
-  std::string y = "pipeline: noop_chain\nsources:\n  test: {type: test.counter, params: {count: " +
-                  std::to_string(samples) + "}}\nnodes:\n";
+  std::string y =
+      "pipeline: noop_chain\nsources:\n  test: {type: test.counter, params: {count: " + std::to_string(samples) +
+      "}}\nnodes:\n";
   std::string from = "source.value";
   for (int i = 1; i <= length; ++i) {
     const std::string name = "n" + std::to_string(i);
@@ -80,11 +81,9 @@ void BM_NodeCallOverhead(benchmark::State& state) {
     RunSummary s = run(g, registry(), o);
     benchmark::DoNotOptimize(s.samples);
   }
-  state.counters["per_node_call"] =
-      benchmark::Counter(double(samples * kChain), benchmark::Counter::kIsIterationInvariantRate |
-                                                       benchmark::Counter::kInvert);
-  state.counters["samples/s"] =
-      benchmark::Counter(double(samples), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["per_node_call"] = benchmark::Counter(
+      double(samples * kChain), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["samples/s"] = benchmark::Counter(double(samples), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_NodeCallOverhead)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
@@ -112,19 +111,19 @@ BENCHMARK(BM_SpinThroughput)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Min
 // A fully cached re-run: each sample is one cache-file read of one node.
 void BM_CachedRerun(benchmark::State& state) {
   const long long samples = state.range(0);
-  const Graph g = load_graph_text("pipeline: cached\nsources:\n  test: {type: test.counter, params: {count: " +
-                                      std::to_string(samples) +
-                                      "}}\nnodes:\n  added: {type: test.add, inputs: {a: source.value}, params: "
-                                      "{offset: 1}}\n",
-                                  "cached.yaml", registry());
+  const Graph g = load_graph_text(
+      "pipeline: cached\nsources:\n  test: {type: test.counter, params: {count: " + std::to_string(samples) +
+          "}}\nnodes:\n  added: {type: test.add, inputs: {a: source.value}, params: "
+          "{offset: 1}}\n",
+      "cached.yaml", registry());
   const RunOptions o = options(1, true);
   run(g, registry(), o);  // fill the cache
   for (auto _ : state) {
     RunSummary s = run(g, registry(), o);
     benchmark::DoNotOptimize(s.samples);
   }
-  state.counters["per_cache_hit"] = benchmark::Counter(
-      double(samples), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_cache_hit"] =
+      benchmark::Counter(double(samples), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_CachedRerun)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 

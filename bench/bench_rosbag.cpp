@@ -52,7 +52,8 @@ void write_bag(const std::string& path, int frames) {
   std::vector<cv::Mat> color(5), depth(5);
   for (int k = 0; k < 5; ++k) {
     auto& p = pose[std::size_t(k)];
-    poses >> p.translation.x >> p.translation.y >> p.translation.z >> p.rotation.x >> p.rotation.y >> p.rotation.z >> p.rotation.w;
+    poses >> p.translation.x >> p.translation.y >> p.translation.z >> p.rotation.x >> p.rotation.y >> p.rotation.z >>
+        p.rotation.w;
     color[std::size_t(k)] = homesight::io::images::load_color(kJoinMap + "/color/" + std::to_string(k + 1) + ".png");
     depth[std::size_t(k)] = homesight::io::images::load_depth(kJoinMap + "/depth/" + std::to_string(k + 1) + ".pgm");
   }

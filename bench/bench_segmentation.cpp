@@ -66,7 +66,8 @@ const std::vector<BenchFrame>& frames() {
   static const std::vector<BenchFrame> all = [] {
     std::vector<BenchFrame> out;
     const int scenes = env_int("HOMESIGHT_BENCH_SCENES", 10);
-    NodeHarness sim(registry(), "io.simulator", "preset: segmentation\nscale: small\nframes: " + std::to_string(scenes));
+    NodeHarness sim(registry(), "io.simulator",
+                    "preset: segmentation\nscale: small\nframes: " + std::to_string(scenes));
     auto& source = dynamic_cast<SourceNode&>(sim.node());
     Plane mount;
     mount.coefficients = Eigen::Vector4f(0.f, -0.9659258f, -0.2588190f, 1.0f);
@@ -78,7 +79,8 @@ const std::vector<BenchFrame>& frames() {
     const std::string real = std::string(HOMESIGHT_SOURCE_DIR) + "/../shared/data/real/pcl/";
     for (const char* name : {"milk_cartoon_all_small_clorox", "region_growing_rgb_tutorial"}) {
       auto cloud = pcl::make_shared<Frame::Cloud>();
-      if (!std::filesystem::exists(real + name + ".pcd") || pcl::io::loadPCDFile(real + name + ".pcd", *cloud) != 0) continue;
+      if (!std::filesystem::exists(real + name + ".pcd") || pcl::io::loadPCDFile(real + name + ".pcd", *cloud) != 0)
+        continue;
       Frame f;
       f.cloud = cloud;
       f.intrinsics.width = int(cloud->width), f.intrinsics.height = int(cloud->height);
@@ -119,7 +121,8 @@ int compare() {
   const char* only = std::getenv("HOMESIGHT_BENCH_METHODS");
   std::vector<std::string> methods;
   for (const char* m : kMethods)
-    if (!only || ("," + std::string(only) + ",").find("," + std::string(m) + ",") != std::string::npos) methods.push_back(m);
+    if (!only || ("," + std::string(only) + ",").find("," + std::string(m) + ",") != std::string::npos)
+      methods.push_back(m);
   const std::size_t nm = methods.size();
   std::vector<std::unique_ptr<NodeHarness>> nodes;
   for (const auto& m : methods) nodes.push_back(std::make_unique<NodeHarness>(registry(), m));
@@ -173,7 +176,8 @@ int main(int argc, char** argv) {
   // with the same code, depending on the geometric node's temporaries. HOMESIGHT_MALLOC=default
   // measures under glibc's own policy.
   keep_freed_memory();
-  for (const char* m : kMethods) benchmark::RegisterBenchmark(m, [m](benchmark::State& s) { run_method(s, m); })->Unit(benchmark::kMillisecond);
+  for (const char* m : kMethods)
+    benchmark::RegisterBenchmark(m, [m](benchmark::State& s) { run_method(s, m); })->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   std::printf("%zu frames (simulated segmentation scenes + real scans)\n", frames().size());

@@ -103,7 +103,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!f.cloud || f.cloud->empty()) fuzz::fail("a sample read without a cloud");
     for (const char* key : {"cloud", "instance", "class"})
       if (s.meta.contains(key) && s.meta[key].is_string() && !inside(root, root / s.meta[key].get<std::string>()))
-        fuzz::fail(std::string("read a sample whose \"") + key + "\" leads outside the dataset: " + s.meta[key].get<std::string>());
+        fuzz::fail(std::string("read a sample whose \"") + key +
+                   "\" leads outside the dataset: " + s.meta[key].get<std::string>());
   }
   return 0;
 }

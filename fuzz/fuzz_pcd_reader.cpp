@@ -29,6 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string out = (fuzz::scratch() / "out.pcd").string();
   io::pcd::save(out, *cloud, io::pcd::Format::Binary);
   const auto again = io::pcd::load(out);
-  if (again->size() != cloud->size() || again->width != cloud->width) fuzz::fail("binary round trip changed the cloud's size");
+  if (again->size() != cloud->size() || again->width != cloud->width)
+    fuzz::fail("binary round trip changed the cloud's size");
   return 0;
 }

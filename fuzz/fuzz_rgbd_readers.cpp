@@ -89,12 +89,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     switch (mode) {
       case 0:
-      case 1: image(mode, bytes); break;
+      case 1:
+        image(mode, bytes);
+        break;
       case 2:
         for (const auto& p : io::poses::read_tq_lines(fuzz::write_scratch("pose.txt", bytes))) check_pose(p);
         break;
-      case 3: check_pose(io::poses::from_matrix_file(fuzz::write_scratch("frame-000000.pose.txt", bytes))); break;
-      default: sequence(mode, bytes); break;
+      case 3:
+        check_pose(io::poses::from_matrix_file(fuzz::write_scratch("frame-000000.pose.txt", bytes)));
+        break;
+      default:
+        sequence(mode, bytes);
+        break;
     }
   } catch (const Error& e) {
     if (e.message().empty()) fuzz::fail("an Error without a message");

@@ -32,7 +32,8 @@ const Registry& registry() {
 void check_located(const ConfigErrors& e, const char* stage) {
   if (e.diagnostics().empty()) fuzz::fail(std::string(stage) + ": ConfigErrors without a diagnostic");
   for (const auto& d : e.diagnostics())
-    if (d.location.file.empty() || d.message.empty()) fuzz::fail(std::string(stage) + ": unlocated diagnostic '" + d.str() + "'");
+    if (d.location.file.empty() || d.message.empty())
+      fuzz::fail(std::string(stage) + ": unlocated diagnostic '" + d.str() + "'");
 }
 
 }  // namespace

@@ -17,7 +17,9 @@ namespace homesight {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& why) { throw data_error("cannot write " + path + ": " + why); }
+[[noreturn]] void fail(const std::string& path, const std::string& why) {
+  throw data_error("cannot write " + path + ": " + why);
+}
 
 std::string os_reason(int err) { return std::strerror(err); }
 
@@ -79,7 +81,12 @@ void write_file_atomic(const std::string& path, const std::function<void(const s
     std::string message = e.message();
     for (std::size_t at; (at = message.find(temp)) != std::string::npos;) message.replace(at, temp.size(), path);
     if (message == e.message()) throw;
-    throw Error(e.category(), message).node(e.node()).port(e.port()).param(e.param()).sample(e.sample()).at(e.location());
+    throw Error(e.category(), message)
+        .node(e.node())
+        .port(e.port())
+        .param(e.param())
+        .sample(e.sample())
+        .at(e.location());
   } catch (const std::exception& e) {
     discard();
     fail(path, e.what());
@@ -93,7 +100,7 @@ void commit_temp_file(const std::string& temp, const std::string& path, bool syn
     std::error_code ignore;
     fs::remove(temp, ignore);
   };
-  struct stat st{};
+  struct stat st {};
   if (::stat(temp.c_str(), &st) != 0) {
     const int err = errno;
     discard();
@@ -116,7 +123,8 @@ void commit_temp_file(const std::string& temp, const std::string& path, bool syn
 }
 
 void write_file_atomic(const std::string& path, const std::string& bytes, bool sync) {
-  write_file_atomic(path, [&](const std::string& temp) { write_bytes(temp, bytes); }, sync);
+  write_file_atomic(
+      path, [&](const std::string& temp) { write_bytes(temp, bytes); }, sync);
 }
 
 }  // namespace homesight

@@ -4,13 +4,20 @@ namespace homesight {
 
 std::string param_type_name(ParamType t, const std::string& component_kind) {
   switch (t) {
-    case ParamType::Int: return "int";
-    case ParamType::Float: return "float";
-    case ParamType::Bool: return "bool";
-    case ParamType::String: return "string";
-    case ParamType::Enum: return "enum";
-    case ParamType::List: return "list";
-    case ParamType::Component: return "component:" + component_kind;
+    case ParamType::Int:
+      return "int";
+    case ParamType::Float:
+      return "float";
+    case ParamType::Bool:
+      return "bool";
+    case ParamType::String:
+      return "string";
+    case ParamType::Enum:
+      return "enum";
+    case ParamType::List:
+      return "list";
+    case ParamType::Component:
+      return "component:" + component_kind;
   }
   return "string";
 }
@@ -46,7 +53,8 @@ ParamBuilder Contract::param_bool(std::string name, bool def, std::string doc) {
 ParamBuilder Contract::param_string(std::string name, std::string def, std::string doc) {
   return ParamBuilder(add_param(std::move(name), ParamType::String, std::move(def), std::move(doc)));
 }
-ParamBuilder Contract::param_enum(std::string name, std::string def, std::vector<std::string> choices, std::string doc) {
+ParamBuilder Contract::param_enum(std::string name, std::string def, std::vector<std::string> choices,
+                                  std::string doc) {
   auto& s = add_param(std::move(name), ParamType::Enum, std::move(def), std::move(doc));
   s.choices = std::move(choices);
   return ParamBuilder(s);

@@ -12,10 +12,14 @@ std::string SourceLocation::str() const {
 
 const char* to_string(ErrorCategory c) {
   switch (c) {
-    case ErrorCategory::Config: return "config";
-    case ErrorCategory::Plugin: return "plugin";
-    case ErrorCategory::Data: return "data";
-    case ErrorCategory::Internal: return "internal";
+    case ErrorCategory::Config:
+      return "config";
+    case ErrorCategory::Plugin:
+      return "plugin";
+    case ErrorCategory::Data:
+      return "data";
+    case ErrorCategory::Internal:
+      return "internal";
   }
   return "internal";
 }
@@ -60,7 +64,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     for (std::size_t j = 1; j <= m; ++j) {
       std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
       d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   return d[n][m];
 }

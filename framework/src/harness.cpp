@@ -14,7 +14,8 @@ NodeHarness::NodeHarness(const Registry& registry, const std::string& type, cons
   Json given = params_yaml.empty() ? Json::object() : yaml_to_json(params_yaml, "<harness " + type + ">");
   if (given.is_null()) given = Json::object();
   std::vector<Diagnostic> diags;
-  Json resolved = resolve_params(*contract_, given, registry, type, {}, SourceLocation{"<harness " + type + ">", 0, 0}, diags);
+  Json resolved =
+      resolve_params(*contract_, given, registry, type, {}, SourceLocation{"<harness " + type + ">", 0, 0}, diags);
   if (!diags.empty()) throw ConfigErrors(std::move(diags));
   params_ = Params(type, resolved, &registry, contract_);
   node_ = registry.create(type);

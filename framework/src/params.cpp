@@ -82,7 +82,8 @@ std::shared_ptr<Component> Params::make_component(const std::string& name) const
 }
 
 Error Params::bad_component(const std::string& name) const {
-  return internal_error("component chosen by parameter '" + name + "' does not implement the interface the node expects")
+  return internal_error("component chosen by parameter '" + name +
+                        "' does not implement the interface the node expects")
       .node(node_)
       .param(name);
 }

@@ -78,7 +78,7 @@ class LoadingGuard {
   LoadingGuard& operator=(const LoadingGuard&) = delete;
 
  private:
-  struct sigaction previous_[std::size(kFatalSignals)] {};
+  struct sigaction previous_[std::size(kFatalSignals)]{};
 };
 
 }  // namespace

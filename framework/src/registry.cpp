@@ -176,7 +176,8 @@ std::shared_ptr<Node> Registry::create(const std::string& type) const {
 std::shared_ptr<Component> Registry::create_component(const std::string& kind, const std::string& name) const {
   const ComponentType* t = find_component(kind, name);
   if (!t)
-    throw config_error("no component '" + name + "' of kind '" + kind + "'" + did_you_mean(name, component_names(kind)));
+    throw config_error("no component '" + name + "' of kind '" + kind + "'" +
+                       did_you_mean(name, component_names(kind)));
   auto holder = std::make_shared<ComponentHolder>();
   holder->library = t->library;
   holder->component = t->factory();

@@ -111,7 +111,8 @@ TEST_CASE("step 1: ladder.hue_histogram bins saturated points by hue and leaves 
 }
 
 TEST_CASE("step 2: the ladder_canberra metric is a registered component") {
-  auto metric = std::dynamic_pointer_cast<DistanceMetric>(ladder_registry().create_component("metric", "ladder_canberra"));
+  auto metric =
+      std::dynamic_pointer_cast<DistanceMetric>(ladder_registry().create_component("metric", "ladder_canberra"));
   REQUIRE(metric);
   const Eigen::Vector3f a(0.5f, 0.5f, 0.0f), b(0.25f, 0.75f, 0.0f);
   // |0.25|/0.75 + |0.25|/1.25 + 0 (both empty).
@@ -289,7 +290,8 @@ TEST_CASE("step 4 pipeline: ladder.Extents is cached between runs and read by la
   REQUIRE_MESSAGE(second.exit_code == 0, second.err);
   CHECK(profile_row(tmp / "second", "extent")["cache_hits"] == res["samples"]);
   CHECK(profile_row(tmp / "second", "extent")["calls"] == 0);
-  CHECK(test::read_file(tmp / "second/taps/extent.extents.jsonl") == test::read_file(tmp / "first/taps/extent.extents.jsonl"));
+  CHECK(test::read_file(tmp / "second/taps/extent.extents.jsonl") ==
+        test::read_file(tmp / "first/taps/extent.extents.jsonl"));
   CHECK(results(tmp / "second")["nodes"]["filter"] == filter);
   // Without the tap (which makes ladder.extent a root, evaluated before the segmentation the
   // filter also reads), every node's report equals the first run's.

@@ -76,7 +76,7 @@ TEST_CASE("a write that fails part-way (a full disk) is an Error with the OS's r
   CHECK(message.find("cannot write " + path) == 0);
   CHECK(message.find("File too large") != std::string::npos);  // strerror(EFBIG)
   CHECK(test::read_file(path) == "the old content");           // the old file is untouched
-  CHECK(files_in(tmp.path()) == 1);                              // and no temporary file is left
+  CHECK(files_in(tmp.path()) == 1);                            // and no temporary file is left
 }
 
 TEST_CASE("a writer callback that fails or writes nothing fails the write, naming the target") {

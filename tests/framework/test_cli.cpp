@@ -24,7 +24,8 @@ TEST_CASE("inspect --json lists nodes and components with the documented keys") 
   REQUIRE(comp);
   CHECK((*scale)["kind"] == "node");
   CHECK((*scale)["plugin"] == "testnodes");
-  CHECK((*scale)["inputs"][0] == Json{{"name", "x"}, {"type", "Number"}, {"optional", false}, {"multiple", false}, {"doc", "input"}});
+  CHECK((*scale)["inputs"][0] ==
+        Json{{"name", "x"}, {"type", "Number"}, {"optional", false}, {"multiple", false}, {"doc", "input"}});
   const Json& factor = (*scale)["params"][0];
   CHECK(factor["name"] == "factor");
   CHECK(factor["type"] == "float");
@@ -105,14 +106,15 @@ TEST_CASE("--threads out of range or not a number is a config error, not an abor
   test::TempDir tmp("homesight-cli-threads");
   test::write_file(tmp / "p.yaml", "pipeline: p\nsources:\n  test: {type: test.counter, params: {count: 2}}\n");
   for (const char* bad : {"100000", "0", "-3", "2x", "99999999999999999999"}) {
-    auto r = test::run_cli({"run", tmp / "p.yaml", "--out", tmp / "run", "--threads", bad, "--no-cache", "--plugin-path",
-                            test::test_plugin_dir()});
+    auto r = test::run_cli({"run", tmp / "p.yaml", "--out", tmp / "run", "--threads", bad, "--no-cache",
+                            "--plugin-path", test::test_plugin_dir()});
     INFO(bad << ": " << r.err);
     CHECK(r.exit_code == 2);
     CHECK(r.err.find("--threads") != std::string::npos);
   }
-  test::write_file(tmp / "q.yaml", "pipeline: q\nsources:\n  test: {type: test.counter, params: {count: 2}}\n"
-                                   "settings: {threads: 100000}\n");
+  test::write_file(tmp / "q.yaml",
+                   "pipeline: q\nsources:\n  test: {type: test.counter, params: {count: 2}}\n"
+                   "settings: {threads: 100000}\n");
   auto r = test::run_cli({"validate", tmp / "q.yaml", "--plugin-path", test::test_plugin_dir()});
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("settings.threads must be an int from 1 to 256") != std::string::npos);
@@ -120,8 +122,9 @@ TEST_CASE("--threads out of range or not a number is a config error, not an abor
 
 TEST_CASE("--progress log prints whole lines naming the phase, the count and an ETA") {
   test::TempDir tmp("homesight-cli-progress");
-  test::write_file(tmp / "p.yaml", "pipeline: p\nsources:\n  test: {type: test.counter, params: {count: 6}}\n"
-                                   "nodes:\n  wait: {type: test.slow, params: {ms: 40}, inputs: {x: source.value}}\n");
+  test::write_file(tmp / "p.yaml",
+                   "pipeline: p\nsources:\n  test: {type: test.counter, params: {count: 6}}\n"
+                   "nodes:\n  wait: {type: test.slow, params: {ms: 40}, inputs: {x: source.value}}\n");
   auto r = test::run_cli({"run", tmp / "p.yaml", "--out", tmp / "run", "--no-cache", "--progress", "log:0.05",
                           "--plugin-path", test::test_plugin_dir()});
   INFO(r.err);
@@ -132,8 +135,8 @@ TEST_CASE("--progress log prints whole lines naming the phase, the count and an 
   CHECK(r.err.find("homesight: run: 6/6 samples in ") != std::string::npos);
   CHECK(r.err.find('\r') == std::string::npos);  // no bar: a log keeps every line
   for (const char* bad : {"loud", "log:", "log:-1", "log:2x"}) {
-    auto b = test::run_cli({"run", tmp / "p.yaml", "--out", tmp / "bad", "--progress", bad, "--plugin-path",
-                            test::test_plugin_dir()});
+    auto b = test::run_cli(
+        {"run", tmp / "p.yaml", "--out", tmp / "bad", "--progress", bad, "--plugin-path", test::test_plugin_dir()});
     INFO(bad);
     CHECK(b.exit_code == 2);
     CHECK(b.err.find("--progress must be") != std::string::npos);
@@ -142,12 +145,13 @@ TEST_CASE("--progress log prints whole lines naming the phase, the count and an 
 
 TEST_CASE("--out refuses the run directory of another pipeline or configuration without --force") {
   test::TempDir tmp("homesight-cli-out");
-  const std::string pipe = "pipeline: p\nsources:\n  test: {type: test.counter, params: {count: 3}}\n"
-                           "nodes:\n  scaled: {type: test.scale, inputs: {x: source.value}, params: {factor: 2}}\n";
+  const std::string pipe =
+      "pipeline: p\nsources:\n  test: {type: test.counter, params: {count: 3}}\n"
+      "nodes:\n  scaled: {type: test.scale, inputs: {x: source.value}, params: {factor: 2}}\n";
   test::write_file(tmp / "p.yaml", pipe);
   auto run = [&](std::vector<std::string> extra) {
-    std::vector<std::string> args{"run", tmp / "p.yaml", "--out", tmp / "run", "--no-cache", "--plugin-path",
-                                  test::test_plugin_dir()};
+    std::vector<std::string> args{"run",           tmp / "p.yaml",         "--out", tmp / "run", "--no-cache",
+                                  "--plugin-path", test::test_plugin_dir()};
     args.insert(args.end(), extra.begin(), extra.end());
     return test::run_cli(args);
   };

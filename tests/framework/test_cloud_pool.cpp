@@ -9,7 +9,8 @@
 
 using namespace homesight;
 
-TEST_CASE_TEMPLATE("a released cloud comes back empty, reset, with its capacity", Point, pcl::PointXYZRGBA, pcl::Normal) {
+TEST_CASE_TEMPLATE("a released cloud comes back empty, reset, with its capacity", Point, pcl::PointXYZRGBA,
+                   pcl::Normal) {
   CloudPool<Point> pool(2);
   const Point* storage = nullptr;
   {
@@ -38,9 +39,7 @@ TEST_CASE_TEMPLATE("a released cloud comes back empty, reset, with its capacity"
 
 TEST_CASE("the pool keeps at most max_kept idle clouds") {
   CloudPool<pcl::Normal> pool(2);
-  {
-    auto a = pool.acquire(), b = pool.acquire(), c = pool.acquire();
-  }
+  { auto a = pool.acquire(), b = pool.acquire(), c = pool.acquire(); }
   CHECK(pool.idle() == 2);
 }
 

@@ -11,8 +11,9 @@ using namespace homesight::test;
 TEST_CASE("fuzz: a parameter value that is not UTF-8 is a located error, not a JSON exception") {
   // crash-eb73c5c1: `mode: "\xd2{nope}"` reached Json::dump() in the "must be one of" message,
   // which threw nlohmann's type_error 316 out of load_graph_text.
-  const std::string text = std::string(kOneSource) +
-                           "nodes:\n  s: {type: test.scale, inputs: {x: source.value}, params: {mode: \"\xd2{nope}\"}}\n";
+  const std::string text =
+      std::string(kOneSource) +
+      "nodes:\n  s: {type: test.scale, inputs: {x: source.value}, params: {mode: \"\xd2{nope}\"}}\n";
   CHECK(only_error(text) == "pipe.yaml:4:68: error: not valid UTF-8 (byte 0xD2): pipeline files are UTF-8 text");
 }
 
@@ -29,8 +30,10 @@ TEST_CASE("fuzz: overlong, surrogate and truncated UTF-8 sequences are refused; 
 TEST_CASE("fuzz: NUL and other control characters are located errors (yaml-cpp took them for UTF-32)") {
   // crash-cf3eba86 (minimised): "i\0\0\0<de: ..." was decoded as UTF-32LE into invalid UTF-8, and
   // describing the resulting top-level scalar threw nlohmann's type_error 316.
-  CHECK(only_error(std::string("i\0\0\0<de: x\n", 11)) == "pipe.yaml:1:2: error: control character 0x00 is not allowed in YAML");
-  CHECK(only_error(std::string(kOneSource) + "doc: a\x01" "b\n") ==
+  CHECK(only_error(std::string("i\0\0\0<de: x\n", 11)) ==
+        "pipe.yaml:1:2: error: control character 0x00 is not allowed in YAML");
+  CHECK(only_error(std::string(kOneSource) + "doc: a\x01"
+                                             "b\n") ==
         "pipe.yaml:3:7: error: control character 0x01 is not allowed in YAML");
   CHECK(config_errors(std::string(kOneSource) + "doc: \"a\tb\"\r\n").empty());  // tab and CR are fine
 }

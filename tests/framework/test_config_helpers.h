@@ -23,7 +23,7 @@ inline std::vector<std::string> config_errors(const std::string& text, const Loa
 
 // The one diagnostic of loading `text`; fails the test if there is not exactly one.
 inline std::string only_error(const std::string& text, const LoadOptions& options = {},
-                                const std::string& path = "pipe.yaml") {
+                              const std::string& path = "pipe.yaml") {
   auto errors = config_errors(text, options, path);
   if (errors.size() != 1)
     for (const auto& e : errors) MESSAGE(e);
@@ -31,7 +31,8 @@ inline std::string only_error(const std::string& text, const LoadOptions& option
   return errors.front();
 }
 
-inline Graph load_text(const std::string& text, const LoadOptions& options = {}, const std::string& path = "pipe.yaml") {
+inline Graph load_text(const std::string& text, const LoadOptions& options = {},
+                       const std::string& path = "pipe.yaml") {
   try {
     return load_graph_text(text, path, test_registry(), options);
   } catch (const ConfigErrors& e) {

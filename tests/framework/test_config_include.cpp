@@ -44,8 +44,8 @@ TEST_CASE("includes are merged: vars and settings of the including file win, nod
   CHECK(g.vars.at("factor") == "4");
   CHECK(g.vars.at("count") == "5");
   CHECK(g.vars.at("origin") == "deep");
-  CHECK(g.settings.threads == 3);                  // main.yaml over include/sources.yaml
-  CHECK(g.settings.on_error == OnError::Abort);   // only include/sources.yaml sets it
+  CHECK(g.settings.threads == 3);                // main.yaml over include/sources.yaml
+  CHECK(g.settings.on_error == OnError::Abort);  // only include/sources.yaml sets it
   REQUIRE(g.sources.size() == 2);
   CHECK(g.find_source("train")->params["count"] == 5);  // `${count}`, typed as the int it is
   CHECK(g.find_source("test")->params["count"] == 7);
@@ -90,14 +90,16 @@ TEST_CASE("errors inside an included file are located there; a duplicate across 
   CHECK(errors[1] == kDir +
                          "include/bad.yaml:1:1: error: 'pipeline' (the pipeline's name) may only be set in the main "
                          "file, not in an included one");
-  CHECK(errors[2] == kDir + "include/bad.yaml:5:14: error: node 'oops' (test.scale) has no parameter 'factr' (did you "
-                            "mean 'factor'?)");
+  CHECK(errors[2] == kDir +
+                         "include/bad.yaml:5:14: error: node 'oops' (test.scale) has no parameter 'factr' (did you "
+                         "mean 'factor'?)");
   // Only the unknown variable: the enum check of the unsubstituted text would just repeat it.
   CHECK(errors[3] == kDir +
                          "include/bad.yaml:5:30: error: unknown variable 'nope' (define it under 'vars:' or pass --var "
                          "nope=VALUE)");
-  CHECK(errors[4] == kDir + "include/bad.yaml:6:17: error: input 'x' of node 'oops' (test.scale): unknown node 'scald' "
-                            "(did you mean 'scaled'?)");
+  CHECK(errors[4] == kDir +
+                         "include/bad.yaml:6:17: error: input 'x' of node 'oops' (test.scale): unknown node 'scald' "
+                         "(did you mean 'scaled'?)");
 }
 
 TEST_CASE("an include cycle names the files in order") {
@@ -117,8 +119,8 @@ TEST_CASE("a missing include is reported at its name; a missing pipeline file to
                         0) == 0);
   auto none = file_errors("no_such_pipeline.yaml");
   REQUIRE(none.size() == 1);
-  CHECK(none[0] == kDir + "no_such_pipeline.yaml: error: cannot load pipeline '" + kDir +
-                       "no_such_pipeline.yaml': no such file");
+  CHECK(none[0] ==
+        kDir + "no_such_pipeline.yaml: error: cannot load pipeline '" + kDir + "no_such_pipeline.yaml': no such file");
 }
 
 TEST_CASE("include from text: relative to the fake path's directory; a list or a single name") {
@@ -150,7 +152,8 @@ TEST_CASE("includes are bounded: special files, directories, huge files and incl
   const std::string tail = "sources:\n  test: {type: test.counter}\n";
   auto e = errors_of("include: /dev/zero\n" + tail);
   REQUIRE(e.size() == 1);
-  CHECK(e[0].find("main.yaml:1:10: error: cannot read included file '/dev/zero': it is not a regular file") != std::string::npos);
+  CHECK(e[0].find("main.yaml:1:10: error: cannot read included file '/dev/zero': it is not a regular file") !=
+        std::string::npos);
   e = errors_of("include: " + tmp.path() + "\n" + tail);
   REQUIRE(e.size() == 1);
   CHECK(e[0].find("it is a directory") != std::string::npos);

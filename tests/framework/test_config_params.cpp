@@ -56,40 +56,41 @@ std::vector<std::string> custom_errors(const std::string& text) {
 
 TEST_CASE("every parameter error of a pipeline, reported together at the most specific place") {
   const std::string text =
-      "sources:\n"                          // 1
-      "  test:\n"                           // 2
-      "    type: test.counter\n"            // 3
-      "    params:\n"                       // 4
-      "      count: -1\n"                   // 5
-      "      sequence_length: 2.5\n"        // 6
-      "nodes:\n"                            // 7
-      "  scaled:\n"                         // 8
-      "    type: test.scale\n"              // 9
-      "    params:\n"                       // 10
-      "      factr: 2\n"                    // 11
-      "      mode: sqare\n"                 // 12
-      "    inputs: {x: source.value}\n"     // 13
-      "  big:\n"                            // 14
-      "    type: test.scale\n"              // 15
-      "    params: {factor: 2000}\n"        // 16
-      "    inputs: {x: source.value}\n"     // 17
-      "  typed:\n"                          // 18
-      "    type: test.scale\n"              // 19
-      "    params: {factor: abc}\n"         // 20
-      "    inputs: {x: source.value}\n"     // 21
-      "  metric:\n"                         // 22
-      "    type: test.metric_user\n"        // 23
-      "    params: {metric: absolut}\n"     // 24
-      "    inputs: {x: big.y}\n"            // 25
-      "  weird:\n"                          // 26
-      "    type: test.scale\n"              // 27
+      "sources:\n"                           // 1
+      "  test:\n"                            // 2
+      "    type: test.counter\n"             // 3
+      "    params:\n"                        // 4
+      "      count: -1\n"                    // 5
+      "      sequence_length: 2.5\n"         // 6
+      "nodes:\n"                             // 7
+      "  scaled:\n"                          // 8
+      "    type: test.scale\n"               // 9
+      "    params:\n"                        // 10
+      "      factr: 2\n"                     // 11
+      "      mode: sqare\n"                  // 12
+      "    inputs: {x: source.value}\n"      // 13
+      "  big:\n"                             // 14
+      "    type: test.scale\n"               // 15
+      "    params: {factor: 2000}\n"         // 16
+      "    inputs: {x: source.value}\n"      // 17
+      "  typed:\n"                           // 18
+      "    type: test.scale\n"               // 19
+      "    params: {factor: abc}\n"          // 20
+      "    inputs: {x: source.value}\n"      // 21
+      "  metric:\n"                          // 22
+      "    type: test.metric_user\n"         // 23
+      "    params: {metric: absolut}\n"      // 24
+      "    inputs: {x: big.y}\n"             // 25
+      "  weird:\n"                           // 26
+      "    type: test.scale\n"               // 27
       "    params: {zzz: 1, factor: [1]}\n"  // 28
-      "    inputs: {x: source.value}\n";    // 29
+      "    inputs: {x: source.value}\n";     // 29
   auto errors = config_errors(text);
   REQUIRE(errors.size() == 9);
   CHECK(errors[0] == "pipe.yaml:5:14: error: parameter 'count' of test.counter must be >= 0, got -1");
   CHECK(errors[1] == "pipe.yaml:6:24: error: parameter 'sequence_length' of test.counter expects int, got float 2.5");
-  CHECK(errors[2] == "pipe.yaml:11:7: error: node 'scaled' (test.scale) has no parameter 'factr' (did you mean 'factor'?)");
+  CHECK(errors[2] ==
+        "pipe.yaml:11:7: error: node 'scaled' (test.scale) has no parameter 'factr' (did you mean 'factor'?)");
   CHECK(errors[3] ==
         "pipe.yaml:12:13: error: parameter 'mode' of test.scale must be one of linear, square; got \"sqare\" (did you "
         "mean 'square'?)");
@@ -139,27 +140,28 @@ TEST_CASE("params must be a map") {
 
 TEST_CASE("a required parameter left out (or null) is reported at the node; bools, lists, components checked") {
   auto errors = custom_errors(
-      "sources: {test: {type: t.source}}\n"  // 1
-      "nodes:\n"                             // 2
-      "  a:\n"                               // 3
-      "    type: t.req\n"                    // 4
-      "    inputs: {x: source.value}\n"      // 5
-      "  b:\n"                               // 6
-      "    type: t.req\n"                    // 7
+      "sources: {test: {type: t.source}}\n"                            // 1
+      "nodes:\n"                                                       // 2
+      "  a:\n"                                                         // 3
+      "    type: t.req\n"                                              // 4
+      "    inputs: {x: source.value}\n"                                // 5
+      "  b:\n"                                                         // 6
+      "    type: t.req\n"                                              // 7
       "    params: {path: ~, flag: 1, sizes: [3, 11], strategy: y}\n"  // 8
-      "    inputs: {x: source.value}\n"      // 9
-      "  c:\n"                               // 10
-      "    type: t.bare\n"                   // 11
-      "    params: {anything: 1}\n"          // 12
-      "    inputs: {x: source.value}\n");    // 13
+      "    inputs: {x: source.value}\n"                                // 9
+      "  c:\n"                                                         // 10
+      "    type: t.bare\n"                                             // 11
+      "    params: {anything: 1}\n"                                    // 12
+      "    inputs: {x: source.value}\n");                              // 13
   REQUIRE(errors.size() == 6);
   CHECK(errors[0] == "pipe.yaml:3:3: error: node 'a' (t.req): missing required parameter 'path' (string)");
   CHECK(errors[1] == "pipe.yaml:6:3: error: node 'b' (t.req): missing required parameter 'path' (string)");
   CHECK(errors[2] == "pipe.yaml:8:29: error: parameter 'flag' of t.req expects bool, got int 1");
   CHECK(errors[3] == "pipe.yaml:8:39: error: parameter 'sizes' of t.req: item 2 must be in [0, 10], got 11");
-  CHECK(errors[4] ==
-        "pipe.yaml:8:58: error: parameter 'strategy' of t.req: no nothing_kind component named \"y\"; none of that kind "
-        "is registered (is its plugin loaded?)");
+  CHECK(
+      errors[4] ==
+      "pipe.yaml:8:58: error: parameter 'strategy' of t.req: no nothing_kind component named \"y\"; none of that kind "
+      "is registered (is its plugin loaded?)");
   CHECK(errors[5] == "pipe.yaml:12:14: error: node 'c' (t.bare) has no parameter 'anything'; it takes no parameters");
 }
 
@@ -176,7 +178,8 @@ TEST_CASE("resolve_params on its own (as NodeHarness uses it)") {
     resolve_params(scale, Json::parse(R"({"factor": "x", "bogus": 1})"), test::test_registry(), "n", where,
                    SourceLocation{"f.yaml", 5, 3}, diags);
     REQUIRE(diags.size() == 2);
-    CHECK(diags[0].str() == "f.yaml:5:3: error: node 'n' (test.scale) has no parameter 'bogus'; its parameters are: factor, mode");
+    CHECK(diags[0].str() ==
+          "f.yaml:5:3: error: node 'n' (test.scale) has no parameter 'bogus'; its parameters are: factor, mode");
     CHECK(diags[1].str() == "f.yaml:7:9: error: parameter 'factor' of test.scale expects float, got string \"x\"");
   }
   SUBCASE("the harness passes the type as the name: messages then name only the type") {
@@ -189,6 +192,7 @@ TEST_CASE("resolve_params on its own (as NodeHarness uses it)") {
   SUBCASE("a non-map is refused") {
     resolve_params(scale, Json::array({1}), test::test_registry(), "n", {}, SourceLocation{"f.yaml", 2, 1}, diags);
     REQUIRE(diags.size() == 1);
-    CHECK(diags[0].str() == "f.yaml:2:1: error: node 'n' (test.scale): parameters must be a map of name: value, got a list");
+    CHECK(diags[0].str() ==
+          "f.yaml:2:1: error: node 'n' (test.scale): parameters must be a map of name: value, got a list");
   }
 }

@@ -5,9 +5,9 @@
 #include "test_config_helpers.h"
 
 using namespace homesight;
-using homesight::test::only_error;
 using homesight::test::config_errors;
 using homesight::test::load_text;
+using homesight::test::only_error;
 
 TEST_CASE("yaml_to_json types scalars by the YAML 1.2 core schema") {
   Json j = yaml_to_json(
@@ -32,9 +32,9 @@ TEST_CASE("yaml_to_json types scalars by the YAML 1.2 core schema") {
   CHECK(j["n2"].is_null());
   CHECK(j["empty"].is_null());
   CHECK(j["s"] == "hello");
-  CHECK(j["q"] == "42");      // quoted: always a string
-  CHECK(j["sq"] == "true");   // single-quoted too
-  CHECK(j["yes"] == "yes");   // YAML 1.1 booleans are strings in 1.2
+  CHECK(j["q"] == "42");     // quoted: always a string
+  CHECK(j["sq"] == "true");  // single-quoted too
+  CHECK(j["yes"] == "yes");  // YAML 1.1 booleans are strings in 1.2
   CHECK(j["list"] == Json::parse(R"([1, "a", 2.0])"));
   CHECK(j["map"]["k"] == "v");
   CHECK(j["block"] == "text\n");
@@ -75,27 +75,29 @@ TEST_CASE("unknown top-level key: did you mean, and the list of valid keys") {
         "pipe.yaml:3:1: error: unknown top-level key 'node' (did you mean 'nodes'?); valid keys: pipeline, doc, "
         "include, vars, sources, nodes, settings");
   auto far = only_error(std::string(test::kOneSource) + "zzzzzz: 1\n");
-  CHECK(far == "pipe.yaml:3:1: error: unknown top-level key 'zzzzzz'; valid keys: pipeline, doc, include, vars, sources, "
-               "nodes, settings");
+  CHECK(far ==
+        "pipe.yaml:3:1: error: unknown top-level key 'zzzzzz'; valid keys: pipeline, doc, include, vars, sources, "
+        "nodes, settings");
 }
 
 TEST_CASE("a pipeline file must be a map; an empty one has no sources") {
   auto e = only_error("- a\n- b\n");
   CHECK(e.rfind("pipe.yaml:1:1: error: a pipeline file is a map of top-level keys", 0) == 0);
   CHECK(only_error("# nothing here\n") ==
-        "pipe.yaml:1:1: error: the pipeline has no sources: add a 'sources:' map, e.g. `sources: {test: {type: io.pcd}}`");
+        "pipe.yaml:1:1: error: the pipeline has no sources: add a 'sources:' map, e.g. `sources: {test: {type: "
+        "io.pcd}}`");
 }
 
 TEST_CASE("node stanza: unknown key, missing type, unknown type, source type used as a node") {
-  const std::string text = std::string(test::kOneSource) +  // lines 1-2
-                           "nodes:\n"                                              // 3
-                           "  a:\n"                                                // 4
-                           "    type: test.noop\n"                                 // 5
-                           "    input: {x: source.value}\n"                        // 6
-                           "  b:\n"                                                // 7
-                           "    inputs: {x: source.value}\n"                       // 8
+  const std::string text = std::string(test::kOneSource) +                        // lines 1-2
+                           "nodes:\n"                                             // 3
+                           "  a:\n"                                               // 4
+                           "    type: test.noop\n"                                // 5
+                           "    input: {x: source.value}\n"                       // 6
+                           "  b:\n"                                               // 7
+                           "    inputs: {x: source.value}\n"                      // 8
                            "  c: {type: test.scal, inputs: {x: source.value}}\n"  // 9
-                           "  d: {type: test.counter}\n";                          // 10
+                           "  d: {type: test.counter}\n";                         // 10
   auto errors = config_errors(text);
   REQUIRE(errors.size() == 5);
   CHECK(errors[0] == "pipe.yaml:4:3: error: node 'a' (test.noop): required input 'x' (Number) is not connected");
@@ -112,14 +114,17 @@ TEST_CASE("node stanza: unknown key, missing type, unknown type, source type use
 TEST_CASE("source stanza: unknown source type and a processing node used as a source") {
   auto errors = config_errors(
       "sources:\n"
-      "  train: {type: test.countr}\n"   // 2
-      "  test: {type: test.noop}\n"      // 3
+      "  train: {type: test.countr}\n"              // 2
+      "  test: {type: test.noop}\n"                 // 3
       "  val: {type: test.counter, parms: {}}\n");  // 4
   REQUIRE(errors.size() == 3);
-  CHECK(errors[0] == "pipe.yaml:2:17: error: source 'train': unknown source type 'test.countr' (did you mean 'test.counter'?)");
-  CHECK(errors[1] == "pipe.yaml:3:16: error: source 'test': 'test.noop' is not a source type; declare it under 'nodes:'");
+  CHECK(errors[0] ==
+        "pipe.yaml:2:17: error: source 'train': unknown source type 'test.countr' (did you mean 'test.counter'?)");
+  CHECK(errors[1] ==
+        "pipe.yaml:3:16: error: source 'test': 'test.noop' is not a source type; declare it under 'nodes:'");
   CHECK(errors[2] ==
-        "pipe.yaml:4:29: error: source 'val': unknown key 'parms' (did you mean 'params'?); valid keys: type, params, doc");
+        "pipe.yaml:4:29: error: source 'val': unknown key 'parms' (did you mean 'params'?); valid keys: type, params, "
+        "doc");
 }
 
 TEST_CASE("duplicate keys are found although yaml-cpp accepts them") {
@@ -127,8 +132,8 @@ TEST_CASE("duplicate keys are found although yaml-cpp accepts them") {
       "sources:\n"
       "  test: {type: test.counter, params: {count: 3, count: 4}}\n"  // 2
       "nodes:\n"                                                      // 3
-      "  a: {type: test.noop, inputs: {x: source.value}}\n"          // 4
-      "  a: {type: test.noop, inputs: {x: source.value}}\n");        // 5
+      "  a: {type: test.noop, inputs: {x: source.value}}\n"           // 4
+      "  a: {type: test.noop, inputs: {x: source.value}}\n");         // 5
   REQUIRE(errors.size() == 2);
   CHECK(errors[0] == "pipe.yaml:2:49: error: duplicate key 'count' (first at pipe.yaml:2:39)");
   CHECK(errors[1] == "pipe.yaml:5:3: error: duplicate node name 'a' (first defined at pipe.yaml:4:3)");
@@ -213,8 +218,9 @@ TEST_CASE("a valid pipeline: names, defaults, settings, stable topological order
 }
 
 TEST_CASE("the pipeline name defaults to the file stem; one source is the run source") {
-  Graph g = load_text("sources: {data: {type: test.counter}}\nnodes: {a: {type: test.noop, inputs: {x: source.value}}}\n",
-                      {}, "some/where/my_pipe.yaml");
+  Graph g =
+      load_text("sources: {data: {type: test.counter}}\nnodes: {a: {type: test.noop, inputs: {x: source.value}}}\n", {},
+                "some/where/my_pipe.yaml");
   CHECK(g.name == "my_pipe");
   CHECK(g.settings.run_source == "data");
 }
@@ -348,11 +354,13 @@ TEST_CASE("alias expansion is bounded: a billion laughs is a located error, wher
     CHECK(errors[0].find("expands to more than 1000000 nodes") != std::string::npos);
   }
   // In a parameter, too.
-  std::string in_param = "sources:\n  test: {type: test.counter}\nnodes:\n  n:\n    type: test.noop\n"
-                         "    inputs: {x: source.value}\n    params:\n      junk:\n";
+  std::string in_param =
+      "sources:\n  test: {type: test.counter}\nnodes:\n  n:\n    type: test.noop\n"
+      "    inputs: {x: source.value}\n    params:\n      junk:\n";
   for (int k = 0; k <= 10; ++k) {
     in_param += "        - &b" + std::to_string(k) + " [";
-    for (int i = 0; i < 9; ++i) in_param += k ? std::string(i ? ", " : "") + "*b" + std::to_string(k - 1) : std::string(i ? ", x" : "x");
+    for (int i = 0; i < 9; ++i)
+      in_param += k ? std::string(i ? ", " : "") + "*b" + std::to_string(k - 1) : std::string(i ? ", x" : "x");
     in_param += "]\n";
   }
   CHECK(config_errors(in_param).at(0).find("expands to more than 1000000 nodes") != std::string::npos);
@@ -370,7 +378,8 @@ TEST_CASE("aliases of a long text count its bytes; a recursive alias is refused"
 }
 
 TEST_CASE("aliases within the bounds still work") {
-  Graph g = load_text("sources:\n  test: &src {type: test.counter, params: {count: 3}}\n"
-                      "  train: *src\nsettings: {fit_source: train}\n");
+  Graph g = load_text(
+      "sources:\n  test: &src {type: test.counter, params: {count: 3}}\n"
+      "  train: *src\nsettings: {fit_source: train}\n");
   CHECK(g.find_source("train")->params["count"] == 3);
 }

@@ -44,9 +44,9 @@ TEST_CASE("typed substitution: the var's own type decides; a mixed scalar is a s
   auto errors = config_errors(
       "vars: {n: \"8\", m: 8}\n"
       "sources:\n"
-      "  test: {type: test.counter, params: {count: \"${n}\"}}\n"     // 3: n is the string "8"
-      "  train: {type: test.counter, params: {count: \"1${m}\"}}\n"   // 4: "18" is a string
-      "  val: {type: test.counter, params: {count: \"${m}\"}}\n");    // 5: m is the int 8
+      "  test: {type: test.counter, params: {count: \"${n}\"}}\n"    // 3: n is the string "8"
+      "  train: {type: test.counter, params: {count: \"1${m}\"}}\n"  // 4: "18" is a string
+      "  val: {type: test.counter, params: {count: \"${m}\"}}\n");   // 5: m is the int 8
   REQUIRE(errors.size() == 2);
   CHECK(errors[0] == "pipe.yaml:3:46: error: parameter 'count' of test.counter expects int, got string \"8\"");
   CHECK(errors[1] == "pipe.yaml:4:47: error: parameter 'count' of test.counter expects int, got string \"18\"");
@@ -76,22 +76,23 @@ TEST_CASE("built-ins: ${pipeline_dir} is the main file's absolute directory, ${h
 
 TEST_CASE("unknown variables, cycles, unterminated references, bad var definitions") {
   auto errors = config_errors(
-      "vars:\n"                                // 1
-      "  bins: 8\n"                            // 2
-      "  a: \"${b}\"\n"                        // 3
-      "  b: \"x${a}\"\n"                       // 4
-      "  here: 1\n"                            // 5
-      "  lst: [1]\n"                           // 6
-      "  2bad: 1\n"                            // 7
-      "sources: {test: {type: test.counter, params: {count: \"${bns}\"}}}\n"  // 8
-      "nodes:\n"                                                          // 9
-      "  n: {type: test.fail_on, params: {sample: \"${a}\"}, inputs: {x: source.value}}\n"  // 10
+      "vars:\n"                                                                                 // 1
+      "  bins: 8\n"                                                                             // 2
+      "  a: \"${b}\"\n"                                                                         // 3
+      "  b: \"x${a}\"\n"                                                                        // 4
+      "  here: 1\n"                                                                             // 5
+      "  lst: [1]\n"                                                                            // 6
+      "  2bad: 1\n"                                                                             // 7
+      "sources: {test: {type: test.counter, params: {count: \"${bns}\"}}}\n"                    // 8
+      "nodes:\n"                                                                                // 9
+      "  n: {type: test.fail_on, params: {sample: \"${a}\"}, inputs: {x: source.value}}\n"      // 10
       "  m: {type: test.fail_on, params: {sample: \"${bins\"}, inputs: {x: source.value}}\n");  // 11
   REQUIRE(errors.size() == 6);
   CHECK(errors[0] == "pipe.yaml:3:6: error: variable cycle: a -> b -> a");
   CHECK(errors[1] == "pipe.yaml:5:3: error: 'here' is a built-in variable and cannot be redefined");
   CHECK(errors[2] == "pipe.yaml:6:8: error: variable 'lst' must be a scalar (a string or a number), not a list");
-  CHECK(errors[3] == "pipe.yaml:7:3: error: invalid variable name '2bad' (letters, digits and '_', not starting with a digit)");
+  CHECK(errors[3] ==
+        "pipe.yaml:7:3: error: invalid variable name '2bad' (letters, digits and '_', not starting with a digit)");
   CHECK(errors[4] ==
         "pipe.yaml:8:54: error: unknown variable 'bns' (did you mean 'bins'?) (define it under 'vars:' or pass --var "
         "bns=VALUE)");
@@ -142,17 +143,19 @@ TEST_CASE("--set overrides node and source parameters, checked like the file") {
   SUBCASE("errors, in the order the options were given") {
     LoadOptions o;
     o.sets = {"scaled.factr=2", "scaled.factor=abc", "plain.factor=5000", "plain.mode=cube", "scaledd.factor=1",
-              "nodot=1", "scaled.factor", "test.count=-2", "test.count=[1"};
+              "nodot=1",        "scaled.factor",     "test.count=-2",     "test.count=[1"};
     auto errors = config_errors(text, o);
     REQUIRE(errors.size() == 9);
-    CHECK(errors[0] == "--set scaled.factr=2: error: node 'scaled' (test.scale) has no parameter 'factr' (did you mean "
-                       "'factor'?)");
+    CHECK(errors[0] ==
+          "--set scaled.factr=2: error: node 'scaled' (test.scale) has no parameter 'factr' (did you mean "
+          "'factor'?)");
     CHECK(errors[1] ==
           "--set scaled.factor=abc: error: parameter 'factor' of test.scale expects float, got string \"abc\"");
     CHECK(errors[2] ==
           "--set plain.factor=5000: error: parameter 'factor' of test.scale must be in [-1000, 1000], got 5000");
-    CHECK(errors[3] == "--set plain.mode=cube: error: parameter 'mode' of test.scale must be one of linear, square; got "
-                       "\"cube\"");
+    CHECK(errors[3] ==
+          "--set plain.mode=cube: error: parameter 'mode' of test.scale must be one of linear, square; got "
+          "\"cube\"");
     CHECK(errors[4] == "--set scaledd.factor=1: error: no node or source named 'scaledd' (did you mean 'scaled'?)");
     CHECK(errors[5] == "--set nodot=1: error: expected --set NODE.PARAM=VALUE (NODE is a node or a source)");
     CHECK(errors[6] == "--set scaled.factor: error: expected --set NODE.PARAM=VALUE (NODE is a node or a source)");
@@ -173,8 +176,9 @@ TEST_CASE("variables are bounded: doubling text, nesting depth and count are loc
 
   std::string chain = "vars:\n  c0: end\n";
   for (int i = 1; i <= 150; ++i) chain += "  c" + std::to_string(i) + ": ${c" + std::to_string(i - 1) + "}\n";
-  chain += "sources:\n  test: {type: test.counter, params: {count: 1}}\nnodes:\n"
-           "  n: {type: test.fail_on, params: {sample: \"${c150}\"}, inputs: {x: source.value}}\n";
+  chain +=
+      "sources:\n  test: {type: test.counter, params: {count: 1}}\nnodes:\n"
+      "  n: {type: test.fail_on, params: {sample: \"${c150}\"}, inputs: {x: source.value}}\n";
   const auto c = config_errors(chain);
   REQUIRE_FALSE(c.empty());
   CHECK(c[0].find("nested more than 100 variables deep") != std::string::npos);
@@ -187,7 +191,8 @@ TEST_CASE("variables are bounded: doubling text, nesting depth and count are loc
 
 TEST_CASE("100,000 variables, each using the one before, resolve (in linear time)") {
   std::string text = "vars:\n  w0: 1\n";
-  for (int i = 1; i < 100000; ++i) text += "  w" + std::to_string(i) + ": ${w" + std::to_string(i % 50 ? i - 1 : 0) + "}\n";
+  for (int i = 1; i < 100000; ++i)
+    text += "  w" + std::to_string(i) + ": ${w" + std::to_string(i % 50 ? i - 1 : 0) + "}\n";
   text += "sources:\n  test: {type: test.counter, params: {count: \"${w99999}\"}}\n";
   Graph g = load_text(text);
   CHECK(g.find_source("test")->params["count"] == 1);

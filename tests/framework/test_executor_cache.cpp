@@ -184,10 +184,18 @@ TEST_CASE("a corrupt or mismatched cache file is a miss, and is overwritten") {
   for (std::size_t i = 0; i < files.size(); ++i) {
     std::string bytes = read_file(files[i].string());
     switch (i % 4) {
-      case 0: bytes.resize(bytes.size() / 2); break;
-      case 1: bytes[bytes.size() / 2] ^= 0x5a; break;
-      case 2: bytes = std::string(bytes.size(), '\x7f'); break;
-      default: bytes.clear(); break;
+      case 0:
+        bytes.resize(bytes.size() / 2);
+        break;
+      case 1:
+        bytes[bytes.size() / 2] ^= 0x5a;
+        break;
+      case 2:
+        bytes = std::string(bytes.size(), '\x7f');
+        break;
+      default:
+        bytes.clear();
+        break;
     }
     std::ofstream(files[i], std::ios::binary | std::ios::trunc) << bytes;
   }

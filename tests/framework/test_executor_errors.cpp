@@ -16,7 +16,8 @@ namespace {
 std::string failing_pipeline(const std::string& policy) {
   return R"(
 pipeline: failing
-settings: {on_error: )" + policy + R"(}
+settings: {on_error: )" +
+         policy + R"(}
 sources:
   test: {type: test.counter, params: {count: 10}}
 nodes:
@@ -133,7 +134,8 @@ sources:
 nodes:
   odd: {type: local.odd_thrower, inputs: {x: source.value}}
   collect: {type: test.collect, inputs: {x: odd.y}}
-)", {}, &registry);
+)",
+                           {}, &registry);
   RunOptions o = quiet_options(tmp / "run", tmp / "cache", 2);
   const RunSummary s = run(g, registry, o);
   CHECK(s.failed == 3);

@@ -273,7 +273,8 @@ nodes:
   // The subset is part of the state's identity: another fit_every is another model.
   TempDir tmp("homesight-exec-fit-every-key");
   RunOptions a = quiet_options(tmp / "a", tmp / "cache", 1);
-  CHECK(run(pipeline(yaml), test_registry(), a).results["nodes"]["vocab"]["mean"].get<double>() == doctest::Approx(4.0));
+  CHECK(run(pipeline(yaml), test_registry(), a).results["nodes"]["vocab"]["mean"].get<double>() ==
+        doctest::Approx(4.0));
   std::string other = yaml;
   other.replace(other.find("fit_every: 4"), 12, "fit_every: 3");
   RunOptions b = quiet_options(tmp / "b", tmp / "cache", 1);
@@ -303,8 +304,10 @@ nodes:
     CHECK_FALSE(s.results["interrupted"].get<bool>());
     CHECK(s.exit_code() == 0);
     // One thread reads exactly 3 training samples; two may have started a few more (the window).
-    if (threads == 1) CHECK(calls(tmp / "run", "train") == 3);
-    else CHECK(calls(tmp / "run", "train") < 3 + 10);
+    if (threads == 1)
+      CHECK(calls(tmp / "run", "train") == 3);
+    else
+      CHECK(calls(tmp / "run", "train") < 3 + 10);
   }
 }
 

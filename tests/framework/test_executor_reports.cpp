@@ -156,7 +156,6 @@ nodes:
   CHECK(r["nodes"]["fitted"] == cold["nodes"]["model"]);
 }
 
-
 TEST_CASE("a node that runs after a hit replayed its share reports its own share, not both") {
   TempDir tmp("homesight-exec-reports");
   Registry registry;
@@ -175,7 +174,8 @@ nodes:
   collect: {type: test.collect, inputs: {x: slow.y}}
   direct: {type: test.scale, inputs: {x: counter.y}, cache: false}
   collect_direct: {type: test.collect, inputs: {x: direct.y}}
-)", {}, &registry);
+)",
+                           {}, &registry);
   auto run_into = [&](const std::string& name) {
     RunOptions o = quiet_options(tmp / name, tmp / "cache", 1);
     o.plugins = {rec};

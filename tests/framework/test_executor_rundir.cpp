@@ -94,7 +94,7 @@ TEST_CASE("the run directory holds every file, complete and parseable") {
   CHECK(fs::exists(out + "/artifacts/writer/s0000.txt"));
   CHECK(fs::exists(out + "/artifacts/writer/s0002.txt"));
   CHECK_FALSE(fs::exists(out + "/artifacts/writer/s0001.txt"));  // failed upstream
-  CHECK_FALSE(fs::exists(out + "/artifacts/collect"));  // nothing written: no empty directory
+  CHECK_FALSE(fs::exists(out + "/artifacts/collect"));           // nothing written: no empty directory
 
   // No temp files are left behind.
   for (const auto& e : fs::recursive_directory_iterator(out))

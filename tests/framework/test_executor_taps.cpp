@@ -120,7 +120,8 @@ sources:
   test: {type: test.counter, params: {count: 5}}
 nodes:
   spread: {type: local.spread, inputs: {x: source.value}}
-)", {}, &registry);
+)",
+                           {}, &registry);
   RunOptions o = quiet_options(tmp / "run", tmp / "cache", 2);
   o.taps = {"spread.items"};
   run(g, registry, o);

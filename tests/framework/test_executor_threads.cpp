@@ -74,7 +74,8 @@ nodes:
   late: {type: local.stagger, inputs: {x: source.value}}
   running: {type: test.running_sum, inputs: {x: late.y}}
   collect: {type: test.collect, inputs: {x: running.y}}
-)", {}, &registry);
+)",
+                           {}, &registry);
   for (int threads : {1, 4}) {
     CAPTURE(threads);
     RunOptions o = quiet_options(tmp / ("run" + std::to_string(threads)), tmp / "cache", threads);

@@ -13,7 +13,6 @@ using namespace homesight;
 
 namespace {
 
-
 // In a sanitizer build ASan would catch the plugin's segfault first and report it as an abort;
 // the worker's own handler is what is under test.
 const char* kLetSegfaultsThrough = "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:handle_segv=0\"";
@@ -57,8 +56,9 @@ TEST_CASE("--isolate: a sample that segfaults or aborts in a plugin costs that s
     CAPTURE(threads);
     test::TempDir tmp;
     test::write_file(tmp / "p.yaml", kCrashing);
-    const auto r = test::run_cli(test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "run", "--cache", tmp / "cache", "--isolate",
-                                           "--threads", threads}), kLetSegfaultsThrough);
+    const auto r = test::run_cli(test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "run", "--cache",
+                                                          tmp / "cache", "--isolate", "--threads", threads}),
+                                 kLetSegfaultsThrough);
     CHECK_MESSAGE(r.exit_code == 3, r.err);  // some samples failed
     const auto errors = errors_of(tmp / "run");
     REQUIRE(errors.size() == 2);
@@ -88,8 +88,9 @@ nodes:
   segv: {type: test.misbehave, inputs: {x: source.value}, params: {sample: s0005, what: segfault}}
   model: {type: test.mean_model, inputs: {x: segv.y}}
 )");
-  const auto r = test::run_cli(test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "run", "--cache", tmp / "cache", "--isolate"}),
-                               kLetSegfaultsThrough);
+  const auto r = test::run_cli(
+      test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "run", "--cache", tmp / "cache", "--isolate"}),
+      kLetSegfaultsThrough);
   CHECK_MESSAGE(r.exit_code == 3, r.err);
   const Json results = test::read_json(tmp / "run/results.json");
   CHECK(results["nodes"]["model"]["mean"].get<double>() == doctest::Approx(2.0));  // mean of 0..4, not 0..5
@@ -99,8 +100,8 @@ nodes:
   CHECK(errors[0]["sample"] == "s0005");
   // The same pipeline unsupervised and without the crash has another model (mean 2.5): the state
   // fitted without the skipped sample is cached under its own key.
-  const auto clean = test::run_cli(test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "clean", "--cache", tmp / "cache",
-                                             "--set", "segv.sample=none"}));
+  const auto clean = test::run_cli(test::with_test_plugins(
+      {"run", tmp / "p.yaml", "--out", tmp / "clean", "--cache", tmp / "cache", "--set", "segv.sample=none"}));
   CHECK_MESSAGE(clean.exit_code == 0, clean.err);
   CHECK(test::read_json(tmp / "clean/results.json")["nodes"]["model"]["mean"].get<double>() == doctest::Approx(2.5));
 }
@@ -115,8 +116,8 @@ nodes:
   hang: {type: test.misbehave, inputs: {x: source.value}, params: {sample: s0002, what: hang, seconds: 120}}
   collect: {type: test.collect, inputs: {x: hang.y}}
 )");
-  const auto r = test::run_cli(test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "run", "--cache", tmp / "cache",
-                                         "--sample-timeout", "0.5", "--threads", "2"}));
+  const auto r = test::run_cli(test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "run", "--cache",
+                                                        tmp / "cache", "--sample-timeout", "0.5", "--threads", "2"}));
   CHECK_MESSAGE(r.exit_code == 3, r.err);
   const auto errors = errors_of(tmp / "run");
   REQUIRE(errors.size() == 1);
@@ -128,9 +129,12 @@ nodes:
 TEST_CASE("bad options of run: --sample-timeout, --max-memory") {
   test::TempDir tmp;
   test::write_file(tmp / "p.yaml", kCrashing);
-  for (const auto& bad : std::vector<std::vector<std::string>>{{"--sample-timeout", "soon"}, {"--sample-timeout", "-1"},
-                                                               {"--max-memory", "lots"}, {"--max-memory", "2T"}}) {
-    const auto r = test::run_cli(test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "run", bad[0], bad[1]}));
+  for (const auto& bad : std::vector<std::vector<std::string>>{{"--sample-timeout", "soon"},
+                                                               {"--sample-timeout", "-1"},
+                                                               {"--max-memory", "lots"},
+                                                               {"--max-memory", "2T"}}) {
+    const auto r =
+        test::run_cli(test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "run", bad[0], bad[1]}));
     CHECK(r.exit_code == 2);
     CHECK_MESSAGE(r.err.find(bad[0]) != std::string::npos, r.err);
   }

@@ -112,7 +112,8 @@ TEST_CASE("a symlink loop in a plugin folder is that entry's refusal, not an exc
   namespace fs = std::filesystem;
   fs::create_symlink("libhomesight_loop.so", dir / "libhomesight_loop.so");
   fs::create_directory_symlink(".", dir / "self");
-  fs::create_symlink(test::test_plugin_dir() + "/libhomesight_test_testnodes.so", dir / "libhomesight_test_testnodes.so");
+  fs::create_symlink(test::test_plugin_dir() + "/libhomesight_test_testnodes.so",
+                     dir / "libhomesight_test_testnodes.so");
   Registry r;
   std::vector<PluginRecord> recs;
   REQUIRE_NOTHROW(recs = load_plugins(r, {dir.path()}));
@@ -147,9 +148,10 @@ TEST_CASE("--isolate-plugins: a library that crashes while loading is refused in
   CHECK_FALSE(r.node_types().empty());
 
   // From the command line: the flag, or the environment variable; the command carries on.
-  for (const auto& [args, env] : {std::pair<std::vector<std::string>, std::string>{{"--isolate-plugins", "plugins", "--plugin-path", crash}, ""},
-                                  {{"plugins", "--plugin-path", crash, "--isolate-plugins"}, ""},
-                                  {{"plugins", "--plugin-path", crash}, "HOMESIGHT_ISOLATE_PLUGINS=1"}}) {
+  for (const auto& [args, env] :
+       {std::pair<std::vector<std::string>, std::string>{{"--isolate-plugins", "plugins", "--plugin-path", crash}, ""},
+        {{"plugins", "--plugin-path", crash, "--isolate-plugins"}, ""},
+        {{"plugins", "--plugin-path", crash}, "HOMESIGHT_ISOLATE_PLUGINS=1"}}) {
     const auto cli = test::run_cli(args, env);
     INFO(cli.out << cli.err);
     CHECK((cli.exit_code >= 0 && cli.exit_code < 128));  // not killed by the signal

@@ -65,37 +65,63 @@ settings: {run_source: test, fit_source: test}
                {{{"threshold", 0.9}, {"precision", 1.0}, {"recall", 0.25}},
                 {{"threshold", 0.5}, {"precision", 0.75}, {"recall", 0.75}}}},
               {"map", {{{"sequence", "s1"}, {"id", 0}, {"label", "cup"}, {"truth", "cup"}, {"correct", true}}}}};
-  Json results = {{"pipeline", "fixture"},
-                  {"samples", 4},
-                  {"failed", 1},
-                  {"interrupted", false},
-                  {"nodes",
-                   {{"segment", {{"frames", 4}, {"warnings", Json::array({{{"message", "floor <not> found"}, {"samples", 1}, {"first_sample", "s0001"}}})}}},
-                    {"knn", {{"metric", "squared_chord"}, {"objects", 2}}},
-                    {"rec", rec},
-                    {"map", {{"s1", {{"objects", 1}}}}}}}};
+  Json results = {
+      {"pipeline", "fixture"},
+      {"samples", 4},
+      {"failed", 1},
+      {"interrupted", false},
+      {"nodes",
+       {{"segment",
+         {{"frames", 4},
+          {"warnings", Json::array({{{"message", "floor <not> found"}, {"samples", 1}, {"first_sample", "s0001"}}})}}},
+        {"knn", {{"metric", "squared_chord"}, {"objects", 2}}},
+        {"rec", rec},
+        {"map", {{"s1", {{"objects", 1}}}}}}}};
   test::write_file(dir + "/results.json", results.dump(2));
   Json profile = Json::array();
-  profile.push_back({{"node", "test"}, {"type", "io.simulator"}, {"calls", 4}, {"cache_hits", 0}, {"total_ms", 40.0}, {"mean_ms", 10.0}, {"p95_ms", 12.0}, {"source", true}});
+  profile.push_back({{"node", "test"},
+                     {"type", "io.simulator"},
+                     {"calls", 4},
+                     {"cache_hits", 0},
+                     {"total_ms", 40.0},
+                     {"mean_ms", 10.0},
+                     {"p95_ms", 12.0},
+                     {"source", true}});
   for (const char* n : {"segment", "knn", "vote", "rec", "map"})
-    profile.push_back({{"node", n}, {"type", "x"}, {"calls", 4}, {"cache_hits", 0}, {"total_ms", 8.0}, {"mean_ms", 2.0}, {"p95_ms", 3.0}});
+    profile.push_back({{"node", n},
+                       {"type", "x"},
+                       {"calls", 4},
+                       {"cache_hits", 0},
+                       {"total_ms", 8.0},
+                       {"mean_ms", 2.0},
+                       {"p95_ms", 3.0}});
   profile[2]["state"] = "fitted";
   profile[2]["type"] = "classifiers.knn";
   test::write_file(dir + "/profile.json", profile.dump(2));
-  test::write_file(dir + "/errors.json",
-                   Json::array({{{"sample", "s0002"}, {"index", 2}, {"node", "knn"}, {"phase", "run"}, {"category", "data"},
-                                 {"message", "bad <frame> & worse"}}})
-                       .dump(2));
-  test::write_file(dir + "/plugins.json", Json::array({{{"name", "io"}, {"version", "1.0.0"}, {"loaded", true}}}).dump());
+  test::write_file(dir + "/errors.json", Json::array({{{"sample", "s0002"},
+                                                       {"index", 2},
+                                                       {"node", "knn"},
+                                                       {"phase", "run"},
+                                                       {"category", "data"},
+                                                       {"message", "bad <frame> & worse"}}})
+                                             .dump(2));
+  test::write_file(dir + "/plugins.json",
+                   Json::array({{{"name", "io"}, {"version", "1.0.0"}, {"loaded", true}}}).dump());
   test::write_file(dir + "/artifacts/map/semantic_map.svg",
-                   "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"40\" height=\"20\"><rect width=\"40\" height=\"20\" fill=\"#0a0\"/>"
+                   "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"40\" height=\"20\"><rect width=\"40\" "
+                   "height=\"20\" fill=\"#0a0\"/>"
                    "<image href=\"snapshots/object_0.png\" width=\"8\" height=\"8\"/>"
                    "<image href=\"http://example.com/x.png\" width=\"8\" height=\"8\"/></svg>");
   test::write_file(dir + "/artifacts/map/snapshots/object_0.png", kPng);
-  test::write_file(dir + "/artifacts/map/semantic_map.json",
-                   Json{{"sequence", "s1"}, {"objects", {{{"id", 0}, {"label", kEvilName}, {"confidence", 0.5}, {"position", {1.0, 2.0, 0.5}}, {"views", 3}}}}}.dump());
+  test::write_file(
+      dir + "/artifacts/map/semantic_map.json",
+      Json{{"sequence", "s1"},
+           {"objects",
+            {{{"id", 0}, {"label", kEvilName}, {"confidence", 0.5}, {"position", {1.0, 2.0, 0.5}}, {"views", 3}}}}}
+          .dump());
   test::write_file(dir + "/artifacts/pictures/s0000.png", kPng);
-  test::write_file(dir + "/artifacts/segment/table.csv", "method,class,\"note, quoted\"\ngeometric,floor,\"<i>x</i>\"\n");
+  test::write_file(dir + "/artifacts/segment/table.csv",
+                   "method,class,\"note, quoted\"\ngeometric,floor,\"<i>x</i>\"\n");
 }
 
 }  // namespace
@@ -218,8 +244,8 @@ TEST_CASE("a run directory's report has a section for each thing the run holds, 
   std::vector<std::string> warnings;
   const std::string html = report::run_report(tmp / "run", warnings);
   CHECK(warnings.empty());
-  for (const char* id : {"overview", "pipeline", "recognition", "semantic-map", "pictures", "tables", "measures", "timings",
-                         "failures"})
+  for (const char* id :
+       {"overview", "pipeline", "recognition", "semantic-map", "pictures", "tables", "measures", "timings", "failures"})
     CHECK_MESSAGE(has(html, std::string("<section id=\"") + id + "\">"), id);
   CHECK_FALSE(has(html, "<section id=\"segmentation\">"));  // no eval.segmentation node
   for (const char* plot : {"id=\"pipeline-graph\"", "id=\"pr-curves\"", "id=\"confusion-rec\"", "id=\"timings\""})
@@ -238,9 +264,13 @@ TEST_CASE("a run directory's report has a section for each thing the run holds, 
   CHECK_FALSE(has(html, "href=\"http"));
   CHECK(has(html, "Content-Security-Policy"));
   // the map's snapshot is inside the map picture, the web reference is dropped
-  const std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"40\" height=\"20\"><rect width=\"40\" height=\"20\" fill=\"#0a0\"/>"
-                          "<image href=\"" + report::data_uri("image/png", kPng) + "\" width=\"8\" height=\"8\"/>"
-                          "<image href=\"\" width=\"8\" height=\"8\"/></svg>";
+  const std::string svg =
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"40\" height=\"20\"><rect width=\"40\" height=\"20\" "
+      "fill=\"#0a0\"/>"
+      "<image href=\"" +
+      report::data_uri("image/png", kPng) +
+      "\" width=\"8\" height=\"8\"/>"
+      "<image href=\"\" width=\"8\" height=\"8\"/></svg>";
   CHECK(has(html, report::data_uri("image/svg+xml", svg)));
   CHECK_FALSE(has(html, "artifacts/map/snapshots/object_0.png"));  // not also listed as a picture
   // the trained node (profile.json has its state) has a double border
@@ -321,7 +351,8 @@ nodes:
   fail: {type: test.fail_on, inputs: {x: feat.y}, params: {sample: s0002}}
   out: {type: test.collect, inputs: {x: fail.y}}
 )");
-  auto r = test::run_cli({"--plugin-path", test::test_plugin_dir(), "run", tmp / "p.yaml", "--out", tmp / "run", "--no-cache"});
+  auto r = test::run_cli(
+      {"--plugin-path", test::test_plugin_dir(), "run", tmp / "p.yaml", "--out", tmp / "run", "--no-cache"});
   REQUIRE(r.exit_code == 3);  // one sample failed
   r = test::run_cli({"report", tmp / "run"});
   REQUIRE(r.exit_code == 0);
@@ -346,8 +377,8 @@ nodes:
   feat: {type: test.scale, inputs: {x: source.value}}
   out: {type: test.collect, inputs: {x: feat.y}}
 )");
-  auto r = test::run_cli({"--plugin-path", test::test_plugin_dir(), "sweep", tmp / "p.yaml", "--grid", "feat.factor=1,2,3",
-                          "--out", tmp / "sweep", "--no-cache"});
+  auto r = test::run_cli({"--plugin-path", test::test_plugin_dir(), "sweep", tmp / "p.yaml", "--grid",
+                          "feat.factor=1,2,3", "--out", tmp / "sweep", "--no-cache"});
   REQUIRE(r.exit_code == 0);
   r = test::run_cli({"report", tmp / "sweep", "--points"});
   REQUIRE(r.exit_code == 0);

@@ -47,7 +47,8 @@ Browser chromium(const test::TempDir& tmp, const std::string& file, const std::s
                     " --no-first-run --disable-extensions --user-data-dir=" +
                     quote(tmp / ("profile" + tag)) + " --enable-logging=stderr --v=0 --window-size=1280,2000";
   if (!screenshot.empty()) cmd += " --screenshot=" + quote(screenshot);
-  cmd += " --dump-dom " + quote("file://" + file) + " >" + quote(tmp / ("dom" + tag)) + " 2>" + quote(tmp / ("log" + tag));
+  cmd +=
+      " --dump-dom " + quote("file://" + file) + " >" + quote(tmp / ("dom" + tag)) + " 2>" + quote(tmp / ("log" + tag));
   const int status = std::system(cmd.c_str());
   Browser b;
   b.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -107,32 +108,44 @@ settings: {run_source: test, fit_source: test}
   columns.push_back("tie");
   columns.push_back("unknown");
   Json curve = Json::array();
-  for (int k = 0; k < 8; ++k) curve.push_back({{"threshold", 1.0 - k / 8.0}, {"precision", 1.0 - k * 0.05}, {"recall", (k + 1) / 9.0}});
-  Json rec = {{"candidates", 60}, {"views", 48}, {"recall", 0.79}, {"micro", {{"precision", 0.7}, {"recall", 0.79}}},
-              {"pr_area", 0.74}, {"confusion", {{"rows", objects}, {"columns", columns}, {"counts", counts}}},
+  for (int k = 0; k < 8; ++k)
+    curve.push_back({{"threshold", 1.0 - k / 8.0}, {"precision", 1.0 - k * 0.05}, {"recall", (k + 1) / 9.0}});
+  Json rec = {{"candidates", 60}, {"views", 48},
+              {"recall", 0.79},   {"micro", {{"precision", 0.7}, {"recall", 0.79}}},
+              {"pr_area", 0.74},  {"confusion", {{"rows", objects}, {"columns", columns}, {"counts", counts}}},
               {"pr_curve", curve}};
   Json seg = {{"method", "geometric"},
               {"precision", {{"floor", 0.97}, {"wall", 0.99}, {"object", 0.9}}},
               {"recall", {{"floor", 0.94}, {"wall", 0.55}, {"object", 0.35}}},
               {"ms_per_frame", {{"mean", 25.0}, {"p95", 80.0}}},
               {"confusion", {{"floor", {{"floor", 900}, {"wall", 10}}}, {"wall", {{"floor", 20}, {"wall", 600}}}}}};
-  Json results = {{"pipeline", "browser_fixture"}, {"samples", 6}, {"failed", 1}, {"interrupted", false},
-                  {"nodes", {{"segment", {{"frames", 6}}}, {"rec", rec}, {"seg_eval", seg}, {"map", {{"s1", {{"objects", 2}}}}}}}};
+  Json results = {
+      {"pipeline", "browser_fixture"},
+      {"samples", 6},
+      {"failed", 1},
+      {"interrupted", false},
+      {"nodes", {{"segment", {{"frames", 6}}}, {"rec", rec}, {"seg_eval", seg}, {"map", {{"s1", {{"objects", 2}}}}}}}};
   test::write_file(dir + "/results.json", results.dump(2));
   Json profile = Json::array();
   double ms = 5;
   for (const char* n : {"segment", "sprh", "knn", "rec", "seg_eval", "map"}) {
-    profile.push_back({{"node", n}, {"calls", 6}, {"cache_hits", 0}, {"total_ms", ms * 6}, {"mean_ms", ms}, {"p95_ms", ms * 1.5}});
+    profile.push_back(
+        {{"node", n}, {"calls", 6}, {"cache_hits", 0}, {"total_ms", ms * 6}, {"mean_ms", ms}, {"p95_ms", ms * 1.5}});
     ms *= 1.7;
   }
   test::write_file(dir + "/profile.json", profile.dump(2));
-  test::write_file(dir + "/errors.json", Json::array({{{"sample", "f0003"}, {"index", 3}, {"node", "sprh"}, {"phase", "run"},
-                                                        {"category", "data"}, {"message", "segment 2 has no points"}}})
-                                            .dump(2));
-  test::write_file(dir + "/artifacts/map/semantic_map.svg",
-                   "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"400\" height=\"200\"><rect width=\"400\" height=\"200\" "
-                   "fill=\"#eee\"/><circle cx=\"100\" cy=\"100\" r=\"20\" fill=\"#2a2\"/><image x=\"130\" y=\"80\" width=\"40\" "
-                   "height=\"40\" href=\"snapshots/object_0.png\"/></svg>");
+  test::write_file(dir + "/errors.json", Json::array({{{"sample", "f0003"},
+                                                       {"index", 3},
+                                                       {"node", "sprh"},
+                                                       {"phase", "run"},
+                                                       {"category", "data"},
+                                                       {"message", "segment 2 has no points"}}})
+                                             .dump(2));
+  test::write_file(
+      dir + "/artifacts/map/semantic_map.svg",
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"400\" height=\"200\"><rect width=\"400\" height=\"200\" "
+      "fill=\"#eee\"/><circle cx=\"100\" cy=\"100\" r=\"20\" fill=\"#2a2\"/><image x=\"130\" y=\"80\" width=\"40\" "
+      "height=\"40\" href=\"snapshots/object_0.png\"/></svg>");
   test::write_file(dir + "/artifacts/map/snapshots/object_0.png", kPng);
   test::write_file(dir + "/artifacts/pictures/s0000.png", kPng);
 }

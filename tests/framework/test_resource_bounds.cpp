@@ -20,7 +20,8 @@ nodes:
   greedy: {type: test.misbehave, inputs: {x: source.value}, params: {sample: s0001, what: allocate, megabytes: 8192}}
   collect: {type: test.collect, inputs: {x: greedy.y}}
 )");
-  const auto r = test::run_cli(test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "run", "--max-memory", "2G"}));
+  const auto r =
+      test::run_cli(test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "run", "--max-memory", "2G"}));
   CHECK_MESSAGE(r.exit_code == 3, r.err);
   const Json errors = test::read_json(tmp / "run/errors.json");
   REQUIRE(errors.size() == 1);
@@ -32,13 +33,17 @@ nodes:
 
 TEST_CASE("a 10,000-node pipeline validates and runs inside --max-memory 1G") {
   test::TempDir tmp;
-  std::string yaml = "pipeline: long\nsettings: {fit_source: test}\nsources:\n  test: {type: test.counter, params: {count: 3}}\nnodes:\n"
-                     "  n0: {type: test.noop, inputs: {x: source.value}}\n";
+  std::string yaml =
+      "pipeline: long\nsettings: {fit_source: test}\nsources:\n  test: {type: test.counter, params: {count: "
+      "3}}\nnodes:\n"
+      "  n0: {type: test.noop, inputs: {x: source.value}}\n";
   for (int i = 1; i < 10000; ++i)
     yaml += "  n" + std::to_string(i) + ": {type: test.noop, inputs: {x: n" + std::to_string(i - 1) + ".y}}\n";
-  yaml += "  model: {type: test.mean_model, inputs: {x: n9999.y}}\n  collect: {type: test.collect, inputs: {x: model.y}}\n";
+  yaml +=
+      "  model: {type: test.mean_model, inputs: {x: n9999.y}}\n  collect: {type: test.collect, inputs: {x: model.y}}\n";
   test::write_file(tmp / "long.yaml", yaml);
-  const auto r = test::run_cli(test::with_test_plugins({"run", tmp / "long.yaml", "--out", tmp / "run", "--no-cache", "--max-memory", "1G"}));
+  const auto r = test::run_cli(
+      test::with_test_plugins({"run", tmp / "long.yaml", "--out", tmp / "run", "--no-cache", "--max-memory", "1G"}));
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
   const Json results = test::read_json(tmp / "run/results.json");
   CHECK(results["samples"] == 3);

@@ -21,7 +21,6 @@ using namespace homesight;
 
 namespace {
 
-
 // Starts the CLI in the background (output to `log`); returns its pid.
 pid_t spawn_cli(const std::vector<std::string>& args, const std::string& log) {
   const std::string cli = test::binary_dir() + "/bin/homesight";
@@ -106,8 +105,9 @@ TEST_CASE("a run killed (SIGKILL) at random points and resumed has the results o
     const int kills = 1 + trial % 2;
     test::write_file(dir + "/.made", "");
     for (int k = 0; k < kills; ++k) {
-      const std::vector<std::string> extra = k == 0 ? std::vector<std::string>{"--out", run, "--cache", cache}
-                                                    : std::vector<std::string>{"--out", run, "--cache", cache, "--resume"};
+      const std::vector<std::string> extra = k == 0
+                                                 ? std::vector<std::string>{"--out", run, "--cache", cache}
+                                                 : std::vector<std::string>{"--out", run, "--cache", cache, "--resume"};
       const int ms = delay_ms(rng);
       CAPTURE(trial);
       CAPTURE(ms);
@@ -124,21 +124,22 @@ TEST_CASE("a run killed (SIGKILL) at random points and resumed has the results o
 TEST_CASE("--resume: a finished run has nothing to do; another pipeline's directory is refused") {
   test::TempDir tmp;
   test::write_file(tmp / "p.yaml", kPipeline);
-  const auto first = test::run_cli(test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "run", "--cache", tmp / "cache",
-                                             "--set", "slow.ms=0"}));
+  const auto first = test::run_cli(test::with_test_plugins(
+      {"run", tmp / "p.yaml", "--out", tmp / "run", "--cache", tmp / "cache", "--set", "slow.ms=0"}));
   REQUIRE(first.exit_code == 3);
   const std::string before = test::read_file(tmp / "run/results.json");
-  const auto again = test::run_cli(test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "run", "--cache", tmp / "cache",
-                                             "--set", "slow.ms=0", "--resume"}));
+  const auto again = test::run_cli(test::with_test_plugins(
+      {"run", tmp / "p.yaml", "--out", tmp / "run", "--cache", tmp / "cache", "--set", "slow.ms=0", "--resume"}));
   CHECK(again.exit_code == 3);  // that run's samples still failed
   CHECK(again.err.find("finished before (1 failed samples); nothing to resume") != std::string::npos);
   CHECK(test::read_file(tmp / "run/results.json") == before);
 
-  const auto other = test::run_cli(test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "run", "--cache", tmp / "cache",
-                                             "--set", "slow.ms=1", "--resume"}));
+  const auto other = test::run_cli(test::with_test_plugins(
+      {"run", tmp / "p.yaml", "--out", tmp / "run", "--cache", tmp / "cache", "--set", "slow.ms=1", "--resume"}));
   CHECK(other.exit_code == 2);
   CHECK(other.err.find("holds a run of a different pipeline") != std::string::npos);
-  const auto uncached = test::run_cli(test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "run", "--no-cache", "--resume"}));
+  const auto uncached =
+      test::run_cli(test::with_test_plugins({"run", tmp / "p.yaml", "--out", tmp / "run", "--no-cache", "--resume"}));
   CHECK(uncached.exit_code == 2);
   CHECK(uncached.err.find("--resume needs the cache") != std::string::npos);
 }
@@ -147,8 +148,8 @@ TEST_CASE("a sweep killed (SIGKILL) part-way and resumed has the table of an uni
   test::TempDir tmp;
   test::write_file(tmp / "p.yaml", kPipeline);
   auto sweep = [&](const std::string& out, const std::string& cache) {
-    return test::with_test_plugins({"sweep", tmp / "p.yaml", "--grid", "fail.sample=s0001,s0002,s0003", "--measure", "collect.sum",
-                     "--measure", "sums.count", "--out", out, "--cache", cache});
+    return test::with_test_plugins({"sweep", tmp / "p.yaml", "--grid", "fail.sample=s0001,s0002,s0003", "--measure",
+                                    "collect.sum", "--measure", "sums.count", "--out", out, "--cache", cache});
   };
   const auto reference = test::run_cli(sweep(tmp / "reference", tmp / "reference-cache"));
   REQUIRE_MESSAGE(reference.exit_code == 3, reference.err);

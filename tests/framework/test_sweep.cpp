@@ -71,8 +71,9 @@ TEST_CASE("malformed axes are errors at the option") {
     CHECK(m[1] == "--grid a.x=3: error: 'a.x' is swept twice (also by --grid a.x=1,2)");
     CHECK(m[2] == "--grid b.y=: error: 'b.y' has no values to sweep");
     CHECK(m[3] == "--grid c.z=1,,2: error: 'c.z' has an empty value (two commas in a row?)");
-    CHECK(m[4] == "--zip e.v=1: error: zipped axes advance together and need the same number of values: 'e.v' has 1, "
-                  "'d.w' has 2");
+    CHECK(m[4] ==
+          "--zip e.v=1: error: zipped axes advance together and need the same number of values: 'e.v' has 1, "
+          "'d.w' has 2");
   }
 }
 
@@ -144,12 +145,18 @@ TEST_CASE("every point is validated; errors name the node and parameter at the -
 TEST_CASE("the table: a row per point, parameters, status, then the numbers at depth 1 and 2") {
   const SweepSpec spec = parse_sweep({"a.x=1,2"}, {});
   const auto points = expand_sweep(spec);
-  std::vector<Json> results{
-      Json{{"samples", 4}, {"failed", 0}, {"nodes", {{"rec", {{"recall", 0.5}, {"micro", {{"precision", 0.25}}},
-                                                                {"per_object", {{"cup", {{"recall", 1.0}}}}},
-                                                                {"pr_curve", Json::array({1, 2})},
-                                                                {"name", "x"}}}}}},
-      Json{{"samples", 4}, {"failed", 1}, {"nodes", {{"rec", {{"recall", 0.75}, {"ok", true}, {"undefined", nullptr}}}}}}};
+  std::vector<Json> results{Json{{"samples", 4},
+                                 {"failed", 0},
+                                 {"nodes",
+                                  {{"rec",
+                                    {{"recall", 0.5},
+                                     {"micro", {{"precision", 0.25}}},
+                                     {"per_object", {{"cup", {{"recall", 1.0}}}}},
+                                     {"pr_curve", Json::array({1, 2})},
+                                     {"name", "x"}}}}}},
+                            Json{{"samples", 4},
+                                 {"failed", 1},
+                                 {"nodes", {{"rec", {{"recall", 0.75}, {"ok", true}, {"undefined", nullptr}}}}}}};
   const SweepTable t = sweep_table(spec, points, results, {"ok", "failed_samples"});
   CHECK(t.columns == std::vector<std::string>{"point", "a.x", "status", "samples", "failed", "rec.recall",
                                               "rec.micro.precision", "rec.ok", "rec.undefined"});
@@ -177,13 +184,18 @@ TEST_CASE("the table: a row per point, parameters, status, then the numbers at d
 
 TEST_CASE("timings are not table columns unless asked for: the table must not depend on the run") {
   const SweepSpec spec = parse_sweep({"a.x=1"}, {});
-  const std::vector<Json> results{Json{{"samples", 1}, {"failed", 0},
-                                       {"nodes", {{"knn", {{"selection_ms", 7.5}, {"models", 10},
-                                                           {"ms_per_frame", {{"mean", 3.0}}}, {"seconds", 2.0},
-                                                           {"run", {{"fit_ms", 1.0}, {"queries", 4}}}}}}}}};
+  const std::vector<Json> results{Json{{"samples", 1},
+                                       {"failed", 0},
+                                       {"nodes",
+                                        {{"knn",
+                                          {{"selection_ms", 7.5},
+                                           {"models", 10},
+                                           {"ms_per_frame", {{"mean", 3.0}}},
+                                           {"seconds", 2.0},
+                                           {"run", {{"fit_ms", 1.0}, {"queries", 4}}}}}}}}};
   const SweepTable t = sweep_table(spec, expand_sweep(spec), results, {"ok"});
-  CHECK(t.columns == std::vector<std::string>{"point", "a.x", "status", "samples", "failed", "knn.models",
-                                              "knn.run.queries"});
+  CHECK(t.columns ==
+        std::vector<std::string>{"point", "a.x", "status", "samples", "failed", "knn.models", "knn.run.queries"});
   const SweepTable m = sweep_table(spec, expand_sweep(spec), results, {"ok"}, {"knn.selection_ms"});
   CHECK(m.rows[0].back() == "7.5");
 }

@@ -92,8 +92,8 @@ TEST_CASE("sweeping the metric reuses the cached features and trained state; swe
   CHECK(p3["met"]["calls"] == 6);
 
   // A later sweep of one more point reads the model's outputs and state from the cache.
-  const auto more = test::run_cli(cli({"sweep", dir / "p.yaml", "--grid", "met.metric=squared", "--out", dir / "S2",
-                                       "--cache", dir / "cache"}));
+  const auto more = test::run_cli(
+      cli({"sweep", dir / "p.yaml", "--grid", "met.metric=squared", "--out", dir / "S2", "--cache", dir / "cache"}));
   REQUIRE(more.exit_code == 0);
   const Json q0 = profile_of(point_dirs(dir / "S2")[0]);
   CHECK(q0["feat"]["calls"] == 0);
@@ -218,15 +218,21 @@ TEST_CASE("sweeps of several pipelines run as one plan: one training pass, share
     }
     return text;
   };
-  const std::string b = edited(kSharing, {{"sharing_test", "sharing_b"},
-                                          {"inputs: {x: met.y}}", "inputs: {x: met.y}, params: {factor: 5}}"}});
+  const std::string b = edited(
+      kSharing, {{"sharing_test", "sharing_b"}, {"inputs: {x: met.y}}", "inputs: {x: met.y}, params: {factor: 5}}"}});
   const std::string c = edited(kSharing, {{"sharing_test", "sharing_c"}, {"count: 6", "count: 3"}});
   test::write_file(dir / "b.yaml", b);
   test::write_file(dir / "c.yaml", c);
-  const auto r = test::run_cli(cli({"sweep", dir / "a.yaml", "--grid", "met.metric=absolute,squared", "--out",
-                                    dir / "A", "--cache", dir / "cache", "--threads", "2", "--and", dir / "b.yaml",
-                                    "--out", dir / "B", "--and", dir / "c.yaml", "--set", "met.metric=squared",
-                                    "--out", dir / "C"}));
+  const auto r = test::run_cli(cli({"sweep",     dir / "a.yaml",
+                                    "--grid",    "met.metric=absolute,squared",
+                                    "--out",     dir / "A",
+                                    "--cache",   dir / "cache",
+                                    "--threads", "2",
+                                    "--and",     dir / "b.yaml",
+                                    "--out",     dir / "B",
+                                    "--and",     dir / "c.yaml",
+                                    "--set",     "met.metric=squared",
+                                    "--out",     dir / "C"}));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(r.err.find("(3 sweeps)") != std::string::npos);
@@ -267,10 +273,10 @@ TEST_CASE("sweeps of several pipelines run as one plan: one training pass, share
   CHECK(in_plan["out"] == on_its_own["out"]);
   CHECK(in_plan["model"]["mean"] == on_its_own["model"]["mean"]);
   // A re-run of the same plan finds every point finished.
-  const auto again = test::run_cli(cli({"sweep", dir / "a.yaml", "--grid", "met.metric=absolute,squared", "--out",
-                                        dir / "A", "--cache", dir / "cache", "--and", dir / "b.yaml", "--out",
-                                        dir / "B", "--and", dir / "c.yaml", "--set", "met.metric=squared", "--out",
-                                        dir / "C"}));
+  const auto again =
+      test::run_cli(cli({"sweep", dir / "a.yaml", "--grid", "met.metric=absolute,squared", "--out", dir / "A",
+                         "--cache", dir / "cache", "--and", dir / "b.yaml", "--out", dir / "B", "--and", dir / "c.yaml",
+                         "--set", "met.metric=squared", "--out", dir / "C"}));
   CHECK(again.exit_code == 0);
   CHECK(again.err.find("ran 0, skipped 4") != std::string::npos);
 }
@@ -278,12 +284,12 @@ TEST_CASE("sweeps of several pipelines run as one plan: one training pass, share
 TEST_CASE("options of the whole plan come before --and; each sweep needs its own --out") {
   test::TempDir dir("homesight-sweep");
   test::write_file(dir / "a.yaml", kSharing);
-  const auto late = test::run_cli(cli({"sweep", dir / "a.yaml", "--out", dir / "A", "--and", dir / "a.yaml", "--out",
-                                       dir / "B", "--threads", "2"}));
+  const auto late = test::run_cli(cli(
+      {"sweep", dir / "a.yaml", "--out", dir / "A", "--and", dir / "a.yaml", "--out", dir / "B", "--threads", "2"}));
   CHECK(late.exit_code == 2);
   CHECK(late.err.find("give them before the first --and") != std::string::npos);
-  const auto same = test::run_cli(cli({"sweep", dir / "a.yaml", "--out", dir / "A", "--and", dir / "a.yaml", "--out",
-                                       dir / "A"}));
+  const auto same =
+      test::run_cli(cli({"sweep", dir / "a.yaml", "--out", dir / "A", "--and", dir / "a.yaml", "--out", dir / "A"}));
   CHECK(same.exit_code == 2);
   CHECK(same.err.find("give each its own") != std::string::npos);
   const auto none = test::run_cli(cli({"sweep", dir / "a.yaml", "--out", dir / "A", "--and", dir / "a.yaml"}));
@@ -297,10 +303,16 @@ TEST_CASE("a re-run resumes: finished points are skipped, the rest run, the tabl
   test::write_file(dir / "p.yaml", kPipeline);
   // The measures that do not count what was computed (model.fits does: the rerun point reads the
   // model from the cache, where in the first run it shared the fit of point 0).
-  const std::vector<std::string> args = cli({"sweep", dir / "p.yaml", "--grid", "met.metric=absolute,squared",
-                                             "--zip", "fail.sample=s0001,none", "--zip", "feat.factor=1,2",
-                                             "--measure", "samples", "--measure", "failed", "--measure", "model.mean",
-                                             "--measure", "out", "--out", dir / "S", "--cache", dir / "cache"});
+  const std::vector<std::string> args = cli({"sweep",     dir / "p.yaml",
+                                             "--grid",    "met.metric=absolute,squared",
+                                             "--zip",     "fail.sample=s0001,none",
+                                             "--zip",     "feat.factor=1,2",
+                                             "--measure", "samples",
+                                             "--measure", "failed",
+                                             "--measure", "model.mean",
+                                             "--measure", "out",
+                                             "--out",     dir / "S",
+                                             "--cache",   dir / "cache"});
   const auto first = test::run_cli(args);
   INFO(first.err);
   CHECK(first.exit_code == 3);  // fail.sample=s0001 makes one sample fail in two points
@@ -362,8 +374,8 @@ TEST_CASE("an invalid point stops the sweep before anything runs") {
 TEST_CASE("shards run as concurrent processes and merge into exactly the unsharded table") {
   test::TempDir dir("homesight-sweep");
   test::write_file(dir / "p.yaml", kPipeline);
-  const std::vector<std::string> axes{"--grid", "feat.factor=1,2,3", "--grid", "met.metric=absolute,squared",
-                                      "--zip", "fail.sample=none,s0002"};
+  const std::vector<std::string> axes{"--grid", "feat.factor=1,2,3",     "--grid", "met.metric=absolute,squared",
+                                      "--zip",  "fail.sample=none,s0002"};
   auto sweep_args = [&](const std::string& out, const std::string& cache) {
     std::vector<std::string> a{"sweep", dir / "p.yaml"};
     a.insert(a.end(), axes.begin(), axes.end());
@@ -383,8 +395,8 @@ TEST_CASE("shards run as concurrent processes and merge into exactly the unshard
     a.insert(a.end(), {"--shard", std::to_string(s) + "/" + std::to_string(shards)});
     std::string cmd = quote(test::binary_dir() + "/bin/homesight");
     for (const auto& x : a) cmd += " " + quote(x);
-    script += cmd + " >" + quote(dir / ("shard" + std::to_string(s) + ".log")) + " 2>&1 & p" + std::to_string(s) +
-              "=$!\n";
+    script +=
+        cmd + " >" + quote(dir / ("shard" + std::to_string(s) + ".log")) + " 2>&1 & p" + std::to_string(s) + "=$!\n";
   }
   // Every shard has a point with a failed sample: each exits 3.
   script += "rc=0\nfor p in $p0 $p1 $p2; do wait $p; c=$?; [ $c -eq 3 ] || rc=1; done\nexit $rc\n";

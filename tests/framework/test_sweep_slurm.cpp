@@ -26,9 +26,7 @@ nodes:
   out: {type: test.collect, inputs: {x: met.y}}
 )";
 
-bool on_path(const std::string& tool) {
-  return std::system(("command -v " + tool + " >/dev/null 2>&1").c_str()) == 0;
-}
+bool on_path(const std::string& tool) { return std::system(("command -v " + tool + " >/dev/null 2>&1").c_str()) == 0; }
 
 std::string quote(const std::string& s) {
   std::string out = "'";
@@ -61,7 +59,8 @@ struct Cluster {
 TEST_CASE("a sweep's shards as a Slurm job array merge into the unsharded table") {
   for (const char* tool : {"munged", "slurmctld", "slurmd", "sbatch", "sinfo"})
     if (!on_path(tool)) {
-      MESSAGE("skipped: " << tool << " not found (apt-get install slurm-wlm); the sharded path is tested with local "
+      MESSAGE("skipped: " << tool
+                          << " not found (apt-get install slurm-wlm); the sharded path is tested with local "
                              "processes in test_sweep_cli.cpp");
       return;
     }
@@ -72,7 +71,8 @@ TEST_CASE("a sweep's shards as a Slurm job array merge into the unsharded table"
   test::TempDir dir("hs-slurm");
   const std::string d = dir.path();
   test::write_file(dir / "p.yaml", kPipeline);
-  const std::string cli = quote(test::binary_dir() + "/bin/homesight") + " --plugin-path " + quote(test::test_plugin_dir());
+  const std::string cli =
+      quote(test::binary_dir() + "/bin/homesight") + " --plugin-path " + quote(test::test_plugin_dir());
   const std::string axes = "--grid feat.factor=1,2,3 --grid met.metric=absolute,squared";
 
   // The reference: the same sweep, unsharded.
@@ -87,35 +87,49 @@ TEST_CASE("a sweep's shards as a Slurm job array merge into the unsharded table"
   fs::create_directories(dir / "spool");
   test::write_file(dir / "slurm.conf",
                    "ClusterName=homesighttest\nSlurmctldHost=localhost\n"
-                   "SlurmctldPort=" + std::to_string(port) + "\nSlurmdPort=" + std::to_string(port + 1) + "\n"
-                   "AuthType=auth/munge\nAuthInfo=socket=" + d + "/munge.sock\nCredType=cred/munge\n"
-                   "StateSaveLocation=" + d + "/state\nSlurmdSpoolDir=" + d + "/spool\n"
-                   "SlurmctldPidFile=" + d + "/slurmctld.pid\nSlurmdPidFile=" + d + "/slurmd.pid\n"
-                   "SlurmctldLogFile=" + d + "/slurmctld.log\nSlurmdLogFile=" + d + "/slurmd.log\n"
-                   "ProctrackType=proctrack/linuxproc\nTaskPlugin=task/none\n"
-                   "SelectType=select/cons_tres\nSelectTypeParameters=CR_CPU\nReturnToService=2\n"
-                   "SlurmUser=root\nSlurmdUser=root\nMpiDefault=none\nJobAcctGatherType=jobacct_gather/none\n"
-                   "AccountingStorageType=accounting_storage/none\n"
-                   "NodeName=localhost CPUs=" + std::to_string(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN))) +
-                   " State=UNKNOWN\nPartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP\n");
+                   "SlurmctldPort=" +
+                       std::to_string(port) + "\nSlurmdPort=" + std::to_string(port + 1) +
+                       "\n"
+                       "AuthType=auth/munge\nAuthInfo=socket=" +
+                       d +
+                       "/munge.sock\nCredType=cred/munge\n"
+                       "StateSaveLocation=" +
+                       d + "/state\nSlurmdSpoolDir=" + d +
+                       "/spool\n"
+                       "SlurmctldPidFile=" +
+                       d + "/slurmctld.pid\nSlurmdPidFile=" + d +
+                       "/slurmd.pid\n"
+                       "SlurmctldLogFile=" +
+                       d + "/slurmctld.log\nSlurmdLogFile=" + d +
+                       "/slurmd.log\n"
+                       "ProctrackType=proctrack/linuxproc\nTaskPlugin=task/none\n"
+                       "SelectType=select/cons_tres\nSelectTypeParameters=CR_CPU\nReturnToService=2\n"
+                       "SlurmUser=root\nSlurmdUser=root\nMpiDefault=none\nJobAcctGatherType=jobacct_gather/none\n"
+                       "AccountingStorageType=accounting_storage/none\n"
+                       "NodeName=localhost CPUs=" +
+                       std::to_string(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN))) +
+                       " State=UNKNOWN\nPartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP\n");
   // The job script, as docs/sweeps.md shows it: one shard per array task.
-  test::write_file(dir / "sweep.sbatch",
-                   "#!/bin/sh\n#SBATCH --array=0-2\n#SBATCH --output=" + d + "/task-%a.log\n" + cli + " sweep " +
-                       quote(dir / "p.yaml") + " " + axes + " --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT" +
-                       " --out " + quote(d) + "/shard-$SLURM_ARRAY_TASK_ID --cache " + quote(dir / "cache-shared") +
-                       "\n");
+  test::write_file(dir / "sweep.sbatch", "#!/bin/sh\n#SBATCH --array=0-2\n#SBATCH --output=" + d + "/task-%a.log\n" +
+                                             cli + " sweep " + quote(dir / "p.yaml") + " " + axes +
+                                             " --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT" + " --out " +
+                                             quote(d) + "/shard-$SLURM_ARRAY_TASK_ID --cache " +
+                                             quote(dir / "cache-shared") + "\n");
   const std::string env = "export SLURM_CONF=" + quote(dir / "slurm.conf") + "\ncd " + quote(d) + "\n";
-  test::write_file(dir / "start.sh",
-                   env + "dd if=/dev/urandom of=munge.key bs=1024 count=1 2>/dev/null && chmod 600 munge.key\n"
-                         "munged -f -S \"$PWD/munge.sock\" --key-file=\"$PWD/munge.key\" --log-file=\"$PWD/munged.log\" "
-                         "--pid-file=\"$PWD/munged.pid\" --seed-file=\"$PWD/munged.seed\" || exit 10\n"
-                         "slurmctld -f \"$SLURM_CONF\" || exit 11\n"
-                         "slurmd -f \"$SLURM_CONF\" -N localhost || exit 12\n"
-                         // Wait (at most a minute) for the node to come up idle.
-                         "i=0; until sinfo -h -o %t 2>/dev/null | grep -q idle; do i=$((i+1)); [ $i -gt 120 ] && exit 13; "
-                         "sleep 0.5; done\n");
+  test::write_file(
+      dir / "start.sh",
+      env +
+          "dd if=/dev/urandom of=munge.key bs=1024 count=1 2>/dev/null && chmod 600 munge.key\n"
+          "munged -f -S \"$PWD/munge.sock\" --key-file=\"$PWD/munge.key\" --log-file=\"$PWD/munged.log\" "
+          "--pid-file=\"$PWD/munged.pid\" --seed-file=\"$PWD/munged.seed\" || exit 10\n"
+          "slurmctld -f \"$SLURM_CONF\" || exit 11\n"
+          "slurmd -f \"$SLURM_CONF\" -N localhost || exit 12\n"
+          // Wait (at most a minute) for the node to come up idle.
+          "i=0; until sinfo -h -o %t 2>/dev/null | grep -q idle; do i=$((i+1)); [ $i -gt 120 ] && exit 13; "
+          "sleep 0.5; done\n");
   const int started = sh(dir / "start.sh");
-  INFO("start.sh exit " << started << "\n" << test::read_file(dir / "slurmctld.log") << test::read_file(dir / "slurmd.log")
+  INFO("start.sh exit " << started << "\n"
+                        << test::read_file(dir / "slurmctld.log") << test::read_file(dir / "slurmd.log")
                         << test::read_file(dir / "munged.log"));
   REQUIRE(started == 0);
 
@@ -127,8 +141,8 @@ TEST_CASE("a sweep's shards as a Slurm job array merge into the unsharded table"
   REQUIRE(submitted == 0);
   // Each task ran its own share: 6 points in 3 shards of 2.
   for (int s = 0; s < 3; ++s) {
-    CHECK(test::read_file(dir / ("task-" + std::to_string(s) + ".log")).find("shard " + std::to_string(s) + "/3 runs 2") !=
-          std::string::npos);
+    CHECK(test::read_file(dir / ("task-" + std::to_string(s) + ".log"))
+              .find("shard " + std::to_string(s) + "/3 runs 2") != std::string::npos);
     CHECK(fs::exists(dir / ("shard-" + std::to_string(s) + "/table.csv")));
   }
 

@@ -33,6 +33,8 @@ void commit_temp_file(const std::string& temp, const std::string& path, bool syn
 // a full disk is an Error naming `file` and the OS's reason, never a short file. For `write`
 // callbacks of write_file_atomic.
 void write_bytes(const std::string& file, const void* bytes, std::size_t size);
-inline void write_bytes(const std::string& file, const std::string& bytes) { write_bytes(file, bytes.data(), bytes.size()); }
+inline void write_bytes(const std::string& file, const std::string& bytes) {
+  write_bytes(file, bytes.data(), bytes.size());
+}
 
 }  // namespace homesight

@@ -46,10 +46,23 @@ class Contract;
 class ParamBuilder {
  public:
   explicit ParamBuilder(ParamSpec& s) : spec_(s) {}
-  ParamBuilder& range(double lo, double hi) { spec_.min = lo; spec_.max = hi; return *this; }
-  ParamBuilder& min(double lo) { spec_.min = lo; return *this; }
-  ParamBuilder& max(double hi) { spec_.max = hi; return *this; }
-  ParamBuilder& unit(std::string u) { spec_.unit = std::move(u); return *this; }
+  ParamBuilder& range(double lo, double hi) {
+    spec_.min = lo;
+    spec_.max = hi;
+    return *this;
+  }
+  ParamBuilder& min(double lo) {
+    spec_.min = lo;
+    return *this;
+  }
+  ParamBuilder& max(double hi) {
+    spec_.max = hi;
+    return *this;
+  }
+  ParamBuilder& unit(std::string u) {
+    spec_.unit = std::move(u);
+    return *this;
+  }
 
  private:
   ParamSpec& spec_;
@@ -58,8 +71,14 @@ class ParamBuilder {
 class PortBuilder {
  public:
   explicit PortBuilder(PortSpec& s) : spec_(s) {}
-  PortBuilder& optional() { spec_.optional = true; return *this; }
-  PortBuilder& multiple() { spec_.multiple = true; return *this; }
+  PortBuilder& optional() {
+    spec_.optional = true;
+    return *this;
+  }
+  PortBuilder& multiple() {
+    spec_.multiple = true;
+    return *this;
+  }
 
  private:
   PortSpec& spec_;
@@ -67,7 +86,10 @@ class PortBuilder {
 
 class Contract {
  public:
-  Contract& doc(std::string d) { doc_ = std::move(d); return *this; }
+  Contract& doc(std::string d) {
+    doc_ = std::move(d);
+    return *this;
+  }
 
   template <class T>
   PortBuilder input(std::string name, std::string doc) {
@@ -93,14 +115,26 @@ class Contract {
   // A parameter the user must set (no default).
   ParamBuilder param_required(std::string name, ParamType type, std::string doc);
 
-  Contract& trainable() { trainable_ = true; return *this; }
-  Contract& ordered() { concurrency_ = Concurrency::Ordered; return *this; }
+  Contract& trainable() {
+    trainable_ = true;
+    return *this;
+  }
+  Contract& ordered() {
+    concurrency_ = Concurrency::Ordered;
+    return *this;
+  }
   // Outputs may be cached on disk keyed by parameters and inputs (worth it for costly nodes;
   // every output type must be serializable).
-  Contract& cacheable() { cacheable_ = true; return *this; }
+  Contract& cacheable() {
+    cacheable_ = true;
+    return *this;
+  }
   // process() reads ProcessContext::fitting(): its outputs, and everything downstream, are keyed
   // by the pass (fit or run), so a run never reads what a fit pass made.
-  Contract& phase_aware() { phase_aware_ = true; return *this; }
+  Contract& phase_aware() {
+    phase_aware_ = true;
+    return *this;
+  }
 
   // --- read side
   const std::string& type() const { return type_; }

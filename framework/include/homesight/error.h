@@ -33,11 +33,26 @@ class Error : public std::runtime_error {
   ErrorCategory category() const { return category_; }
   const std::string& message() const { return message_; }
 
-  Error& node(std::string n) { node_ = std::move(n); return *this; }
-  Error& port(std::string p) { port_ = std::move(p); return *this; }
-  Error& param(std::string p) { param_ = std::move(p); return *this; }
-  Error& sample(std::string s) { sample_ = std::move(s); return *this; }
-  Error& at(SourceLocation l) { location_ = std::move(l); return *this; }
+  Error& node(std::string n) {
+    node_ = std::move(n);
+    return *this;
+  }
+  Error& port(std::string p) {
+    port_ = std::move(p);
+    return *this;
+  }
+  Error& param(std::string p) {
+    param_ = std::move(p);
+    return *this;
+  }
+  Error& sample(std::string s) {
+    sample_ = std::move(s);
+    return *this;
+  }
+  Error& at(SourceLocation l) {
+    location_ = std::move(l);
+    return *this;
+  }
 
   const std::string& node() const { return node_; }
   const std::string& port() const { return port_; }

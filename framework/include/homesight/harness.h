@@ -24,7 +24,10 @@ class NodeHarness {
   NodeHarness& sample(SampleInfo info);
   PortValues process();  // runs one sample; inputs are cleared afterwards
   // What ProcessContext::fitting() says in process() (false, as in a run, until set).
-  NodeHarness& fitting(bool on) { fitting_ = on; return *this; }
+  NodeHarness& fitting(bool on) {
+    fitting_ = on;
+    return *this;
+  }
   // Fits the node on `samples` through fit_start / fit_sample / fit_finish, as a fit pass does.
   void fit(const std::vector<TrainingSample>& samples);
   std::vector<TrainingSample>& training() { return training_; }

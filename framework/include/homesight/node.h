@@ -15,11 +15,11 @@ namespace homesight {
 // framework assigns index (the position in source order, which `ordered` nodes follow).
 struct SampleInfo {
   std::size_t index = 0;
-  std::string id;        // e.g. the file stem; unique within a source
-  std::string sequence;  // optional: the sequence (robot run) the sample belongs to
-  int view = -1;         // optional: the view number within its sequence
-  std::string identity;  // what makes this sample's data what it is (path+size+mtime, seed...):
-                         // the cache keys on it
+  std::string id;              // e.g. the file stem; unique within a source
+  std::string sequence;        // optional: the sequence (robot run) the sample belongs to
+  int view = -1;               // optional: the view number within its sequence
+  std::string identity;        // what makes this sample's data what it is (path+size+mtime, seed...):
+                               // the cache keys on it
   Json meta = Json::object();  // ground truth and anything a source wants to pass along
 };
 
@@ -31,7 +31,7 @@ class PortValues {
   explicit PortValues(const std::vector<PortSpec>* ports);
 
   bool has(const std::string& port) const;
-  const Value& get(const std::string& port) const;                // exactly one value
+  const Value& get(const std::string& port) const;               // exactly one value
   const std::vector<Value>& all(const std::string& port) const;  // every value (multiple)
   template <class T>
   const T& get(const std::string& port) const {
@@ -55,7 +55,12 @@ class ProcessContext {
   // `report`: where this sample's share of the node's report goes (null: kept in the context).
   ProcessContext(const SampleInfo& sample, const PortValues& in, PortValues& out, const std::string& node,
                  const std::string& artifact_dir, bool fitting = false, Json* report = nullptr)
-      : sample_(sample), in_(in), out_(out), node_(node), artifact_dir_(artifact_dir), fitting_(fitting),
+      : sample_(sample),
+        in_(in),
+        out_(out),
+        node_(node),
+        artifact_dir_(artifact_dir),
+        fitting_(fitting),
         report_(report ? report : &own_report_) {}
 
   const SampleInfo& sample() const { return sample_; }

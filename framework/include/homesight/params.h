@@ -24,8 +24,8 @@ class Params {
   long long integer(const std::string& name) const;
   double number(const std::string& name) const;  // int or float parameters
   bool flag(const std::string& name) const;
-  std::string string(const std::string& name) const;  // string and enum parameters
-  std::vector<double> numbers(const std::string& name) const;      // list of numbers
+  std::string string(const std::string& name) const;                // string and enum parameters
+  std::vector<double> numbers(const std::string& name) const;       // list of numbers
   std::vector<std::string> strings(const std::string& name) const;  // list of strings
   const Json& json(const std::string& name) const;
   bool has(const std::string& name) const;

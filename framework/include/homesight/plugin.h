@@ -50,7 +50,6 @@ struct HomesightPluginDescriptor {
 // Use once per plugin, at namespace scope:
 //   static void register_all(homesight::Registry& r) { r.node<MyNode>("my.node"); }
 //   HOMESIGHT_PLUGIN("my", "1.0.0", register_all)
-#define HOMESIGHT_PLUGIN(NAME, VERSION, REGISTER_FN)                                              \
-  extern "C" __attribute__((visibility("default"))) const HomesightPluginDescriptor              \
-      homesight_plugin_descriptor = {HOMESIGHT_PLUGIN_ABI, NAME, VERSION, HOMESIGHT_BUILD_TAG,     \
-                                     REGISTER_FN};
+#define HOMESIGHT_PLUGIN(NAME, VERSION, REGISTER_FN)                                                                \
+  extern "C" __attribute__((visibility("default"))) const HomesightPluginDescriptor homesight_plugin_descriptor = { \
+      HOMESIGHT_PLUGIN_ABI, NAME, VERSION, HOMESIGHT_BUILD_TAG, REGISTER_FN};

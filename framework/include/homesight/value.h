@@ -13,10 +13,10 @@ namespace homesight {
 template <class T>
 struct TypeName;
 
-#define HOMESIGHT_TYPE_NAME(T, NAME)                 \
-  template <>                                        \
-  struct TypeName<T> {                               \
-    static constexpr const char* value = NAME;       \
+#define HOMESIGHT_TYPE_NAME(T, NAME)           \
+  template <>                                  \
+  struct TypeName<T> {                         \
+    static constexpr const char* value = NAME; \
   }
 
 // An immutable, type-erased payload: cheap to copy (one shared_ptr), safe to share between

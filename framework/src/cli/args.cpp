@@ -116,10 +116,12 @@ void read_execution_options(Args& args, RunOptions& opt) {
 void claim_run_dir(const std::string& out_dir, const Graph& g, bool force) {
   namespace fs = std::filesystem;
   std::string previous;
-  if (out_dir.empty() || !exec::read_file(out_dir + "/config.resolved.yaml", previous) || previous == g.resolved_yaml) return;
+  if (out_dir.empty() || !exec::read_file(out_dir + "/config.resolved.yaml", previous) || previous == g.resolved_yaml)
+    return;
   if (!force)
-    throw config_error("--out " + out_dir + " holds a run of a different pipeline or configuration (its " +
-                       "config.resolved.yaml differs from this one's); use another --out, or --force to replace that run");
+    throw config_error(
+        "--out " + out_dir + " holds a run of a different pipeline or configuration (its " +
+        "config.resolved.yaml differs from this one's); use another --out, or --force to replace that run");
   std::error_code ec;
   for (const char* name : {"state", "taps", "artifacts", "config.resolved.yaml", "plugins.json", "profile.json",
                            "errors.json", "results.json", "INTERRUPTED"}) {

@@ -15,10 +15,10 @@ namespace homesight::cli {
 class Args {
  public:
   explicit Args(std::vector<std::string> args) : args_(std::move(args)) {}
-  bool flag(const std::string& name);                       // consumes --name
-  bool option(const std::string& name, std::string& value);  // consumes --name V or --name=V
+  bool flag(const std::string& name);                         // consumes --name
+  bool option(const std::string& name, std::string& value);   // consumes --name V or --name=V
   std::vector<std::string> options(const std::string& name);  // every occurrence (repeatable)
-  std::vector<std::string> positional();  // what is left; errors on unknown --options
+  std::vector<std::string> positional();                      // what is left; errors on unknown --options
   bool help() { return flag("--help") || flag("-h"); }
   // Cuts the arguments at each `separator`: this keeps what comes before the first, and the
   // parts after each are returned in order (`sweep A.yaml ... --and B.yaml ...`).

@@ -43,8 +43,9 @@ Json node_json(const NodeType& t) {
 }
 
 Json component_json(const ComponentType& c) {
-  return Json{{"kind", "component"}, {"type", c.kind + "/" + c.name}, {"component_kind", c.kind},
-              {"name", c.name},      {"plugin", c.plugin},           {"doc", c.doc}};
+  return Json{{"kind", "component"},      {"type", c.kind + "/" + c.name},
+              {"component_kind", c.kind}, {"name", c.name},
+              {"plugin", c.plugin},       {"doc", c.doc}};
 }
 
 std::string scalar_text(const Json& v) {
@@ -80,10 +81,14 @@ void print_node(std::ostream& os, const NodeType& t) {
     os << "  parameters:\n";
     for (const auto& p : c.params()) {
       os << "    " << p.name << " : " << p.type_name();
-      if (p.required()) os << " (required)";
-      else os << " = " << scalar_text(p.default_value);
+      if (p.required())
+        os << " (required)";
+      else
+        os << " = " << scalar_text(p.default_value);
       if (!p.unit.empty()) os << " [" << p.unit << "]";
-      if (p.min || p.max) os << " range " << (p.min ? std::to_string(*p.min) : "-inf") << " .. " << (p.max ? std::to_string(*p.max) : "inf");
+      if (p.min || p.max)
+        os << " range " << (p.min ? std::to_string(*p.min) : "-inf") << " .. "
+           << (p.max ? std::to_string(*p.max) : "inf");
       if (!p.choices.empty()) {
         os << " choices {";
         for (std::size_t i = 0; i < p.choices.size(); ++i) os << (i ? ", " : "") << p.choices[i];
@@ -98,7 +103,8 @@ std::string yaml_scalar(const Json& v) {
   if (v.is_string()) {
     std::string s = v.get<std::string>();
     bool plain = !s.empty() && s.find_first_of(":#{}[],&*!|>'\"%@`") == std::string::npos && s.front() != ' ' &&
-                 s.back() != ' ' && s != "true" && s != "false" && s != "null" && s.find_first_not_of("0123456789.-+e") != std::string::npos;
+                 s.back() != ' ' && s != "true" && s != "false" && s != "null" &&
+                 s.find_first_not_of("0123456789.-+e") != std::string::npos;
     return plain ? s : v.dump();
   }
   return v.dump();  // numbers, bools and flow lists are valid YAML as JSON
@@ -208,9 +214,14 @@ int cmd_plugins(Args& args, const std::vector<std::string>& plugin_dirs) {
   if (json) {
     Json out = Json::array();
     for (const auto& p : env.plugins)
-      out.push_back(Json{{"file", p.file},           {"name", p.name},       {"version", p.version},
-                         {"build_tag", p.build_tag}, {"abi", p.abi_version}, {"loaded", p.loaded},
-                         {"conflict", p.conflict},   {"reason", p.reason}});
+      out.push_back(Json{{"file", p.file},
+                         {"name", p.name},
+                         {"version", p.version},
+                         {"build_tag", p.build_tag},
+                         {"abi", p.abi_version},
+                         {"loaded", p.loaded},
+                         {"conflict", p.conflict},
+                         {"reason", p.reason}});
     std::cout << out.dump(2) << "\n";
     return kExitOk;
   }
@@ -221,7 +232,8 @@ int cmd_plugins(Args& args, const std::vector<std::string>& plugin_dirs) {
     if (p.loaded && !p.conflict)
       std::cout << "loaded   " << p.name << " " << p.version << "  " << p.file << "\n";
     else if (p.loaded)
-      std::cout << "CONFLICT " << p.name << " " << p.version << "  " << p.file << "\n         " << p.reason << "\n", bad = true;
+      std::cout << "CONFLICT " << p.name << " " << p.version << "  " << p.file << "\n         " << p.reason << "\n",
+          bad = true;
     else
       std::cout << "refused  " << p.file << "\n         " << p.reason << "\n", bad = true;
   }

@@ -135,7 +135,8 @@ int cmd_learn(Args& args, const std::vector<std::string>& plugin_dirs) {
       probe_inputs[n.name] = n.inputs;
     }
   if (learners.empty())
-    throw config_error(pipeline + ": no node learns incrementally (a trainable node with start_from and models_dir "
+    throw config_error(pipeline +
+                       ": no node learns incrementally (a trainable node with start_from and models_dir "
                        "parameters, such as classifiers.knn)");
   for (const auto& n : learners) {
     const fs::path store = dir / n;
@@ -143,7 +144,9 @@ int cmd_learn(Args& args, const std::vector<std::string>& plugin_dirs) {
     for (const auto& in : probe_inputs[n])
       if (in.port == "histograms" && in.from.size() == 1 && in.from[0].node != kSourceRef) {
         const NodeConfig* f = probe_nodes.find_node(in.from[0].node);
-        if (f) load.sets.push_back(n + ".feature_source=" + yaml_string(Json{{"type", f->type}, {"params", f->params}}.dump()));
+        if (f)
+          load.sets.push_back(n +
+                              ".feature_source=" + yaml_string(Json{{"type", f->type}, {"params", f->params}}.dump()));
       }
     load.sets.push_back(n + ".models_dir=" + yaml_string(store.string()));
     const bool exists = fs::exists(store / "manifest.json");

@@ -37,11 +37,10 @@ PipelineArgs pipeline_args(Args& args) {
 
 std::string take_pipeline(Args& args, const char* command) {
   auto pos = args.positional();
-  if (pos.size() != 1) throw config_error(std::string("homesight ") + command + " takes one PIPELINE file (see --help)");
+  if (pos.size() != 1)
+    throw config_error(std::string("homesight ") + command + " takes one PIPELINE file (see --help)");
   return pos[0];
 }
-
-
 
 // "2048" (MB), "512M", "2G", "1.5G" → bytes.
 std::uint64_t parse_memory(const std::string& text) {
@@ -54,10 +53,14 @@ std::uint64_t parse_memory(const std::string& text) {
   }
   std::string unit = text.substr(used);
   double scale = 1024.0 * 1024.0;
-  if (unit == "G" || unit == "g" || unit == "GB") scale *= 1024.0;
-  else if (unit == "K" || unit == "k" || unit == "KB") scale /= 1024.0;
-  else if (!(unit.empty() || unit == "M" || unit == "m" || unit == "MB")) used = 0;
-  if (used == 0 || !(v > 0)) throw config_error("--max-memory expects a size such as 2048 (MB), 512M or 2G, got '" + text + "'");
+  if (unit == "G" || unit == "g" || unit == "GB")
+    scale *= 1024.0;
+  else if (unit == "K" || unit == "k" || unit == "KB")
+    scale /= 1024.0;
+  else if (!(unit.empty() || unit == "M" || unit == "m" || unit == "MB"))
+    used = 0;
+  if (used == 0 || !(v > 0))
+    throw config_error("--max-memory expects a size such as 2048 (MB), 512M or 2G, got '" + text + "'");
   return std::uint64_t(v * scale);
 }
 
@@ -66,7 +69,8 @@ std::uint64_t parse_memory(const std::string& text) {
 void limit_memory(std::uint64_t bytes, const std::string& text) {
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
   (void)bytes;
-  throw config_error("--max-memory " + text + ": not available in a sanitizer build (its shadow memory is address space too)");
+  throw config_error("--max-memory " + text +
+                     ": not available in a sanitizer build (its shadow memory is address space too)");
 #else
   rlimit lim{};
   lim.rlim_cur = lim.rlim_max = bytes;
@@ -79,11 +83,13 @@ void limit_memory(std::uint64_t bytes, const std::string& text) {
 // Returns that run's results.json when it finished (not interrupted), else null.
 Json finished_run(const Graph& g, const RunOptions& opt) {
   if (opt.out_dir.empty()) throw config_error("--resume needs --out DIR, the run directory to resume");
-  if (!opt.use_cache) throw config_error("--resume needs the cache (it is where finished samples are kept); drop --no-cache");
+  if (!opt.use_cache)
+    throw config_error("--resume needs the cache (it is where finished samples are kept); drop --no-cache");
   std::string previous;
   if (!exec::read_file(opt.out_dir + "/config.resolved.yaml", previous)) return nullptr;  // killed before it began
   if (previous != g.resolved_yaml)
-    throw config_error("--resume: '" + opt.out_dir + "' holds a run of a different pipeline (its config.resolved.yaml " +
+    throw config_error("--resume: '" + opt.out_dir +
+                       "' holds a run of a different pipeline (its config.resolved.yaml " +
                        "differs from this one's, parameters and --set/--var included); use another --out");
   std::string text;
   if (!exec::read_file(opt.out_dir + "/results.json", text)) return nullptr;
@@ -91,7 +97,6 @@ Json finished_run(const Graph& g, const RunOptions& opt) {
   if (!results.is_object() || results.value("interrupted", true)) return nullptr;
   return results;
 }
-
 
 }  // namespace
 
@@ -109,9 +114,10 @@ std::string default_run_dir(const Graph& g) {
 
 int report_run(const RunSummary& s) {
   // What the eval nodes found goes to stdout (the run directory has it all as JSON).
-  if (s.results.contains("nodes") && !s.results["nodes"].empty()) std::cout << s.results["nodes"].dump(2, ' ', false, Json::error_handler_t::replace) << "\n";
-  std::cerr << "homesight: " << s.samples << " samples, " << s.failed << " failed" << (s.interrupted ? ", interrupted" : "")
-            << "; run directory " << s.out_dir << "\n";
+  if (s.results.contains("nodes") && !s.results["nodes"].empty())
+    std::cout << s.results["nodes"].dump(2, ' ', false, Json::error_handler_t::replace) << "\n";
+  std::cerr << "homesight: " << s.samples << " samples, " << s.failed << " failed"
+            << (s.interrupted ? ", interrupted" : "") << "; run directory " << s.out_dir << "\n";
   return s.exit_code();
 }
 
@@ -187,14 +193,19 @@ int cmd_run(Args& args, const std::vector<std::string>& plugin_dirs) {
   args.option("--out", opt.out_dir);
   args.option("--state", opt.state_dir);
   if (args.option("--on-error", value)) {
-    if (value == "skip") opt.on_error = int(OnError::Skip);
-    else if (value == "abort") opt.on_error = int(OnError::Abort);
-    else throw config_error("--on-error expects skip or abort, got '" + value + "'");
+    if (value == "skip")
+      opt.on_error = int(OnError::Skip);
+    else if (value == "abort")
+      opt.on_error = int(OnError::Abort);
+    else
+      throw config_error("--on-error expects skip or abort, got '" + value + "'");
   }
   opt.taps = args.options("--tap");
   const bool resume = args.flag("--resume");
   const bool force = args.flag("--force");
-  if (resume && force) throw config_error("--resume and --force contradict each other: --resume continues the run in --out, --force replaces it");
+  if (resume && force)
+    throw config_error(
+        "--resume and --force contradict each other: --resume continues the run in --out, --force replaces it");
   SuperviseOptions supervision;
   bool isolate = args.flag("--isolate");
   if (args.option("--sample-timeout", value)) {
@@ -203,7 +214,8 @@ int cmd_run(Args& args, const std::vector<std::string>& plugin_dirs) {
     } catch (const std::exception&) {
       supervision.sample_timeout_s = -1;
     }
-    if (!(supervision.sample_timeout_s > 0)) throw config_error("--sample-timeout expects seconds > 0, got '" + value + "'");
+    if (!(supervision.sample_timeout_s > 0))
+      throw config_error("--sample-timeout expects seconds > 0, got '" + value + "'");
     isolate = true;
   }
   if (args.option("--max-memory", value)) limit_memory(parse_memory(value), value);
@@ -219,7 +231,8 @@ int cmd_run(Args& args, const std::vector<std::string>& plugin_dirs) {
     const Json before = finished_run(g, opt);
     if (!before.is_null()) {
       const auto failed = before.value("failed", std::size_t(0));
-      std::cerr << "homesight: the run in " << opt.out_dir << " finished before (" << failed << " failed samples); nothing to resume\n";
+      std::cerr << "homesight: the run in " << opt.out_dir << " finished before (" << failed
+                << " failed samples); nothing to resume\n";
       return failed ? kExitSamplesFailed : kExitOk;
     }
   }
@@ -236,7 +249,8 @@ int cmd_run(Args& args, const std::vector<std::string>& plugin_dirs) {
     return s;
   };
   if (isolate) {
-    if (opt.threads > kMaxWorkerSlots) throw config_error("--isolate runs at most " + std::to_string(kMaxWorkerSlots) + " threads");
+    if (opt.threads > kMaxWorkerSlots)
+      throw config_error("--isolate runs at most " + std::to_string(kMaxWorkerSlots) + " threads");
     return supervise(supervision, [&](const Isolation& isolation) { return report_run(execute(&isolation)); });
   }
   return report_run(execute(nullptr));

@@ -33,8 +33,8 @@ int cmd_report(Args& args, const std::vector<std::string>&) {
   const report::DirKind kind = report::write_report(dir, out, options, warnings);
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  std::cerr << "homesight: report of " << (kind == report::DirKind::Run ? "run" : "sweep") << " " << dir << " written to "
-            << out << " (" << int(ms + 0.5) << " ms)\n";
+  std::cerr << "homesight: report of " << (kind == report::DirKind::Run ? "run" : "sweep") << " " << dir
+            << " written to " << out << " (" << int(ms + 0.5) << " ms)\n";
   std::cout << out << "\n";
   return kExitOk;
 }

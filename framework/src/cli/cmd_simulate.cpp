@@ -54,7 +54,8 @@ int parse_int(const std::string& option, const std::string& value, long long lo)
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != value.size() || value.empty()) throw config_error(option + " expects a whole number, got '" + value + "'");
+  if (used != value.size() || value.empty())
+    throw config_error(option + " expects a whole number, got '" + value + "'");
   if (v < lo) throw config_error(option + " must be at least " + std::to_string(lo) + ", got " + value);
   if (v > std::numeric_limits<int>::max()) throw config_error(option + " is too large: " + value);
   return static_cast<int>(v);
@@ -98,10 +99,11 @@ Graph make_graph(const Registry& registry, const std::string& source_type, const
   g.settings.on_error = OnError::Abort;
   g.settings.run_source = "test";
   // JSON is YAML: the resolved config, for the run directory.
-  Json doc = {{"pipeline", g.name},
-              {"sources", {{"test", {{"type", source_type}, {"params", s.params}}}}},
-              {"nodes", {{"writer", {{"type", sink_type}, {"params", n.params}, {"inputs", {{"frame", "source.frame"}}}}}}},
-              {"settings", {{"threads", threads}, {"on_error", "abort"}}}};
+  Json doc = {
+      {"pipeline", g.name},
+      {"sources", {{"test", {{"type", source_type}, {"params", s.params}}}}},
+      {"nodes", {{"writer", {{"type", sink_type}, {"params", n.params}, {"inputs", {{"frame", "source.frame"}}}}}}},
+      {"settings", {{"threads", threads}, {"on_error", "abort"}}}};
   g.resolved_yaml = doc.dump(2) + "\n";
   return g;
 }
@@ -188,7 +190,8 @@ int cmd_simulate(Args& args, const std::vector<std::string>& plugin_dirs) {
     // A studio shot: no colour noise (the picture stays small), the Kinect otherwise.
     Graph g = make_graph(env.registry, "io.object_library", {{"colour_noise", 0.0}}, "io.contact_sheet",
                          {{"path", png.string()}}, threads);
-    const std::string run_dir = (fs::temp_directory_path() / ("homesight-contact-sheet-" + std::to_string(getpid()))).string();
+    const std::string run_dir =
+        (fs::temp_directory_path() / ("homesight-contact-sheet-" + std::to_string(getpid()))).string();
     RunSummary s = run_graph(g, env, run_dir, threads);
     std::error_code ec;
     fs::remove_all(run_dir, ec);
@@ -198,13 +201,14 @@ int cmd_simulate(Args& args, const std::vector<std::string>& plugin_dirs) {
 
   if (preset.empty()) throw config_error("homesight simulate needs --preset offline|online|segmentation (see --help)");
   if (out.empty()) throw config_error("homesight simulate needs --out DIR (see --help)");
-  Graph g = make_graph(env.registry, "io.simulator", given, "io.dataset_writer", {{"path", out}, {"rgbd", rgbd}}, threads);
+  Graph g =
+      make_graph(env.registry, "io.simulator", given, "io.dataset_writer", {{"path", out}, {"rgbd", rgbd}}, threads);
   RunSummary s = run_graph(g, env, (fs::path(out) / ".run").string(), threads);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const Json& p = g.sources[0].params;
   std::ostringstream what;
-  what << p["preset"].get<std::string>() << " (" << p["scale"].get<std::string>() << ", seed " << p["seed"].get<long long>()
-       << ")";
+  what << p["preset"].get<std::string>() << " (" << p["scale"].get<std::string>() << ", seed "
+       << p["seed"].get<long long>() << ")";
   std::cout << "homesight simulate: " << what.str() << ": " << s.samples << " samples in " << out << ", "
             << fixed(seconds, 1) << " s (" << fixed(seconds > 0 ? s.samples / seconds : 0.0, 1) << " samples/s, "
             << threads << (threads == 1 ? " thread" : " threads") << ")" << (s.failed ? ", " : "")

@@ -74,9 +74,10 @@ SweepJob read_job(Args& args, bool first) {
     pos = args.positional();
   } catch (const Error&) {
     if (first) throw;
-    throw config_error("after --and only a sweep's own options may follow (PIPELINE, --grid, --zip, --set, --var, "
-                       "--measure, --out); --threads, --cache, --progress, --shard, --on-error and the like apply "
-                       "to the whole plan: give them before the first --and");
+    throw config_error(
+        "after --and only a sweep's own options may follow (PIPELINE, --grid, --zip, --set, --var, "
+        "--measure, --out); --threads, --cache, --progress, --shard, --on-error and the like apply "
+        "to the whole plan: give them before the first --and");
   }
   if (pos.size() != 1)
     throw config_error(first ? "homesight sweep takes one PIPELINE file before any --and (see --help)"
@@ -129,7 +130,8 @@ void prepare_job(SweepJob& job, const Registry& registry, bool sharded, std::siz
   const bool other_config = !existing.is_null() && existing.contains("config_digest") &&
                             existing["config_digest"] != manifest["config_digest"];
   if ((other_sweep || other_config) && force) {
-    std::cerr << "homesight: --force: " << out_dir << " held " << (other_sweep ? "another sweep" : "another configuration")
+    std::cerr << "homesight: --force: " << out_dir << " held "
+              << (other_sweep ? "another sweep" : "another configuration")
               << "; its points run again (from the cache where nothing changed)\n";
     clear_sweep_dir(out_dir);
     existing = Json();
@@ -137,7 +139,8 @@ void prepare_job(SweepJob& job, const Registry& registry, bool sharded, std::siz
     throw config_error("'" + out_dir + "' holds a different sweep (its sweep.json differs in pipeline, axes, " +
                        "points, --set, --var or --measure); use another --out, or --force to replace it");
   } else if (other_config) {
-    throw config_error("'" + out_dir + "' holds this sweep run with another configuration (the pipeline file or "
+    throw config_error("'" + out_dir +
+                       "' holds this sweep run with another configuration (the pipeline file or "
                        "an include changed since: sweep.json's config_digest differs); use another --out, or "
                        "--force to run its points again (the cache keeps what did not change)");
   }
@@ -154,7 +157,8 @@ void prepare_job(SweepJob& job, const Registry& registry, bool sharded, std::siz
 int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
   if (args.help()) {
     std::cout
-        << "usage: homesight sweep PIPELINE --grid NODE.PARAM=V1,V2,... [--grid ...] [--zip NODE.PARAM=...]... --out DIR\n"
+        << "usage: homesight sweep PIPELINE --grid NODE.PARAM=V1,V2,... [--grid ...] [--zip NODE.PARAM=...]... --out "
+           "DIR\n"
            "                      [--and PIPELINE2 [--grid ...] [--zip ...] [--set ...] [--var ...] --out DIR2]...\n"
            "  --grid NODE.PARAM=V,...  an axis; the points are every combination of the grid axes (first axis\n"
            "                           slowest). Values are YAML, split at top-level commas ([1,2] is one value)\n"
@@ -166,7 +170,8 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
            "                           over it. The other options apply to every sweep (give them before --and)\n"
            "  --threads N              samples in parallel (the points of a batch run as one plan, batches in turn)\n"
            "  --shard I/N              run only shard I (0-based) of N: a contiguous block of the points\n"
-           "  --measure NAME           a table column: NODE.KEY[.SUB...], samples, failed, or NODE (all its measures);\n"
+           "  --measure NAME           a table column: NODE.KEY[.SUB...], samples, failed, or NODE (all its "
+           "measures);\n"
            "                           repeatable; default: the eval.* nodes' measures (every number at depth 1-2 of\n"
            "                           their results but timings), or every node's when the pipeline has no eval node\n"
            "  --set, --var             as for `run`, applied to every point (before the point's own values)\n"
@@ -194,9 +199,12 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
     sharded = true;
   }
   if (args.option("--on-error", value)) {
-    if (value == "skip") base.on_error = int(OnError::Skip);
-    else if (value == "abort") base.on_error = int(OnError::Abort);
-    else throw config_error("--on-error expects skip or abort, got '" + value + "'");
+    if (value == "skip")
+      base.on_error = int(OnError::Skip);
+    else if (value == "abort")
+      base.on_error = int(OnError::Abort);
+    else
+      throw config_error("--on-error expects skip or abort, got '" + value + "'");
   }
   std::vector<SweepJob> jobs;
   jobs.push_back(read_job(args, true));
@@ -332,7 +340,8 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
       std::set<std::size_t> spans;
       for (std::size_t p : fit.points) spans.insert(batch_of[p]);
       bool trainable = false;
-      for (const auto& n : fit.graph.nodes) trainable = trainable || (n.node_type && n.node_type->contract.is_trainable());
+      for (const auto& n : fit.graph.nodes)
+        trainable = trainable || (n.node_type && n.node_type->contract.is_trainable());
       if (spans.size() < 2 || !trainable) continue;
       const std::string dir = jobs[origin[fit.points.front()].first].out_dir + "/batches/" + fit.id;
       std::cerr << "homesight: shared fits " << f + 1 << "/" << fits.size() << ": the trainable nodes of "
@@ -428,8 +437,9 @@ int cmd_sweep(Args& args, const std::vector<std::string>& plugin_dirs) {
       results[k] = read_json_file(point_dir(job.out_dir, job.points[k]) + "/results.json");
     }
     write_tables(job.out_dir, job.spec, job.points, records, results, job.table_measures);
-    if (jobs.size() > 1) std::cerr << "homesight: " << job.label << finished << " of " << job.points.size()
-                                   << " points in " << job.out_dir << "/table.csv\n";
+    if (jobs.size() > 1)
+      std::cerr << "homesight: " << job.label << finished << " of " << job.points.size() << " points in " << job.out_dir
+                << "/table.csv\n";
     else
       std::cerr << "homesight: ran " << ran << ", skipped " << resumed << " finished before; " << finished << " of "
                 << job.points.size() << " points in " << job.out_dir << "/table.csv"

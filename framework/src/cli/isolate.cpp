@@ -36,7 +36,8 @@ std::string seconds_text(double s) {
 // The board in memory the worker's threads write and this process reads.
 WorkerBoard* map_board() {
   void* mem = mmap(nullptr, sizeof(WorkerBoard), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
-  if (mem == MAP_FAILED) throw internal_error(std::string("--isolate: cannot map the worker board: ") + std::strerror(errno));
+  if (mem == MAP_FAILED)
+    throw internal_error(std::string("--isolate: cannot map the worker board: ") + std::strerror(errno));
   return new (mem) WorkerBoard();
 }
 
@@ -71,7 +72,8 @@ int supervise(const SuperviseOptions& options, const std::function<int(const Iso
   isolation.board = map_board();
   // Ctrl-C reaches the worker too (one process group); it finishes what it can and exits, and
   // this process reports that exit.
-  struct sigaction ignore {}, previous {};
+  struct sigaction ignore {
+  }, previous{};
   ignore.sa_handler = SIG_IGN;
   sigemptyset(&ignore.sa_mask);
   sigaction(SIGINT, &ignore, &previous);
@@ -123,7 +125,8 @@ int supervise(const SuperviseOptions& options, const std::function<int(const Iso
       } else {
         // No handler ran (SIGKILL, e.g. by the kernel's OOM killer): every sample in flight is a suspect.
         for (const auto& slot : isolation.board->slots)
-          if (slot.sample.load() >= 0) lost.push_back(from_slot(slot, why + " (it was in flight when the worker died)"));
+          if (slot.sample.load() >= 0)
+            lost.push_back(from_slot(slot, why + " (it was in flight when the worker died)"));
       }
     }
     if (lost.empty())

@@ -10,8 +10,8 @@
 namespace homesight::cli {
 
 struct SuperviseOptions {
-  double sample_timeout_s = 0;    // 0: no limit
-  std::size_t max_restarts = 100; // a run whose workers keep dying this often gives up
+  double sample_timeout_s = 0;     // 0: no limit
+  std::size_t max_restarts = 100;  // a run whose workers keep dying this often gives up
 };
 
 // Runs `worker` (which returns an exit code) in forked children until one exits; returns its exit

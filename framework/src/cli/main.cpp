@@ -94,17 +94,22 @@ int main(int argc, char** argv) {
   // --plugin-path may also follow the command.
   std::vector<std::string> args;
   for (std::size_t i = 0; i < rest.size(); ++i) {
-    if (rest[i] == "--plugin-path" && i + 1 < rest.size()) plugin_dirs.push_back(rest[++i]);
-    else if (rest[i].rfind("--plugin-path=", 0) == 0) plugin_dirs.push_back(rest[i].substr(14));
-    else args.push_back(rest[i]);
+    if (rest[i] == "--plugin-path" && i + 1 < rest.size())
+      plugin_dirs.push_back(rest[++i]);
+    else if (rest[i].rfind("--plugin-path=", 0) == 0)
+      plugin_dirs.push_back(rest[i].substr(14));
+    else
+      args.push_back(rest[i]);
   }
   // A plugin whose initialisers crash would take the command down: under isolation each one is
   // loaded in a child first (plugin_loader.h). A sample-isolating run isolates its plugins too.
   std::vector<std::string> kept;
   bool isolate_plugins = false;
   for (const auto& a : args) {
-    if (a == "--isolate-plugins") isolate_plugins = true;
-    else kept.push_back(a);
+    if (a == "--isolate-plugins")
+      isolate_plugins = true;
+    else
+      kept.push_back(a);
     if ((command == "run" || command == "sweep") &&
         (a == "--isolate" || a == "--sample-timeout" || a.rfind("--sample-timeout=", 0) == 0))
       isolate_plugins = true;
@@ -129,7 +134,9 @@ int main(int argc, char** argv) {
     return cli::report_exception(std::current_exception());
   }
   std::cerr << "error: unknown command '" << command << "'"
-            << did_you_mean(command, {"run", "validate", "inspect", "graph", "plugins", "simulate", "learn", "sweep", "merge", "report", "bag", "ros"}) << "\n"
+            << did_you_mean(command, {"run", "validate", "inspect", "graph", "plugins", "simulate", "learn", "sweep",
+                                      "merge", "report", "bag", "ros"})
+            << "\n"
             << kUsage;
   return cli::kExitConfig;
 }

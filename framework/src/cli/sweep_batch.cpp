@@ -37,7 +37,8 @@ std::string node_key(const NodeConfig& n, const std::map<std::string, std::strin
   Json in = Json::array();
   for (const auto& b : n.inputs) {
     Json from = Json::array();
-    for (const auto& r : b.from) from.push_back(Json::array({r.node == kSourceRef ? r.node : names.at(r.node), r.port}));
+    for (const auto& r : b.from)
+      from.push_back(Json::array({r.node == kSourceRef ? r.node : names.at(r.node), r.port}));
     in.push_back(Json::array({b.port, from}));
   }
   return Json::array({n.type, canonical(n.params), n.cache, n.fit_every, in}).dump();
@@ -70,7 +71,7 @@ void link_tree(const fs::path& from, const fs::path& to) {
 std::vector<SweepBatch> make_batches(const std::vector<Graph>& graphs, const std::vector<SweepPoint>& points,
                                      const std::vector<std::size_t>& pending, BatchBy by) {
   std::vector<SweepBatch> batches;
-  std::map<std::string, std::size_t> batch_of;  // batch key -> index
+  std::map<std::string, std::size_t> batch_of;              // batch key -> index
   std::vector<std::map<std::string, std::size_t>> node_of;  // per batch: node key -> merged index
   for (std::size_t p : pending) {
     const Graph& g = graphs[p];
@@ -130,15 +131,14 @@ std::vector<SweepBatch> make_batches(const std::vector<Graph>& graphs, const std
     b.id = id;
     b.graph.resolved_yaml = "# The merged graph of sweep points";
     for (std::size_t p : b.points) b.graph.resolved_yaml += " " + std::to_string(points[p].index);
-    b.graph.resolved_yaml += ": each node that points configure alike appears once.\n" +
-                             config::emit_resolved(b.graph);
+    b.graph.resolved_yaml += ": each node that points configure alike appears once.\n" + config::emit_resolved(b.graph);
   }
   return batches;
 }
 
 void write_batch_point(const SweepBatch& batch, std::size_t k, const Graph& point_graph,
-                       const std::vector<SweepPoint>& points, const std::string& batch_dir,
-                       const RunSummary& summary, const std::string& point_dir, Json& record) {
+                       const std::vector<SweepPoint>& points, const std::string& batch_dir, const RunSummary& summary,
+                       const std::string& point_dir, Json& record) {
   const auto& names = batch.names[k];
   std::map<std::string, std::string> own;  // merged name -> this point's name
   for (const auto& [mine, merged] : names) own[merged] = mine;

@@ -43,7 +43,7 @@ std::vector<SweepBatch> make_batches(const std::vector<Graph>& graphs, const std
 // profile.json, errors.json, state/, artifacts/ under the point's own node names — and fills
 // `record` (point.json's status, samples, failed, nodes).
 void write_batch_point(const SweepBatch& batch, std::size_t k, const Graph& point_graph,
-                       const std::vector<SweepPoint>& points, const std::string& batch_dir,
-                       const RunSummary& summary, const std::string& point_dir, Json& record);
+                       const std::vector<SweepPoint>& points, const std::string& batch_dir, const RunSummary& summary,
+                       const std::string& point_dir, Json& record);
 
 }  // namespace homesight::cli

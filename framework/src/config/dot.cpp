@@ -52,8 +52,8 @@ std::string to_dot(const Graph& g) {
   os << "  edge [fontname=\"Helvetica\", fontsize=9];\n";
   os << "  " << dot_string(kSourceRef) << " [shape=point, width=0.15, xlabel=\"source\"];\n";
   for (const SourceConfig& s : g.sources) {
-    os << "  " << dot_string(s.name) << " [shape=ellipse, label=" << dot_string(label(s.name, s.type, s.node_type, s.params))
-       << "];\n";
+    os << "  " << dot_string(s.name)
+       << " [shape=ellipse, label=" << dot_string(label(s.name, s.type, s.node_type, s.params)) << "];\n";
     std::string role;
     if (s.name == g.settings.run_source) role = "run";
     if (s.name == g.settings.fit_source && g.has_trainable()) role += role.empty() ? "fit" : "+fit";
@@ -68,7 +68,8 @@ std::string to_dot(const Graph& g) {
     for (const InputBinding& b : n.inputs) {
       const PortSpec* in = n.node_type ? n.node_type->contract.find_input(b.port) : nullptr;
       for (const EdgeRef& r : b.from) {
-        os << "  " << dot_string(r.node) << " -> " << dot_string(n.name) << " [label=" << dot_string(in ? in->type : "?")
+        os << "  " << dot_string(r.node) << " -> " << dot_string(n.name)
+           << " [label=" << dot_string(in ? in->type : "?")
            << ", tooltip=" << dot_string(r.node + "." + r.port + " -> " + n.name + "." + b.port) << "];\n";
       }
     }

@@ -24,19 +24,27 @@ void emit_string(YAML::Emitter& out, const std::string& raw) {
   const std::string s = escape_vars(raw);
   // Quote what a reader would otherwise take for a number, bool or null ("8", "true", "").
   const Json typed = scalar_to_json(s, false);
-  if (!typed.is_string()) out << YAML::DoubleQuoted << s;
-  else out << s;
+  if (!typed.is_string())
+    out << YAML::DoubleQuoted << s;
+  else
+    out << s;
 }
 
 bool is_scalar(const Json& j) { return !j.is_array() && !j.is_object(); }
 
 void emit_json(YAML::Emitter& out, const Json& j) {
-  if (j.is_null()) out << YAML::Null;
-  else if (j.is_boolean()) out << (j.get<bool>() ? "true" : "false");
-  else if (j.is_number_unsigned()) out << std::to_string(j.get<unsigned long long>());
-  else if (j.is_number_integer()) out << std::to_string(j.get<long long>());
-  else if (j.is_number_float()) out << format_float(j.get<double>());
-  else if (j.is_string()) emit_string(out, j.get<std::string>());
+  if (j.is_null())
+    out << YAML::Null;
+  else if (j.is_boolean())
+    out << (j.get<bool>() ? "true" : "false");
+  else if (j.is_number_unsigned())
+    out << std::to_string(j.get<unsigned long long>());
+  else if (j.is_number_integer())
+    out << std::to_string(j.get<long long>());
+  else if (j.is_number_float())
+    out << format_float(j.get<double>());
+  else if (j.is_string())
+    emit_string(out, j.get<std::string>());
   else if (j.is_array()) {
     if (std::all_of(j.begin(), j.end(), is_scalar)) out << YAML::Flow;
     out << YAML::BeginSeq;

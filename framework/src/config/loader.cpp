@@ -27,7 +27,6 @@ std::string join(const std::vector<std::string>& v) {
   return s;
 }
 
-
 bool is_identifier(const std::string& s) {
   static const std::regex re("[A-Za-z_][A-Za-z0-9_]*");
   return std::regex_match(s, re);
@@ -148,9 +147,12 @@ void Loader::load_file(const std::string& text, const std::string& path, const s
   shown_stack.push_back(path);
   if (const YNode* inc = files_[index].root.find("include"); inc && !inc->is_null()) {
     std::vector<YNode> items;
-    if (inc->is_scalar()) items.push_back(*inc);
-    else if (inc->is_seq()) items = inc->items;
-    else error(inc->loc, "'include' takes a file name or a list of file names, not " + describe(*inc));
+    if (inc->is_scalar())
+      items.push_back(*inc);
+    else if (inc->is_seq())
+      items = inc->items;
+    else
+      error(inc->loc, "'include' takes a file name or a list of file names, not " + describe(*inc));
     for (YNode& item : items) {
       if (!item.is_scalar()) {
         error(item.loc, "'include' entries are file names, not " + describe(item));
@@ -165,7 +167,8 @@ void Loader::load_file(const std::string& text, const std::string& path, const s
       auto on_stack = std::find(stack.begin(), stack.end(), canon);
       if (on_stack != stack.end()) {
         std::string chain;
-        for (auto i = shown_stack.begin() + (on_stack - stack.begin()); i != shown_stack.end(); ++i) chain += *i + " -> ";
+        for (auto i = shown_stack.begin() + (on_stack - stack.begin()); i != shown_stack.end(); ++i)
+          chain += *i + " -> ";
         error(item.loc, "include cycle: " + chain + shown);
         continue;
       }
@@ -176,9 +179,9 @@ void Loader::load_file(const std::string& text, const std::string& path, const s
       }
       std::string content;
       if (const std::string why = read_pipeline_file(target.string(), content); !why.empty()) {
-        error(item.loc, "cannot read included file '" + shown + "'" +
-                            (why == "no such file" ? " (no such file: " + target.lexically_normal().string() + ")"
-                                                   : ": " + why));
+        error(item.loc,
+              "cannot read included file '" + shown + "'" +
+                  (why == "no such file" ? " (no such file: " + target.lexically_normal().string() + ")" : ": " + why));
         continue;
       }
       load_file(content, shown, canon, stack, shown_stack);
@@ -263,13 +266,17 @@ void Loader::collect() {
 
     if (f.main) {
       if (const YNode* p = f.root.find("pipeline"); p && !p->is_null()) {
-        if (p->is_scalar()) name_ = p->text;
-        else error(p->loc, "'pipeline' is the pipeline's name, not " + describe(*p));
+        if (p->is_scalar())
+          name_ = p->text;
+        else
+          error(p->loc, "'pipeline' is the pipeline's name, not " + describe(*p));
         name_loc_ = p->loc;
       }
       if (const YNode* d = f.root.find("doc"); d && !d->is_null()) {
-        if (d->is_scalar()) doc_ = d->text;
-        else error(d->loc, "'doc' is a text, not " + describe(*d));
+        if (d->is_scalar())
+          doc_ = d->text;
+        else
+          error(d->loc, "'doc' is a text, not " + describe(*d));
       }
     }
     if (const YNode* s = f.root.find("settings"); s && !s->is_null()) {
@@ -332,8 +339,10 @@ void Loader::apply_sets() {
     const std::string name = s.substr(0, dot), param = s.substr(dot + 1, eq - dot - 1);
     auto by_name = [&](const Stanza& st) { return st.name == name; };
     Stanza* target = nullptr;
-    if (auto it = std::find_if(nodes_.begin(), nodes_.end(), by_name); it != nodes_.end()) target = &*it;
-    else if (auto it2 = std::find_if(sources_.begin(), sources_.end(), by_name); it2 != sources_.end()) target = &*it2;
+    if (auto it = std::find_if(nodes_.begin(), nodes_.end(), by_name); it != nodes_.end())
+      target = &*it;
+    else if (auto it2 = std::find_if(sources_.begin(), sources_.end(), by_name); it2 != sources_.end())
+      target = &*it2;
     if (!target) {
       std::vector<std::string> names;
       for (const auto& st : nodes_) names.push_back(st.name);

@@ -66,7 +66,7 @@ class Loader {
 
   const Registry& registry_;
   const LoadOptions& options_;
-  std::vector<FileDoc> files_;    // discovery order; [0] is the main file
+  std::vector<FileDoc> files_;     // discovery order; [0] is the main file
   std::vector<std::size_t> post_;  // merge order: every include before its includer
   std::vector<std::string> file_dirs_;
   std::string pipeline_dir_, cwd_;

@@ -29,16 +29,20 @@ bool in_range(const ParamSpec& p, double v) {
 
 // Strings, enums and components accept any scalar, as its text.
 bool scalar_text(const Json& v, std::string& out) {
-  if (v.is_string()) out = v.get<std::string>();
-  else if (v.is_number_float()) out = format_float(v.get<double>());
-  else if (v.is_number() || v.is_boolean()) out = v.dump();
-  else return false;
+  if (v.is_string())
+    out = v.get<std::string>();
+  else if (v.is_number_float())
+    out = format_float(v.get<double>());
+  else if (v.is_number() || v.is_boolean())
+    out = v.dump();
+  else
+    return false;
   return true;
 }
 
 // Checks one given value; returns false (with `error` set) when it does not fit the spec.
-bool check_value(const ParamSpec& p, const Json& v, const std::string& node_type, const Registry& registry,
-                 Json& out, std::string& error) {
+bool check_value(const ParamSpec& p, const Json& v, const std::string& node_type, const Registry& registry, Json& out,
+                 std::string& error) {
   const std::string what = "parameter '" + p.name + "' of " + node_type;
   auto wrong_type = [&] {
     error = what + " expects " + p.type_name() + ", got " + describe_json(v);
@@ -129,8 +133,8 @@ Json check_params(const Contract& contract, const Json& given, const Registry& r
 
   Json out = Json::object();
   if (!given.is_null() && !given.is_object()) {
-    diagnostics.push_back({site("", false), owner + ": parameters must be a map of name: value, got " +
-                                                describe_json(given)});
+    diagnostics.push_back(
+        {site("", false), owner + ": parameters must be a map of name: value, got " + describe_json(given)});
   }
   const Json& values = given.is_object() ? given : Json::object();
 
@@ -139,9 +143,12 @@ Json check_params(const Contract& contract, const Json& given, const Registry& r
     std::string msg = owner + " has no parameter '" + name + "'";
     const auto names = contract.param_names();
     std::string hint = did_you_mean(name, names);
-    if (!hint.empty()) msg += hint;
-    else if (names.empty()) msg += "; it takes no parameters";
-    else if (names.size() <= 8) msg += "; its parameters are: " + join(names);
+    if (!hint.empty())
+      msg += hint;
+    else if (names.empty())
+      msg += "; it takes no parameters";
+    else if (names.size() <= 8)
+      msg += "; its parameters are: " + join(names);
     diagnostics.push_back({site(name, true), msg});
   }
 
@@ -157,8 +164,10 @@ Json check_params(const Contract& contract, const Json& given, const Registry& r
     }
     Json checked;
     std::string error;
-    if (check_value(p, *it, contract.type(), registry, checked, error)) out[p.name] = std::move(checked);
-    else diagnostics.push_back({site(p.name, false), error});
+    if (check_value(p, *it, contract.type(), registry, checked, error))
+      out[p.name] = std::move(checked);
+    else
+      diagnostics.push_back({site(p.name, false), error});
   }
   return out;
 }
@@ -167,9 +176,9 @@ Json check_params(const Contract& contract, const Json& given, const Registry& r
 
 namespace homesight {
 
-Json resolve_params(const Contract& contract, const Json& given, const Registry& registry,
-                    const std::string& node_name, const std::map<std::string, SourceLocation>& locations,
-                    const SourceLocation& block_location, std::vector<Diagnostic>& diagnostics) {
+Json resolve_params(const Contract& contract, const Json& given, const Registry& registry, const std::string& node_name,
+                    const std::map<std::string, SourceLocation>& locations, const SourceLocation& block_location,
+                    std::vector<Diagnostic>& diagnostics) {
   std::map<std::string, config::ParamSite> sites;
   for (const auto& [name, loc] : locations) sites[name] = {loc, loc};
   const std::string who = node_name.empty() || node_name == contract.type() ? "" : "node '" + node_name + "'";

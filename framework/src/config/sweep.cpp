@@ -145,9 +145,12 @@ std::vector<std::string> split_sweep_values(const std::string& text) {
       if (c == quote) quote = 0;
       continue;
     }
-    if (c == '\'' || c == '"') quote = c;
-    else if (c == '[' || c == '{') ++depth;
-    else if ((c == ']' || c == '}') && depth > 0) --depth;
+    if (c == '\'' || c == '"')
+      quote = c;
+    else if (c == '[' || c == '{')
+      ++depth;
+    else if ((c == ']' || c == '}') && depth > 0)
+      --depth;
     else if (c == ',' && depth == 0) {
       out.push_back(trim(cur));
       cur.clear();
@@ -206,7 +209,8 @@ SweepSpec parse_sweep(const std::vector<std::string>& grid, const std::vector<st
   const SweepAxis* first_zip = nullptr;
   for (const auto& a : spec.axes) {
     if (!a.zip) continue;
-    if (!first_zip) first_zip = &a;
+    if (!first_zip)
+      first_zip = &a;
     else if (a.values.size() != first_zip->values.size())
       diags.push_back({option_loc(a.option), "zipped axes advance together and need the same number of values: '" +
                                                  a.target + "' has " + std::to_string(a.values.size()) + ", '" +
@@ -238,7 +242,8 @@ std::vector<SweepPoint> expand_sweep(const SweepSpec& spec) {
       digit[d] = rest % dims[d];
       rest /= dims[d];
     }
-    for (std::size_t g = 0; g < grid.size(); ++g) p.assignments.emplace_back(grid[g]->target, grid[g]->values[digit[g]]);
+    for (std::size_t g = 0; g < grid.size(); ++g)
+      p.assignments.emplace_back(grid[g]->target, grid[g]->values[digit[g]]);
     for (const auto* z : zip) p.assignments.emplace_back(z->target, z->values[digit.back()]);
     exec::Hasher h;
     h.add("sweep-point");

@@ -84,8 +84,10 @@ void Loader::validate(Graph& g) {
     }
     if (const YNode* c = s.body.find("cache"); c && !c->is_null()) {
       Json j = to_json(*c);
-      if (j.is_boolean()) n.cache = j.get<bool>() ? 1 : 0;
-      else error(c->loc, "node '" + s.name + "': 'cache' is true or false, not " + describe(*c));
+      if (j.is_boolean())
+        n.cache = j.get<bool>() ? 1 : 0;
+      else
+        error(c->loc, "node '" + s.name + "': 'cache' is true or false, not " + describe(*c));
     }
     if (const YNode* f = s.body.find("fit_every"); f && !f->is_null()) {
       const Json j = to_json(*f);
@@ -124,8 +126,8 @@ bool Loader::check_name(const Stanza& s, const char* what) {
 void Loader::check_keys(const Stanza& s, const char* what, const std::vector<std::string>& valid) {
   for (const auto& [k, v] : s.body.entries)
     if (std::find(valid.begin(), valid.end(), k.text) == valid.end())
-      error(k.loc, std::string(what) + " '" + s.name + "': unknown key '" + k.text + "'" +
-                       did_you_mean(k.text, valid) + "; valid keys: " + join(valid));
+      error(k.loc, std::string(what) + " '" + s.name + "': unknown key '" + k.text + "'" + did_you_mean(k.text, valid) +
+                       "; valid keys: " + join(valid));
 }
 
 const NodeType* Loader::check_type(const Stanza& s, bool want_source) {
@@ -236,7 +238,8 @@ void Loader::check_inputs(const Stanza& s, NodeConfig& n, std::vector<Wire>& wir
   if (!contract) return;
   for (const PortSpec& p : contract->inputs()) {
     auto it = bound.find(p.name);
-    if (it != bound.end()) n.inputs.push_back(std::move(it->second));
+    if (it != bound.end())
+      n.inputs.push_back(std::move(it->second));
     else if (!p.optional && !mentioned.count(p.name))
       error(s.loc, owner + ": required input '" + p.name + "' (" + p.type + ") is not connected");
   }
@@ -250,7 +253,8 @@ void Loader::check_wiring(const Graph& g, const std::vector<std::vector<Wire>>& 
     for (const Wire& w : wires[i]) {
       const EdgeRef& r = w.from;
       const PortSpec* in = n.node_type ? n.node_type->contract.find_input(w.input) : nullptr;
-      const std::string where = "input '" + w.input + "' of node '" + n.name + "'" + (n.node_type ? " (" + n.type + ")" : "");
+      const std::string where =
+          "input '" + w.input + "' of node '" + n.name + "'" + (n.node_type ? " (" + n.type + ")" : "");
       if (r.node == kSourceRef) {
         check_source_ref(g, where, in, r);
         continue;
@@ -258,8 +262,8 @@ void Loader::check_wiring(const Graph& g, const std::vector<std::vector<Wire>>& 
       const NodeConfig* up = g.find_node(r.node);
       if (!up) {
         if (g.find_source(r.node))
-          error(r.location, where + " names source '" + r.node + "': nodes read the current source as 'source." +
-                                r.port + "'");
+          error(r.location,
+                where + " names source '" + r.node + "': nodes read the current source as 'source." + r.port + "'");
         else
           error(r.location, where + ": unknown node '" + r.node + "'" + did_you_mean(r.node, names));
         continue;
@@ -267,8 +271,9 @@ void Loader::check_wiring(const Graph& g, const std::vector<std::vector<Wire>>& 
       if (!up->node_type) continue;  // its type is unknown: reported already
       const PortSpec* out = up->node_type->contract.find_output(r.port);
       if (!out) {
-        error(r.location, "node '" + up->name + "' (" + up->type + ") has no output '" + r.port + "'" +
-                              hint(r.port, up->node_type->contract.output_names(), "its outputs are", "it has no outputs"));
+        error(r.location,
+              "node '" + up->name + "' (" + up->type + ") has no output '" + r.port + "'" +
+                  hint(r.port, up->node_type->contract.output_names(), "its outputs are", "it has no outputs"));
         continue;
       }
       if (in && in->type != out->type)
@@ -358,8 +363,7 @@ void Loader::check_settings(Graph& g) {
     if (it == settings_.end()) return nullptr;
     const YNode& v = it->second.second;
     if (!v.is_scalar()) {
-      error(v.is_null() ? it->second.first : v.loc,
-            std::string("settings.") + key + " is a name, not " + describe(v));
+      error(v.is_null() ? it->second.first : v.loc, std::string("settings.") + key + " is a name, not " + describe(v));
       return nullptr;
     }
     out = v.text;
@@ -367,14 +371,19 @@ void Loader::check_settings(Graph& g) {
   };
   std::string text;
   if (const YNode* v = text_of("on_error", text)) {
-    if (text == "skip") st.on_error = OnError::Skip;
-    else if (text == "abort") st.on_error = OnError::Abort;
-    else error(v->loc, "settings.on_error must be skip or abort, not \"" + text + "\"" + did_you_mean(text, {"skip", "abort"}));
+    if (text == "skip")
+      st.on_error = OnError::Skip;
+    else if (text == "abort")
+      st.on_error = OnError::Abort;
+    else
+      error(v->loc,
+            "settings.on_error must be skip or abort, not \"" + text + "\"" + did_you_mean(text, {"skip", "abort"}));
   }
   if (auto it = settings_.find("threads"); it != settings_.end()) {
     const YNode& v = it->second.second;
     Json j = v.is_scalar() ? to_json(v) : Json();
-    if (j.is_number_integer() && j.get<long long>() >= 1 && j.get<long long>() <= kMaxThreads) st.threads = j.get<int>();
+    if (j.is_number_integer() && j.get<long long>() >= 1 && j.get<long long>() <= kMaxThreads)
+      st.threads = j.get<int>();
     else
       error(v.is_null() ? it->second.first : v.loc,
             "settings.threads must be an int from 1 to " + std::to_string(kMaxThreads) + ", not " + describe(v));
@@ -384,8 +393,10 @@ void Loader::check_settings(Graph& g) {
   for (const auto& s : g.sources) source_names.push_back(s.name);
   const std::string listed = source_names.empty() ? "" : " (sources: " + join(source_names) + ")";
   SourceLocation sources_at{files_.front().path, 1, 1};
-  if (const YNode* k = files_.front().root.find_key("sources")) sources_at = k->loc;
-  else if (!g.sources.empty()) sources_at = g.sources.front().location;
+  if (const YNode* k = files_.front().root.find_key("sources"))
+    sources_at = k->loc;
+  else if (!g.sources.empty())
+    sources_at = g.sources.front().location;
 
   const YNode* run = text_of("run_source", st.run_source);
   if (g.sources.empty()) {
@@ -396,10 +407,11 @@ void Loader::check_settings(Graph& g) {
       error(run->loc, "settings.run_source: no source named '" + st.run_source + "'" +
                           did_you_mean(st.run_source, source_names) + listed);
   } else if (!g.find_source(st.run_source)) {
-    if (g.sources.size() == 1) st.run_source = g.sources.front().name;
+    if (g.sources.size() == 1)
+      st.run_source = g.sources.front().name;
     else
-      error(sources_at, "which source does the run stream? There is no source named 'test'; set settings.run_source" +
-                            listed);
+      error(sources_at,
+            "which source does the run stream? There is no source named 'test'; set settings.run_source" + listed);
   }
 
   const YNode* fit = text_of("fit_source", st.fit_source);

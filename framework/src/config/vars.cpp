@@ -140,14 +140,17 @@ bool Vars::substitute(YNode& scalar, std::vector<Diagnostic>& diagnostics) {
 
 void Vars::substitute_tree(YNode& n, std::vector<Diagnostic>& diagnostics) {
   switch (n.kind) {
-    case YNode::Kind::Scalar: substitute(n, diagnostics); return;
+    case YNode::Kind::Scalar:
+      substitute(n, diagnostics);
+      return;
     case YNode::Kind::Seq:
       for (auto& item : n.items) substitute_tree(item, diagnostics);
       return;
     case YNode::Kind::Map:
       for (auto& [k, v] : n.entries) substitute_tree(v, diagnostics);
       return;
-    case YNode::Kind::Null: return;
+    case YNode::Kind::Null:
+      return;
   }
 }
 

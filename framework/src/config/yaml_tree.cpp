@@ -128,7 +128,8 @@ class ExpansionCounter : public YAML::EventHandler {
   }
   void OnAlias(const YAML::Mark& m, YAML::anchor_t a) override {
     for (const Open& o : open_)
-      if (o.anchor == a) throw Exceeded{at(m), "an alias inside the node it names (a recursive structure) is not allowed"};
+      if (o.anchor == a)
+        throw Exceeded{at(m), "an alias inside the node it names (a recursive structure) is not allowed"};
     if (a >= sizes_.size()) return;  // yaml-cpp reports an unknown alias itself
     add(m, sizes_[a].first, sizes_[a].second);
   }
@@ -193,10 +194,14 @@ std::size_t utf8_length(const std::string& s, std::size_t i) {
   if (c < 0x80) return 1;
   std::size_t n;
   unsigned char lo = 0x80, hi = 0xBF;
-  if (c >= 0xC2 && c <= 0xDF) n = 2;
-  else if (c >= 0xE0 && c <= 0xEF) n = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
-  else if (c >= 0xF0 && c <= 0xF4) n = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
-  else return 0;
+  if (c >= 0xC2 && c <= 0xDF)
+    n = 2;
+  else if (c >= 0xE0 && c <= 0xEF)
+    n = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
+  else if (c >= 0xF0 && c <= 0xF4)
+    n = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
+  else
+    return 0;
   if (i + n > s.size()) return 0;
   if (b(i + 1) < lo || b(i + 1) > hi) return 0;
   for (std::size_t k = 2; k < n; ++k)
@@ -236,12 +241,14 @@ bool parse_yaml(const std::string& text, const std::string& file, int file_index
   if (bad != std::string::npos) {
     const auto c = static_cast<unsigned char>(text[bad]);
     const std::size_t line_start = bad == 0 ? 0 : text.rfind('\n', bad - 1) + 1;  // npos + 1 == 0
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n'));
+    const int line =
+        1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n'));
     char byte[8];
     std::snprintf(byte, sizeof byte, "0x%02X", c);
     diagnostics.push_back({SourceLocation{file, line, static_cast<int>(bad - line_start) + 1},
-                           c < 0x20 ? std::string("control character ") + byte + " is not allowed in YAML"
-                                    : std::string("not valid UTF-8 (byte ") + byte + "): pipeline files are UTF-8 text"});
+                           c < 0x20
+                               ? std::string("control character ") + byte + " is not allowed in YAML"
+                               : std::string("not valid UTF-8 (byte ") + byte + "): pipeline files are UTF-8 text"});
     return false;
   }
   YamlBudget own;
@@ -293,16 +300,18 @@ Json scalar_to_json(const std::string& s, bool quoted) {
     return s;
   }
   if (full_match(s, flt)) return std::strtod(s.c_str(), nullptr);
-  if (full_match(s, inf)) return s[0] == '-' ? -std::numeric_limits<double>::infinity()
-                                              : std::numeric_limits<double>::infinity();
+  if (full_match(s, inf))
+    return s[0] == '-' ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
   if (full_match(s, nan)) return std::numeric_limits<double>::quiet_NaN();
   return s;
 }
 
 Json to_json(const YNode& n) {
   switch (n.kind) {
-    case YNode::Kind::Null: return nullptr;
-    case YNode::Kind::Scalar: return scalar_to_json(n.text, n.quoted);
+    case YNode::Kind::Null:
+      return nullptr;
+    case YNode::Kind::Scalar:
+      return scalar_to_json(n.text, n.quoted);
     case YNode::Kind::Seq: {
       Json a = Json::array();
       for (const auto& item : n.items) a.push_back(to_json(item));

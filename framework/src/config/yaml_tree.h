@@ -17,7 +17,7 @@ struct YNode {
   std::string text;     // Scalar: the text as written (after ${var} substitution)
   bool quoted = false;  // quoted, block or !!str scalar: always a string
   SourceLocation loc;
-  int file = -1;  // index of the file it came from (for ${here}); -1 = the command line
+  int file = -1;                                 // index of the file it came from (for ${here}); -1 = the command line
   std::vector<YNode> items;                      // Seq
   std::vector<std::pair<YNode, YNode>> entries;  // Map, document order, duplicates kept
 

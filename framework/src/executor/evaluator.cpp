@@ -125,8 +125,8 @@ void SampleEvaluator::evaluate(const SampleInfo& sample, SampleResult& result) {
   // A sample the supervisor took out (it crashed or hung an earlier worker) is a failed sample.
   const SkippedSample* skipped = shared_.isolation ? shared_.isolation->find(shared_.pass, sample.index) : nullptr;
   if (skipped && result.ran) {
-    result.errors.push_back(SampleError{plan_.label, sample.id, sample.index, skipped->node, ErrorCategory::Internal,
-                                        skipped->reason});
+    result.errors.push_back(
+        SampleError{plan_.label, sample.id, sample.index, skipped->node, ErrorCategory::Internal, skipped->reason});
     stop_sample_ = true;
   }
   if (slot_) {
@@ -239,7 +239,8 @@ bool SampleEvaluator::run_unit(std::size_t unit) {
     fail(unit, e);
   } catch (const std::bad_alloc&) {
     // Under --max-memory (an address-space limit) this is the limit, not a bug in the node.
-    fail(unit, data_error("ran out of memory (std::bad_alloc) on this sample; under --max-memory the limit was reached"));
+    fail(unit,
+         data_error("ran out of memory (std::bad_alloc) on this sample; under --max-memory the limit was reached"));
   } catch (const std::exception& e) {
     fail(unit, internal_error(e.what()));
   } catch (...) {
@@ -284,11 +285,14 @@ void check_pose(const Frame& f, const std::string& port) {
   const Eigen::Matrix4d& m = f.camera_pose.matrix();
   const Eigen::Matrix3d r = m.topLeftCorner<3, 3>();
   const char* why = nullptr;
-  if (!m.allFinite()) why = "has a non-finite value";
-  else if (!m.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-6)) why = "has a last row other than 0 0 0 1";
+  if (!m.allFinite())
+    why = "has a non-finite value";
+  else if (!m.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-6))
+    why = "has a last row other than 0 0 0 1";
   else if (!(r * r.transpose()).isApprox(Eigen::Matrix3d::Identity(), 1e-3) || !(r.determinant() > 0))
     why = "has a rotation that is not one (not orthonormal, or a reflection)";
-  else if (m.topRightCorner<3, 1>().norm() > 1e6) why = "is more than 1e6 m from the origin";
+  else if (m.topRightCorner<3, 1>().norm() > 1e6)
+    why = "is more than 1e6 m from the origin";
   if (why)
     throw data_error("output '" + port + "': the frame's camera pose " + why + ", not a rigid transform in metres")
         .port(port);
@@ -307,20 +311,26 @@ void SampleEvaluator::check_finite(std::size_t unit) const {
     auto scan = [&](const Eigen::VectorXf& v, const char* kind, long item) {
       for (Eigen::Index i = 0; i < v.size(); ++i) {
         if (std::isfinite(v[i])) continue;
-        const std::string where = item < 0 ? "has" : std::string("holds, in ") + kind + " " + std::to_string(item) + ",";
+        const std::string where =
+            item < 0 ? "has" : std::string("holds, in ") + kind + " " + std::to_string(item) + ",";
         throw data_error("output '" + name + "' " + where + " a non-finite value (" + std::to_string(v[i]) +
                          ") at index " + std::to_string(i))
             .port(name);
       }
     };
     const Value& v = values.front();
-    if (v.is<Frame>()) check_pose(v.get<Frame>(), name);
-    else if (v.is<Histogram>()) scan(v.get<Histogram>().bins, "histogram", -1);
-    else if (v.is<Scores>()) scan(v.get<Scores>().values, "scores", -1);
+    if (v.is<Frame>())
+      check_pose(v.get<Frame>(), name);
+    else if (v.is<Histogram>())
+      scan(v.get<Histogram>().bins, "histogram", -1);
+    else if (v.is<Scores>())
+      scan(v.get<Scores>().values, "scores", -1);
     else if (v.is<Histograms>())
-      for (std::size_t k = 0; k < v.get<Histograms>().size(); ++k) scan(v.get<Histograms>()[k].bins, "histogram", long(k));
+      for (std::size_t k = 0; k < v.get<Histograms>().size(); ++k)
+        scan(v.get<Histograms>()[k].bins, "histogram", long(k));
     else if (v.is<ScoresList>())
-      for (std::size_t k = 0; k < v.get<ScoresList>().size(); ++k) scan(v.get<ScoresList>()[k].values, "scores", long(k));
+      for (std::size_t k = 0; k < v.get<ScoresList>().size(); ++k)
+        scan(v.get<ScoresList>()[k].values, "scores", long(k));
   }
 }
 

@@ -169,8 +169,7 @@ RunSummary Executor::run() {
     // Keep what finished, then report the error that stopped the run.
     try {
       finish();
-    } catch (...) {
-    }
+    } catch (...) {}
     throw;
   }
   RunSummary summary = finish();
@@ -220,7 +219,8 @@ void Executor::instantiate() {
     if (s.name == run_source_cfg_->name) run_source_ = &s;
     if (fit_source_cfg_ && s.name == fit_source_cfg_->name) fit_source_ = &s;
   }
-  for (const auto& n : graph_.nodes) nodes_.push_back(make_instance(n.name, n.type, n.node_type, n.params, false, n.cache));
+  for (const auto& n : graph_.nodes)
+    nodes_.push_back(make_instance(n.name, n.type, n.node_type, n.params, false, n.cache));
   for (std::size_t k = 0; k < nodes_.size(); ++k) nodes_[k].config = &graph_.nodes[k];
   std::size_t id = 0;
   for (auto& s : sources_) s.id = id++;
@@ -369,20 +369,22 @@ bool Executor::load_given_state(const std::vector<std::size_t>& wave) {
   for (std::size_t k : wave) {
     Instance& node = nodes_[k];
     std::string state;
-    const std::string a = options_.state_dir + "/" + node.name + ".bin", b = options_.state_dir + "/state/" + node.name + ".bin";
+    const std::string a = options_.state_dir + "/" + node.name + ".bin",
+                      b = options_.state_dir + "/state/" + node.name + ".bin";
     std::string file = a;
     if (!read_file(a, state)) {
       file = b;
       if (!read_file(b, state))
-        throw config_error("--state " + options_.state_dir + ": no state for trainable node '" + node.name + "' (looked for " +
-                           a + " and " + b + ")")
+        throw config_error("--state " + options_.state_dir + ": no state for trainable node '" + node.name +
+                           "' (looked for " + a + " and " + b + ")")
             .node(node.name);
     }
     try {
       std::istringstream is(state);
       node.node->load_state(is);
     } catch (const std::exception& e) {
-      throw config_error("--state: " + file + " does not load into node '" + node.name + "' (" + node.type + "): " + e.what())
+      throw config_error("--state: " + file + " does not load into node '" + node.name + "' (" + node.type +
+                         "): " + e.what())
           .node(node.name);
     }
     node.trained = true;
@@ -429,7 +431,8 @@ void Executor::fit_wave(const std::vector<std::size_t>& wave) {
     if (!node.trained) to_fit.push_back(k);
   }
   if (to_fit.empty()) return;
-  const PhasePlan plan = to_fit.size() == wave.size() ? keys : build_plan(graph_, nodes_, *fit_source_, to_fit, {}, use_cache_);
+  const PhasePlan plan =
+      to_fit.size() == wave.size() ? keys : build_plan(graph_, nodes_, *fit_source_, to_fit, {}, use_cache_);
 
   // Each node sees each training sample as it completes (in sample order) and the sample is
   // dropped at once: what a node keeps of it is the node's business.
@@ -449,23 +452,26 @@ void Executor::fit_wave(const std::vector<std::size_t>& wave) {
   };
   reset_all();
   for (auto& t : targets) timed(t, [&] { t.node->node->fit_start(); });
-  execute_pass(plan, *fit_source_, nullptr, [&](SampleResult& r) {
-    for (std::size_t i = 0; i < targets.size(); ++i) {
-      if (i >= r.has_training.size() || !r.has_training[i]) continue;
-      Target& t = targets[i];
-      if (!t.failure && !t.enough) {
-        try {
-          timed(t, [&] { t.enough = !t.node->node->fit_sample(r.training[i]); });
-        } catch (...) {
-          t.failure = std::current_exception();
+  execute_pass(
+      plan, *fit_source_, nullptr,
+      [&](SampleResult& r) {
+        for (std::size_t i = 0; i < targets.size(); ++i) {
+          if (i >= r.has_training.size() || !r.has_training[i]) continue;
+          Target& t = targets[i];
+          if (!t.failure && !t.enough) {
+            try {
+              timed(t, [&] { t.enough = !t.node->node->fit_sample(r.training[i]); });
+            } catch (...) {
+              t.failure = std::current_exception();
+            }
+          }
+          r.training[i] = TrainingSample();
         }
-      }
-      r.training[i] = TrainingSample();
-    }
-    bool done = true;
-    for (const auto& t : targets) done = done && (t.enough || t.failure);
-    if (done) all_enough = true;
-  }, &all_enough);
+        bool done = true;
+        for (const auto& t : targets) done = done && (t.enough || t.failure);
+        if (done) all_enough = true;
+      },
+      &all_enough);
   if (interrupted_ || abort_error_) return;
   for (auto& t : targets)
     if (t.failure) std::rethrow_exception(t.failure);
@@ -496,34 +502,37 @@ void Executor::run_phase() {
   tap_files_ = std::make_unique<TapFiles>(out_dir_, taps_);
   run_sample_ms_.clear();
   run_sample_ms_.reserve(run_source_->samples.size());
-  const StreamOutcome outcome = execute_pass(plan, *run_source_, &taps_, [&](SampleResult& r) {
-    tap_files_->append(r);
-    run_sample_ms_.push_back(r.node_ms);
-    // A live sample is not in the enumerated list: look it up among those received.
-    const SampleInfo* info = nullptr;
-    if (live) {
-      std::lock_guard<std::mutex> lock(live_mutex_);
-      for (auto it = live_samples_.rbegin(); it != live_samples_.rend() && !info; ++it)
-        if (it->index == r.index) info = &*it;
-    } else {
-      info = &run_source_->samples[r.index];
-    }
-    // In sample order, whether each share was computed now or replayed from the cache.
-    bool failed = !r.errors.empty();  // a failed sample is counted once
-    for (const auto& entry : r.report_shares) {  // not a structured binding: C++17 lambdas cannot capture one
-      if (!info) break;
-      Instance& inst = *plan.units[entry.first].inst;
-      const Json& share = entry.second;
-      try {
-        as_node_error(inst.name, [&] { inst.node->add_to_report(*info, share); });
-      } catch (const Error& e) {
-        if (!failed) ++failed_;
-        failed = true;
-        errors_.push_back(SampleError{plan.label, info->id, info->index, inst.name, e.category(), e.message()});
-      }
-    }
-    if (options_.on_sample && info) options_.on_sample(*info, r.observed, failed);
-  }, nullptr, live);
+  const StreamOutcome outcome = execute_pass(
+      plan, *run_source_, &taps_,
+      [&](SampleResult& r) {
+        tap_files_->append(r);
+        run_sample_ms_.push_back(r.node_ms);
+        // A live sample is not in the enumerated list: look it up among those received.
+        const SampleInfo* info = nullptr;
+        if (live) {
+          std::lock_guard<std::mutex> lock(live_mutex_);
+          for (auto it = live_samples_.rbegin(); it != live_samples_.rend() && !info; ++it)
+            if (it->index == r.index) info = &*it;
+        } else {
+          info = &run_source_->samples[r.index];
+        }
+        // In sample order, whether each share was computed now or replayed from the cache.
+        bool failed = !r.errors.empty();             // a failed sample is counted once
+        for (const auto& entry : r.report_shares) {  // not a structured binding: C++17 lambdas cannot capture one
+          if (!info) break;
+          Instance& inst = *plan.units[entry.first].inst;
+          const Json& share = entry.second;
+          try {
+            as_node_error(inst.name, [&] { inst.node->add_to_report(*info, share); });
+          } catch (const Error& e) {
+            if (!failed) ++failed_;
+            failed = true;
+            errors_.push_back(SampleError{plan.label, info->id, info->index, inst.name, e.category(), e.message()});
+          }
+        }
+        if (options_.on_sample && info) options_.on_sample(*info, r.observed, failed);
+      },
+      nullptr, live);
   samples_ = outcome.completed;
 }
 
@@ -584,12 +593,8 @@ RunSummary Executor::finish() {
   for (const Instance* inst : all) summary.profile.push_back(merge_profile(*inst, stats_));
   Json timing = timing_json(fit_wall_ms_, run_wall_ms_, run_sample_ms_, threads_);
   if (!node_timing.empty()) timing["nodes"] = std::move(node_timing);
-  summary.results = {{"pipeline", graph_.name},
-                     {"samples", samples_},
-                     {"failed", failed_},
-                     {"interrupted", interrupted_},
-                     {"timing", std::move(timing)},
-                     {"nodes", std::move(reports)}};
+  summary.results = {{"pipeline", graph_.name},     {"samples", samples_},         {"failed", failed_},
+                     {"interrupted", interrupted_}, {"timing", std::move(timing)}, {"nodes", std::move(reports)}};
   // results.json last: a run directory that has it is complete (what --resume looks for).
   attempt([&] { write_json_file(out_dir_ + "/profile.json", profile_json(summary.profile, all)); });
   attempt([&] { write_json_file(out_dir_ + "/errors.json", errors_json(errors_)); });

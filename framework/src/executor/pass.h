@@ -37,7 +37,7 @@ struct SampleResult {
   bool ran = false;  // false: skipped because the run is aborting
   std::vector<SampleError> errors;
   std::vector<std::string> tap_lines;  // per tap: this sample's JSON lines
-  std::vector<Value> observed;  // per RunOptions::observe entry (empty: not produced)
+  std::vector<Value> observed;         // per RunOptions::observe entry (empty: not produced)
   // Run passes: the report share (ProcessContext::report) of each unit the sample reached, ran
   // or replayed from the cache, by unit index.
   std::vector<std::pair<std::size_t, Json>> report_shares;
@@ -66,7 +66,7 @@ struct PassShared {
   const PhasePlan& plan;
   const CacheStore* cache;  // null: caching is off
   OnError on_error;
-  const std::vector<TapPlan>* taps;  // null: no taps in this pass
+  const std::vector<TapPlan>* taps;               // null: no taps in this pass
   const std::vector<TapPlan>* observe = nullptr;  // outputs copied into SampleResult::observed
   // A supervised worker's board and the samples its supervisor took out (null: not supervised).
   const Isolation* isolation = nullptr;

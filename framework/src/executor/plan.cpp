@@ -17,7 +17,14 @@ Hash128 base_key(const std::string& type, const NodeType& nt, const Json& params
     if (p.name == nt.plugin) version = p.version;
   // The format tag changes when a shared type's binary layout does (Segment's indices and label
   // images became runs), so old cache entries are never read as new ones.
-  return Hasher().add("instance").add("format 4").add(type).add(nt.plugin).add(version).add(canonical_json(params)).done();
+  return Hasher()
+      .add("instance")
+      .add("format 4")
+      .add(type)
+      .add(nt.plugin)
+      .add(version)
+      .add(canonical_json(params))
+      .done();
 }
 
 void describe_outputs(Instance& inst, const Registry& registry, int cache_setting) {
@@ -41,8 +48,8 @@ std::size_t output_slot(const Instance& producer, const std::string& port, const
   for (std::size_t i = 0; i < outs.size(); ++i)
     if (outs[i].name == port) return i;
   std::vector<std::string> names = producer.contract->output_names();
-  const std::string what = producer.is_source ? "the " + label + " source ('" + producer.name + "')"
-                                              : "node '" + producer.name + "'";
+  const std::string what =
+      producer.is_source ? "the " + label + " source ('" + producer.name + "')" : "node '" + producer.name + "'";
   throw config_error(what + " has no output '" + port + "'" + did_you_mean(port, names))
       .node(consumer.name)
       .port(port)
@@ -159,8 +166,8 @@ PhasePlan build_plan(const Graph& graph, std::vector<Instance>& nodes, Instance&
       }
     }
     u.static_key = h.done();
-    u.cacheable = use_cache && u.needed && u.inst->wants_cache && u.inst->serializable && !u.inst->ordered &&
-                  !u.after_ordered;
+    u.cacheable =
+        use_cache && u.needed && u.inst->wants_cache && u.inst->serializable && !u.inst->ordered && !u.after_ordered;
     if (u.needed && u.inst->ordered) u.gate = static_cast<int>(plan.gates++);
   }
   for (std::size_t k = 1; k <= n; ++k) {

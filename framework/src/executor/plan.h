@@ -26,11 +26,11 @@ struct Instance {
   const Contract* contract = nullptr;
   const NodeConfig* config = nullptr;  // nodes only
   std::shared_ptr<Node> node;
-  SourceNode* source = nullptr;  // sources only
-  std::string artifact_dir;      // <run>/artifacts/<name>
-  Hash128 base_key;              // type, plugin, plugin version, resolved parameters
+  SourceNode* source = nullptr;            // sources only
+  std::string artifact_dir;                // <run>/artifacts/<name>
+  Hash128 base_key;                        // type, plugin, plugin version, resolved parameters
   std::vector<const TypeOps*> output_ops;  // per output port (null: unknown type)
-  bool serializable = false;  // every output type can be written to and read from the cache
+  bool serializable = false;               // every output type can be written to and read from the cache
   bool ordered = false;
   bool wants_cache = false;  // contract or `cache: 1`, and not `cache: 0`
 
@@ -56,11 +56,11 @@ struct Edge {
 struct UnitPlan {
   Instance* inst = nullptr;
   std::vector<std::vector<Edge>> inputs;  // per contract input port
-  bool needed = false;    // evaluated in this pass
+  bool needed = false;                    // evaluated in this pass
   bool cacheable = false;
-  bool after_ordered = false;  // something upstream is ordered
-  Hash128 static_key;     // everything but the sample
-  int gate = -1;          // index of its OrderGate, for ordered units
+  bool after_ordered = false;                 // something upstream is ordered
+  Hash128 static_key;                         // everything but the sample
+  int gate = -1;                              // index of its OrderGate, for ordered units
   std::vector<std::size_t> required_outputs;  // output ports some needed unit must receive
 };
 
@@ -91,8 +91,8 @@ void describe_outputs(Instance& inst, const Registry& registry, int cache_settin
 // `extra_roots` (unit indices: 0 = the source, 1 + k = graph.nodes[k]) are evaluated on every
 // sample of the run too (tapped ports).
 PhasePlan build_plan(const Graph& graph, std::vector<Instance>& nodes, Instance& source,
-                     const std::vector<std::size_t>& fit_targets,
-                     const std::vector<std::size_t>& extra_roots, bool use_cache);
+                     const std::vector<std::size_t>& fit_targets, const std::vector<std::size_t>& extra_roots,
+                     bool use_cache);
 
 // Hash of every sample of a source (what a fit over it saw).
 Hash128 source_identity(const Instance& source, const Hash128& source_key);

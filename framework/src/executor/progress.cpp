@@ -20,8 +20,12 @@ std::string format_duration(double seconds) {
 }  // namespace
 
 ProgressBar::ProgressBar(bool enabled, std::string label, std::size_t total, double log_seconds)
-    : enabled_((enabled || log_seconds > 0) && total > 0), log_seconds_(log_seconds), label_(std::move(label)),
-      total_(total), start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+    : enabled_((enabled || log_seconds > 0) && total > 0),
+      log_seconds_(log_seconds),
+      label_(std::move(label)),
+      total_(total),
+      start_(std::chrono::steady_clock::now()),
+      last_draw_(start_) {}
 
 ProgressBar::~ProgressBar() { finish(); }
 
@@ -49,8 +53,8 @@ void ProgressBar::draw(std::size_t done) {
   const int filled = static_cast<int>(kWidth * done / total_);
   std::string bar(filled, '=');
   if (filled < kWidth) bar += '>' + std::string(kWidth - filled - 1, ' ');
-  std::fprintf(stderr, "\r%s [%s] %zu/%zu  %.1f samples/s  ETA %s   ", label_.c_str(), bar.c_str(), done, total_,
-               rate, format_duration(eta).c_str());
+  std::fprintf(stderr, "\r%s [%s] %zu/%zu  %.1f samples/s  ETA %s   ", label_.c_str(), bar.c_str(), done, total_, rate,
+               format_duration(eta).c_str());
   std::fflush(stderr);
   drawn_ = true;
 }

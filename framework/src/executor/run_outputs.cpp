@@ -35,9 +35,8 @@ Json profile_json(const std::vector<NodeProfile>& profile, const std::vector<con
   for (std::size_t i = 0; i < profile.size(); ++i) {
     const NodeProfile& p = profile[i];
     const Instance& inst = *instances[i];
-    Json row = {{"node", p.node},         {"type", inst.type},     {"calls", p.calls},
-                {"cache_hits", p.cache_hits}, {"total_ms", p.total_ms}, {"mean_ms", p.mean_ms},
-                {"p95_ms", p.p95_ms}};
+    Json row = {{"node", p.node},         {"type", inst.type},    {"calls", p.calls},  {"cache_hits", p.cache_hits},
+                {"total_ms", p.total_ms}, {"mean_ms", p.mean_ms}, {"p95_ms", p.p95_ms}};
     if (inst.is_source) row["source"] = true;
     if (inst.contract->is_trainable() && inst.trained) {
       row["state"] = inst.state_origin;  // "fit", "cache" or "state_dir" (--state DIR)
@@ -81,7 +80,7 @@ Json timing_json(double fit_wall_ms, double run_wall_ms, std::vector<double> sam
 Json plugins_json(const std::vector<PluginRecord>& plugins) {
   Json out = Json::array();
   for (const auto& p : plugins) {
-    Json row = {{"name", p.name},           {"version", p.version}, {"file", p.file},
+    Json row = {{"name", p.name},           {"version", p.version},         {"file", p.file},
                 {"build_tag", p.build_tag}, {"abi_version", p.abi_version}, {"loaded", p.loaded}};
     if (p.conflict) row["conflict"] = true;
     if (!p.reason.empty()) row["reason"] = p.reason;

@@ -69,9 +69,8 @@ class Reorderer {
 
 }  // namespace
 
-StreamOutcome stream_samples(const SampleAtFn& sample_at, std::size_t threads,
-                             const std::atomic<bool>* stop, const std::atomic<bool>& abort,
-                             const EvaluateFn& evaluate, const CompleteFn& complete,
+StreamOutcome stream_samples(const SampleAtFn& sample_at, std::size_t threads, const std::atomic<bool>* stop,
+                             const std::atomic<bool>& abort, const EvaluateFn& evaluate, const CompleteFn& complete,
                              const std::atomic<bool>* enough) {
   StreamOutcome outcome;
   if (threads <= 1) {

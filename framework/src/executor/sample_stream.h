@@ -21,9 +21,8 @@ using SampleAtFn = std::function<const SampleInfo*(std::size_t index)>;
 using EvaluateFn = std::function<void(std::size_t worker, const SampleInfo&, SampleResult&)>;
 using CompleteFn = std::function<void(SampleResult&)>;
 
-StreamOutcome stream_samples(const SampleAtFn& sample_at, std::size_t threads,
-                             const std::atomic<bool>* stop, const std::atomic<bool>& abort,
-                             const EvaluateFn& evaluate, const CompleteFn& complete,
+StreamOutcome stream_samples(const SampleAtFn& sample_at, std::size_t threads, const std::atomic<bool>* stop,
+                             const std::atomic<bool>& abort, const EvaluateFn& evaluate, const CompleteFn& complete,
                              const std::atomic<bool>* enough = nullptr);
 
 }  // namespace homesight::exec

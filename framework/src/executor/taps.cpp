@@ -29,8 +29,7 @@ std::vector<TapPlan> resolve_taps(const std::vector<std::string>& taps, const Gr
           contract = graph.nodes[k].node_type ? &graph.nodes[k].node_type->contract : nullptr;
         }
       if (t.unit == 0)
-        throw config_error("tap '" + tap + "': no node '" + node + "' in the pipeline" +
-                           did_you_mean(node, node_names))
+        throw config_error("tap '" + tap + "': no node '" + node + "' in the pipeline" + did_you_mean(node, node_names))
             .node(node);
     }
     if (!contract) throw internal_error("tap '" + tap + "': node '" + node + "' has no resolved type").node(node);
@@ -57,7 +56,8 @@ std::vector<TapPlan> resolve_taps(const std::vector<std::string>& taps, const Gr
 }
 
 TapFiles::TapFiles(const std::string& out_dir, const std::vector<TapPlan>& taps) {
-  for (const auto& t : taps) files_.push_back(std::make_unique<AtomicFileWriter>(out_dir + "/taps/" + t.name + ".jsonl"));
+  for (const auto& t : taps)
+    files_.push_back(std::make_unique<AtomicFileWriter>(out_dir + "/taps/" + t.name + ".jsonl"));
 }
 
 void TapFiles::append(const SampleResult& r) {

@@ -30,7 +30,9 @@ std::string file_name(const std::string& rel) {
   return p == std::string::npos ? rel : rel.substr(p + 1);
 }
 
-bool is_semantic_map(const std::string& rel, const char* ext) { return file_name(rel) == std::string("semantic_map.") + ext; }
+bool is_semantic_map(const std::string& rel, const char* ext) {
+  return file_name(rel) == std::string("semantic_map.") + ext;
+}
 
 // The directories (relative to artifacts/) that hold a semantic map.
 std::vector<std::string> map_dirs(const std::vector<std::string>& files) {
@@ -151,7 +153,8 @@ std::string pictures_section(const RunData& run) {
   }
   if (!not_embedded.empty()) {
     out += "<details><summary>" + std::to_string(not_embedded.size()) + " more pictures, not embedded</summary><ul>";
-    for (std::size_t k = 0; k < not_embedded.size() && k < 50; ++k) out += "<li>artifacts/" + escape(not_embedded[k]) + "</li>";
+    for (std::size_t k = 0; k < not_embedded.size() && k < 50; ++k)
+      out += "<li>artifacts/" + escape(not_embedded[k]) + "</li>";
     if (not_embedded.size() > 50) out += "<li>... and " + std::to_string(not_embedded.size() - 50) + " more</li>";
     out += "</ul></details>\n";
   }

@@ -12,12 +12,23 @@ std::string escape(const std::string& text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -56,7 +67,9 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-std::string data_uri(const std::string& mime, const std::string& bytes) { return "data:" + mime + ";base64," + base64(bytes); }
+std::string data_uri(const std::string& mime, const std::string& bytes) {
+  return "data:" + mime + ";base64," + base64(bytes);
+}
 
 std::string image_mime(const std::string& path) {
   const auto dot = path.rfind('.');
@@ -109,7 +122,8 @@ std::string Table::html() const {
   out += "<tbody>";
   for (const auto& r : rows_) {
     out += "<tr>";
-    for (std::size_t k = 0; k < r.size(); ++k) out += (k >= numeric_from_ ? "<td class=\"num\">" : "<td>") + r[k] + "</td>";
+    for (std::size_t k = 0; k < r.size(); ++k)
+      out += (k >= numeric_from_ ? "<td class=\"num\">" : "<td>") + r[k] + "</td>";
     out += "</tr>";
   }
   return out + "</tbody></table>\n";

@@ -99,14 +99,22 @@ std::string recognition_section(const RunData& run) {
 
   // one summary row per evaluated classifier
   static const std::vector<Column> kColumns = {
-      {"candidates", {"candidates"}},          {"views", {"views"}},
-      {"recall", {"recall"}},                  {"strict recall", {"strict_recall"}},
-      {"ties", {"ties"}},                      {"avg labels", {"avg_labels"}},
-      {"unknown", {"unknown"}},                {"micro P", {"micro", "precision"}},
-      {"micro R", {"micro", "recall"}},        {"macro P", {"macro", "precision"}},
-      {"macro R", {"macro", "recall"}},        {"object recall", {"object_recall"}},
-      {"PR area", {"pr_area"}},                {"correct objects", {"correct_objects"}},
-      {"map objects", {"map_objects"}},        {"map precision", {"map_precision"}},
+      {"candidates", {"candidates"}},
+      {"views", {"views"}},
+      {"recall", {"recall"}},
+      {"strict recall", {"strict_recall"}},
+      {"ties", {"ties"}},
+      {"avg labels", {"avg_labels"}},
+      {"unknown", {"unknown"}},
+      {"micro P", {"micro", "precision"}},
+      {"micro R", {"micro", "recall"}},
+      {"macro P", {"macro", "precision"}},
+      {"macro R", {"macro", "recall"}},
+      {"object recall", {"object_recall"}},
+      {"PR area", {"pr_area"}},
+      {"correct objects", {"correct_objects"}},
+      {"map objects", {"map_objects"}},
+      {"map precision", {"map_precision"}},
       {"map recall", {"map_recall"}},
   };
   std::vector<const Column*> present;  // a column when some node has the key (a null ratio too)
@@ -147,8 +155,9 @@ std::string recognition_section(const RunData& run) {
     series.push_back(std::move(s));
   }
   if (!series.empty()) {
-    out += "<h3>Precision–recall curves</h3>\n<p class=\"lead\">A candidate is accepted when its confidence is at "
-           "least the threshold; AP is the area under the curve (docs/eval.md).</p>\n";
+    out +=
+        "<h3>Precision–recall curves</h3>\n<p class=\"lead\">A candidate is accepted when its confidence is at "
+        "least the threshold; AP is the area under the curve (docs/eval.md).</p>\n";
     out += pr_curve_svg(series, "pr-curves");
   }
 
@@ -182,8 +191,9 @@ std::string recognition_section(const RunData& run) {
       for (const auto& m : r["map"]) {
         const Json& c = at_path(m, {"correct"});
         const bool ok = c.is_boolean() && c.get<bool>();
-        t.row({format_value(at_path(m, {"sequence"})), format_value(at_path(m, {"id"})), format_value(at_path(m, {"label"})),
-               format_value(at_path(m, {"truth"})), std::string("<span class=\"") + (ok ? "ok\">yes" : "bad\">no") + "</span>"});
+        t.row({format_value(at_path(m, {"sequence"})), format_value(at_path(m, {"id"})),
+               format_value(at_path(m, {"label"})), format_value(at_path(m, {"truth"})),
+               std::string("<span class=\"") + (ok ? "ok\">yes" : "bad\">no") + "</span>"});
       }
       out += "<details><summary>map objects (" + std::to_string(r["map"].size()) + ")</summary>" + t.html() +
              "</details>\n";
@@ -206,8 +216,9 @@ std::string segmentation_section(const RunData& run) {
         for (const auto& [c, v] : m.items())
           if (std::find(classes.begin(), classes.end(), c) == classes.end()) classes.push_back(c);
     }
-  std::string out = "<p class=\"lead\">Pixel-wise precision and recall per class (thesis Table 4.2); "
-                    "<em>in range</em>: only pixels within the segmentation's range.</p>\n";
+  std::string out =
+      "<p class=\"lead\">Pixel-wise precision and recall per class (thesis Table 4.2); "
+      "<em>in range</em>: only pixels within the segmentation's range.</p>\n";
   auto table = [&](bool in_range) {
     std::vector<std::string> header{"method"};
     for (const auto& c : classes) {
@@ -221,7 +232,8 @@ std::string segmentation_section(const RunData& run) {
       const Json& r = run.node_results(n);
       const Json& base = in_range ? at_path(r, {"in_range"}) : r;
       std::string method = r.contains("method") && r["method"].is_string() ? r["method"].get<std::string>() : n;
-      std::vector<std::string> row{escape(method) + (method == n ? "" : " <span class=\"caption\">(" + escape(n) + ")</span>")};
+      std::vector<std::string> row{escape(method) +
+                                   (method == n ? "" : " <span class=\"caption\">(" + escape(n) + ")</span>")};
       for (const auto& c : classes) {
         row.push_back(format_value(at_path(base, {"precision", c.c_str()})));
         row.push_back(format_value(at_path(base, {"recall", c.c_str()})));
@@ -285,11 +297,11 @@ std::string measures_section(const RunData& run) {
     if (r.is_object() && r.empty()) continue;
     Table t({"key", "value"}, "kv");
     flatten(r, "", 0, t);
-    out += "<details><summary>" + node_heading(run, n) + "</summary>" + t.html() +
-           "</details>\n";
+    out += "<details><summary>" + node_heading(run, n) + "</summary>" + t.html() + "</details>\n";
   }
   if (out.empty()) return "";
-  return "<p class=\"lead\">Every node's results (results.json, <code>nodes.&lt;node&gt;</code>) to depth 2.</p>\n" + out;
+  return "<p class=\"lead\">Every node's results (results.json, <code>nodes.&lt;node&gt;</code>) to depth 2.</p>\n" +
+         out;
 }
 
 }  // namespace homesight::report

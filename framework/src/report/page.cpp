@@ -44,7 +44,9 @@ void Page::section(const std::string& id, const std::string& heading, std::strin
 std::string Page::html() const {
   std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   // No network: only inline styles and data: images may load.
-  out += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'; img-src data:\">\n";
+  out +=
+      "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'; img-src "
+      "data:\">\n";
   out += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   out += "<title>" + escape(title_) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<main>\n";
   out += "<h1>" + escape(title_) + "</h1>\n" + lead_;
@@ -56,7 +58,8 @@ std::string Page::html() const {
   }
   for (const auto& s : sections_)
     out += "<section id=\"" + s.id + "\">\n<h2>" + escape(s.heading) + "</h2>\n" + s.body + "</section>\n";
-  out += "<footer>written by <code>homesight report</code>; self-contained: no script, no external resource.</footer>\n";
+  out +=
+      "<footer>written by <code>homesight report</code>; self-contained: no script, no external resource.</footer>\n";
   return out + "</main>\n</body>\n</html>\n";
 }
 

@@ -48,7 +48,8 @@ PipelineGraph read_pipeline_graph(const std::string& yaml_text, const std::strin
       if (name == run_source) role = "run";
       if (name == fit_source) role += role.empty() ? "fit" : "+fit";
       if (!source.detail.empty()) source.detail += ", ";
-      source.detail += name + ": " + (kv.second.IsMap() ? scalar(kv.second, "type") : "?") + (role.empty() ? "" : " (" + role + ")");
+      source.detail +=
+          name + ": " + (kv.second.IsMap() ? scalar(kv.second, "type") : "?") + (role.empty() ? "" : " (" + role + ")");
     }
   }
   source.type = "current source";
@@ -202,8 +203,9 @@ std::string graph_svg(const PipelineGraph& g, const std::string& id) {
         if (in && e.to == k) other[e.to_port] += box[e.from].x + box[e.from].w / 2, ++count[e.to_port];
         if (!in && e.from == k) other[e.from_port] += box[e.to].x + box[e.to].w / 2, ++count[e.from_port];
       }
-      std::stable_sort(ports.begin(), ports.end(),
-                       [&](const std::string& a, const std::string& c) { return other[a] / count[a] < other[c] / count[c]; });
+      std::stable_sort(ports.begin(), ports.end(), [&](const std::string& a, const std::string& c) {
+        return other[a] / count[a] < other[c] / count[c];
+      });
       // the labels side by side (the box is wide enough for all of them)
       double total = 0;
       for (const auto& p : ports) total += svg::text_width(p, port_font) + port_gap;
@@ -234,10 +236,11 @@ std::string graph_svg(const PipelineGraph& g, const std::string& id) {
     const Box &a = box[e.from], &b = box[e.to];
     const double x1 = a.out_x.at(e.from_port), y1 = a.y + a.h, x2 = b.in_x.at(e.to_port), y2 = b.y - 1;
     const double dy = std::max(40.0, (y2 - y1) * 0.45);
-    out += "<path class=\"edge\" d=\"M" + num(x1) + "," + num(y1) + " C" + num(x1) + "," + num(y1 + dy) + " " + num(x2) + "," +
-           num(y2 - dy) + " " + num(x2) + "," + num(y2) + "\" fill=\"none\" stroke=\"" + (e.from == 0 ? "#c4c4c4" : "#777") +
-           "\" stroke-width=\"" + (e.from == 0 ? "1" : "1.3") + "\" marker-end=\"url(#" +
-           escape(id) + "-arrow)\"><title>" + escape(g.nodes[e.from].name + "." + e.from_port + " → " + g.nodes[e.to].name + "." + e.to_port) +
+    out += "<path class=\"edge\" d=\"M" + num(x1) + "," + num(y1) + " C" + num(x1) + "," + num(y1 + dy) + " " +
+           num(x2) + "," + num(y2 - dy) + " " + num(x2) + "," + num(y2) + "\" fill=\"none\" stroke=\"" +
+           (e.from == 0 ? "#c4c4c4" : "#777") + "\" stroke-width=\"" + (e.from == 0 ? "1" : "1.3") +
+           "\" marker-end=\"url(#" + escape(id) + "-arrow)\"><title>" +
+           escape(g.nodes[e.from].name + "." + e.from_port + " → " + g.nodes[e.to].name + "." + e.to_port) +
            "</title></path>\n";
   }
   for (std::size_t k = 0; k < n; ++k) {

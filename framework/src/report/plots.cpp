@@ -30,8 +30,8 @@ std::string pr_curve_svg(const std::vector<PrSeries>& series, const std::string&
     const double v = k / 5.0;
     out += "<line x1=\"" + num(X(v)) + "\" y1=\"" + num(top) + "\" x2=\"" + num(X(v)) + "\" y2=\"" + num(top + plot_h) +
            "\" stroke=\"#e4e4e4\"/>";
-    out += "<line x1=\"" + num(left) + "\" y1=\"" + num(Y(v)) + "\" x2=\"" + num(left + plot_w) + "\" y2=\"" + num(Y(v)) +
-           "\" stroke=\"#e4e4e4\"/>";
+    out += "<line x1=\"" + num(left) + "\" y1=\"" + num(Y(v)) + "\" x2=\"" + num(left + plot_w) + "\" y2=\"" +
+           num(Y(v)) + "\" stroke=\"#e4e4e4\"/>";
     out += svg::text(X(v), top + plot_h + 16, format_number(v), 11, "middle");
     out += svg::text(left - 6, Y(v) + 4, format_number(v), 11, "end");
   }
@@ -56,12 +56,13 @@ std::string pr_curve_svg(const std::vector<PrSeries>& series, const std::string&
       if (i % step != 0 && i + 1 != s.points.size()) continue;
       const PrPoint& p = s.points[i];
       out += "<circle cx=\"" + num(X(p.recall)) + "\" cy=\"" + num(Y(p.precision)) + "\" r=\"3.5\"><title>" +
-             escape(s.name) + ": threshold " + format_number(p.threshold) + ", precision " + format_number(p.precision) +
-             ", recall " + format_number(p.recall) + "</title></circle>";
+             escape(s.name) + ": threshold " + format_number(p.threshold) + ", precision " +
+             format_number(p.precision) + ", recall " + format_number(p.recall) + "</title></circle>";
     }
     out += "</g>\n";
     const double ly = top + 8 + 24.0 * double(k);
-    out += "<rect x=\"" + num(legend_x) + "\" y=\"" + num(ly) + "\" width=\"14\" height=\"14\" fill=\"" + colour + "\"/>";
+    out +=
+        "<rect x=\"" + num(legend_x) + "\" y=\"" + num(ly) + "\" width=\"14\" height=\"14\" fill=\"" + colour + "\"/>";
     out += svg::text(legend_x + 20, ly + 12, legend[k], 12, "start", "class=\"legend\"") + "\n";
   }
   if (series.empty()) out += svg::text(left + plot_w / 2, top + plot_h / 2, "no curve", 14, "middle");
@@ -91,7 +92,8 @@ std::string heatmap_svg(const Heatmap& h, const std::string& id) {
   out += "\n";
   for (std::size_t c = 0; c < nc; ++c) {
     const double x = left + cell * (double(c) + 0.5), y = top - 6;
-    out += svg::text(x, y, h.columns[c], 12, "start", "class=\"col-label\" transform=\"rotate(-45 " + num(x) + " " + num(y) + ")\"");
+    out += svg::text(x, y, h.columns[c], 12, "start",
+                     "class=\"col-label\" transform=\"rotate(-45 " + num(x) + " " + num(y) + ")\"");
   }
   out += "\n";
   for (std::size_t r = 0; r < nr; ++r) {
@@ -104,10 +106,10 @@ std::string heatmap_svg(const Heatmap& h, const std::string& id) {
       const double v = r < h.counts.size() && c < h.counts[r].size() ? h.counts[r][c] : 0;
       const double share = total > 0 ? v / total : 0;
       const double x = left + cell * double(c);
-      out += "<rect class=\"cell\" x=\"" + num(x) + "\" y=\"" + num(y) + "\" width=\"" + num(cell) + "\" height=\"" + num(cell) +
-             "\" fill=\"" + svg::heat_colour(share) + "\" stroke=\"#fff\"><title>" + escape(h.rows[r]) + " → " +
-             escape(h.columns[c]) + ": " + format_number(v) + " (" + format_number(std::round(share * 1000) / 10) +
-             " % of the row)</title></rect>";
+      out += "<rect class=\"cell\" x=\"" + num(x) + "\" y=\"" + num(y) + "\" width=\"" + num(cell) + "\" height=\"" +
+             num(cell) + "\" fill=\"" + svg::heat_colour(share) + "\" stroke=\"#fff\"><title>" + escape(h.rows[r]) +
+             " → " + escape(h.columns[c]) + ": " + format_number(v) + " (" +
+             format_number(std::round(share * 1000) / 10) + " % of the row)</title></rect>";
       if (v != 0) {
         std::string label = format_number(v);
         if (svg::text_width(label, font) > cell - 2) label = format_number(std::round(share * 100)) + "%";
@@ -153,10 +155,10 @@ std::string bar_chart_svg(const std::vector<Bar>& bars, const std::string& unit,
     const double w = max_v > 0 && std::isfinite(b.value) ? std::max(0.0, b.value) / max_v * bar_max : 0;
     out += svg::text(left - 6, y + 14, b.label, 12, "end");
     out += "<rect class=\"bar\" x=\"" + num(left) + "\" y=\"" + num(y + 3) + "\" width=\"" + num(std::max(w, 1.0)) +
-           "\" height=\"" + num(row - 6) + "\" fill=\"" + svg::series_colour(0) + "\"><title>" + escape(b.label) + ": " +
-           format_number(b.value) + " " + escape(unit) + "</title></rect>";
-    out += svg::text(left + w + 6, y + 14, format_number(b.value) + " " + unit + (b.note.empty() ? "" : "  " + b.note), 11,
-                     "start", "fill=\"#444\"") +
+           "\" height=\"" + num(row - 6) + "\" fill=\"" + svg::series_colour(0) + "\"><title>" + escape(b.label) +
+           ": " + format_number(b.value) + " " + escape(unit) + "</title></rect>";
+    out += svg::text(left + w + 6, y + 14, format_number(b.value) + " " + unit + (b.note.empty() ? "" : "  " + b.note),
+                     11, "start", "fill=\"#444\"") +
            "\n";
   }
   return out + svg::close();

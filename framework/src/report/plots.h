@@ -13,7 +13,7 @@ struct PrSeries {
   std::string name;
   std::vector<PrPoint> points;  // thresholds decreasing (recall non-decreasing)
   bool has_area = false;
-  double area = 0;              // average precision; shown in the legend
+  double area = 0;  // average precision; shown in the legend
 };
 // Recall on x, precision on y, both [0, 1]; one coloured line with markers per series; the
 // legend names each series with its area ("AP 0.812", "AP n/a" without one).

@@ -14,10 +14,12 @@ namespace homesight::report {
 DirKind dir_kind(const std::string& dir) {
   std::error_code ec;
   if (!fs::exists(dir, ec)) throw config_error("'" + dir + "' does not exist");
-  if (!fs::is_directory(dir, ec)) throw config_error("'" + dir + "' is not a directory (expected a run or sweep directory)");
+  if (!fs::is_directory(dir, ec))
+    throw config_error("'" + dir + "' is not a directory (expected a run or sweep directory)");
   if (file_exists(dir + "/sweep.json")) return DirKind::Sweep;
   if (file_exists(dir + "/results.json")) return DirKind::Run;
-  throw config_error("'" + dir + "' is neither a run directory (no results.json) nor a sweep directory (no sweep.json)");
+  throw config_error("'" + dir +
+                     "' is neither a run directory (no results.json) nor a sweep directory (no sweep.json)");
 }
 
 DirKind write_report(const std::string& dir, const std::string& out, const Options& options,

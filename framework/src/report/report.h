@@ -19,7 +19,8 @@ DirKind dir_kind(const std::string& dir);
 std::string run_report(const std::string& run_dir, std::vector<std::string>& warnings);
 // The report of a sweep directory; links point from `link_base` (the directory the report is
 // written to) to the points' directories.
-std::string sweep_report(const std::string& sweep_dir, const std::string& link_base, std::vector<std::string>& warnings);
+std::string sweep_report(const std::string& sweep_dir, const std::string& link_base,
+                         std::vector<std::string>& warnings);
 
 struct Options {
   bool point_reports = false;  // sweep: also write points/<id>/report.html for every finished point

@@ -45,8 +45,9 @@ std::string graph_section(const RunData& run) {
       if (n.name == t) n.trainable = true;
   std::string out;
   if (!g.doc.empty()) out += "<p class=\"lead\">" + escape(g.doc) + "</p>\n";
-  out += "<p class=\"caption\">Top to bottom by dependency; output ports under a box, input ports above it; "
-         "a double border marks a trained node.</p>\n";
+  out +=
+      "<p class=\"caption\">Top to bottom by dependency; output ports under a box, input ports above it; "
+      "a double border marks a trained node.</p>\n";
   out += graph_svg(g, "pipeline-graph");
   out += "<details><summary>config.resolved.yaml</summary><pre>" + escape(run.config_text) + "</pre></details>\n";
   return out;
@@ -63,8 +64,9 @@ std::string timings_section(const RunData& run) {
     auto num = [&](const char* k) { return p.contains(k) && p[k].is_number() ? p[k].get<double>() : 0.0; };
     auto cell = [&](const char* k) { return p.contains(k) ? format_value(p[k]) : std::string(); };
     const bool source = p.value("source", false);
-    t.row({escape(node) + (source ? " <span class=\"caption\">(source)</span>" : ""), escape(p.value("type", std::string())),
-           cell("calls"), cell("cache_hits"), cell("total_ms"), cell("mean_ms"), cell("p95_ms"), cell("fit_ms")});
+    t.row({escape(node) + (source ? " <span class=\"caption\">(source)</span>" : ""),
+           escape(p.value("type", std::string())), cell("calls"), cell("cache_hits"), cell("total_ms"), cell("mean_ms"),
+           cell("p95_ms"), cell("fit_ms")});
     if (source && num("calls") == 0) continue;
     std::string note = format_number(num("calls")) + " calls, mean " + format_number(num("mean_ms")) + " ms";
     if (num("cache_hits") > 0) note += ", " + format_number(num("cache_hits")) + " cache hits";
@@ -137,7 +139,8 @@ std::string overview(const RunData& run) {
              format_value(x.value("abi_version", Json())), format_value(x.value("build_tag", Json())),
              format_value(x.value("loaded", Json()))});
     }
-    out += "<details><summary>plugins (" + std::to_string(run.plugins.size()) + ")</summary>" + p.html() + "</details>\n";
+    out +=
+        "<details><summary>plugins (" + std::to_string(run.plugins.size()) + ")</summary>" + p.html() + "</details>\n";
   }
   return out;
 }
@@ -149,7 +152,8 @@ std::string run_report(const std::string& run_dir, std::vector<std::string>& war
   run.dir = run_dir;
   run.results = read_json(run_dir + "/results.json");
   if (!run.results.is_object())
-    throw data_error("not a homesight results file (expected a JSON object)").at(SourceLocation{run_dir + "/results.json", 0, 0});
+    throw data_error("not a homesight results file (expected a JSON object)")
+        .at(SourceLocation{run_dir + "/results.json", 0, 0});
   if (run.results.contains("nodes") && !run.results["nodes"].is_object())
     throw data_error("'nodes' is not an object").at(SourceLocation{run_dir + "/results.json", 0, 0});
   run.profile = optional_json(run_dir + "/profile.json", warnings);

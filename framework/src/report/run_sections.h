@@ -13,12 +13,12 @@ namespace homesight::report {
 
 struct RunData {
   std::string dir;
-  Json results;                               // results.json (an object)
-  Json profile, errors, plugins;              // null when absent or unreadable
-  std::string config_text;                    // config.resolved.yaml, "" when absent
-  PipelineGraph graph;                        // read from it; no nodes when absent or unreadable
-  std::map<std::string, std::string> types;   // node → type (profile.json, else the config)
-  std::vector<std::string> trainable;         // nodes with fitted state (profile.json)
+  Json results;                              // results.json (an object)
+  Json profile, errors, plugins;             // null when absent or unreadable
+  std::string config_text;                   // config.resolved.yaml, "" when absent
+  PipelineGraph graph;                       // read from it; no nodes when absent or unreadable
+  std::map<std::string, std::string> types;  // node → type (profile.json, else the config)
+  std::vector<std::string> trainable;        // nodes with fitted state (profile.json)
   std::string type_of(const std::string& node) const;
   const Json& node_results(const std::string& node) const;
 };
@@ -28,7 +28,7 @@ std::string recognition_section(const RunData& run);   // eval.recognition nodes
 std::string segmentation_section(const RunData& run);  // eval.segmentation nodes
 std::string measures_section(const RunData& run);      // every node's results (depth 1-2)
 std::string semantic_map_section(const RunData& run);
-std::string pictures_section(const RunData& run);      // other pictures in artifacts/
+std::string pictures_section(const RunData& run);  // other pictures in artifacts/
 std::string artifact_tables_section(const RunData& run);
 std::string timings_section(const RunData& run);
 std::string failures_section(const RunData& run);

@@ -60,7 +60,8 @@ std::string status_cell(const std::string& s) {
 
 }  // namespace
 
-std::string sweep_report(const std::string& sweep_dir, const std::string& link_base, std::vector<std::string>& warnings) {
+std::string sweep_report(const std::string& sweep_dir, const std::string& link_base,
+                         std::vector<std::string>& warnings) {
   const std::string manifest_path = sweep_dir + "/sweep.json";
   const Json m = read_json(manifest_path);
   if (!m.is_object() || !m.contains("points") || !m["points"].is_array())
@@ -113,12 +114,16 @@ std::string sweep_report(const std::string& sweep_dir, const std::string& link_b
         if (!a.is_object()) continue;
         std::string values;
         if (a.contains("values") && a["values"].is_array())
-          for (const auto& v : a["values"]) values += (values.empty() ? "" : ", ") + (v.is_string() ? v.get<std::string>() : v.dump());
-        t.row({a.value("zip", false) ? "--zip" : "--grid", "<code>" + escape(a.value("target", std::string("?"))) + "</code> = " + escape(values)});
+          for (const auto& v : a["values"])
+            values += (values.empty() ? "" : ", ") + (v.is_string() ? v.get<std::string>() : v.dump());
+        t.row({a.value("zip", false) ? "--zip" : "--grid",
+               "<code>" + escape(a.value("target", std::string("?"))) + "</code> = " + escape(values)});
       }
     for (const char* k : {"sets", "vars"})
       if (m.contains(k) && m[k].is_array())
-        for (const auto& v : m[k]) t.row({std::string("--") + (k == std::string("sets") ? "set" : "var"), "<code>" + format_value(v) + "</code>"});
+        for (const auto& v : m[k])
+          t.row(
+              {std::string("--") + (k == std::string("sets") ? "set" : "var"), "<code>" + format_value(v) + "</code>"});
     std::size_t finished = 0;
     std::map<std::string, std::size_t> statuses;
     for (const auto& p : points)
@@ -146,8 +151,9 @@ std::string sweep_report(const std::string& sweep_dir, const std::string& link_b
       double d;
       return parse_number(v, d) ? format_number(d) : escape(v);
     };
-    std::string body = "<p class=\"lead\">table.csv: one row per finished point (numbers to 4 significant digits; "
-                       "the point links to its run).</p>\n";
+    std::string body =
+        "<p class=\"lead\">table.csv: one row per finished point (numbers to 4 significant digits; "
+        "the point links to its run).</p>\n";
     const bool transpose = header.size() > 12 && rows.size() <= 9;
     if (!transpose) {
       std::vector<std::string> h;
@@ -170,7 +176,8 @@ std::string sweep_report(const std::string& sweep_dir, const std::string& link_b
         for (std::size_t r = 1; r < rows.size(); ++r) cells.push_back(cell(r, c));
         t.row(cells);
       }
-      body += "<p class=\"caption\">(transposed: a column per point)</p>\n<div style=\"overflow-x:auto\">" + t.html() + "</div>";
+      body += "<p class=\"caption\">(transposed: a column per point)</p>\n<div style=\"overflow-x:auto\">" + t.html() +
+              "</div>";
     }
     page.section("table", "Table", body);
 
@@ -202,12 +209,16 @@ std::string sweep_report(const std::string& sweep_dir, const std::string& link_b
         auto it = by_index.find(rows[r][0]);
         bars.push_back({"point " + rows[r][0], d, it == by_index.end() ? "" : points[it->second].params});
       }
-      charts += "<h3><code>" + escape(header[c]) + "</code></h3>\n" + bar_chart_svg(bars, "", "measure-" + html_id(header[c]), header[c]);
+      charts += "<h3><code>" + escape(header[c]) + "</code></h3>\n" +
+                bar_chart_svg(bars, "", "measure-" + html_id(header[c]), header[c]);
     }
     if (!charts.empty()) {
-      const std::string lead = "The measures that vary over the points" +
-                               std::string(varying.size() > kMaxCharts ? " (the first " + std::to_string(kMaxCharts) + " of " +
-                                                                             std::to_string(varying.size()) + ")" : "") + ":";
+      const std::string lead =
+          "The measures that vary over the points" +
+          std::string(varying.size() > kMaxCharts
+                          ? " (the first " + std::to_string(kMaxCharts) + " of " + std::to_string(varying.size()) + ")"
+                          : "") +
+          ":";
       page.section("plots", "Measures over the points", "<p class=\"lead\">" + escape(lead) + "</p>\n" + charts);
     } else if (rows.size() > 2) {
       page.section("plots", "Measures over the points", "<p class=\"lead\">No measure varies over the points.</p>\n");
@@ -224,14 +235,17 @@ std::string sweep_report(const std::string& sweep_dir, const std::string& link_b
     const Json& r = p.record;
     const bool done = r.is_object();
     auto num = [&](const char* k) { return done && r.contains(k) ? format_value(r[k]) : std::string(); };
-    t.row({point_link(p, std::to_string(p.index)), "<code>" + escape(p.id) + "</code>", "<code>" + escape(p.params) + "</code>",
-           done ? status_cell(r.value("status", std::string("?"))) : "<span class=\"caption\">not finished</span>", num("samples"),
-           num("failed"), num("seconds"), done && r.contains("error") ? "<code>" + format_value(r["error"]) + "</code>" : ""});
+    t.row({point_link(p, std::to_string(p.index)), "<code>" + escape(p.id) + "</code>",
+           "<code>" + escape(p.params) + "</code>",
+           done ? status_cell(r.value("status", std::string("?"))) : "<span class=\"caption\">not finished</span>",
+           num("samples"), num("failed"), num("seconds"),
+           done && r.contains("error") ? "<code>" + format_value(r["error"]) + "</code>" : ""});
     if (done && r.contains("seconds") && r["seconds"].is_number())
       seconds.push_back({"point " + std::to_string(p.index), r["seconds"].get<double>(), p.params});
   }
   std::string body = t.html();
-  if (!seconds.empty()) body += "<h3>Time per point</h3>\n" + bar_chart_svg(seconds, "s", "point-seconds", "seconds per point");
+  if (!seconds.empty())
+    body += "<h3>Time per point</h3>\n" + bar_chart_svg(seconds, "s", "point-seconds", "seconds per point");
   page.section("points", "Points", body);
   for (const auto& w : warnings) page.notice(w);
   return page.html();

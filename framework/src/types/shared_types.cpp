@@ -341,8 +341,12 @@ Json to_json(const Segment& s) {
 }
 
 Json to_json(const Detection& d) {
-  return Json{{"segment", d.segment},     {"label", d.label},       {"confidence", d.confidence},
-              {"scores", to_json(d.scores)}, {"position", vec_json(d.position)}, {"points", d.point_count}};
+  return Json{{"segment", d.segment},
+              {"label", d.label},
+              {"confidence", d.confidence},
+              {"scores", to_json(d.scores)},
+              {"position", vec_json(d.position)},
+              {"points", d.point_count}};
 }
 
 Json to_json(const Frame& f) {
@@ -355,7 +359,8 @@ Json to_json(const Frame& f) {
     j["points"] = f.cloud->size();
     j["valid_points"] = valid;
   }
-  j["intrinsics"] = {{"fx", f.intrinsics.fx}, {"fy", f.intrinsics.fy}, {"cx", f.intrinsics.cx}, {"cy", f.intrinsics.cy}};
+  j["intrinsics"] = {
+      {"fx", f.intrinsics.fx}, {"fy", f.intrinsics.fy}, {"cx", f.intrinsics.cx}, {"cy", f.intrinsics.cy}};
   if (f.has_pose) {
     Json m = Json::array();
     for (int r = 0; r < 4; ++r)
@@ -372,17 +377,22 @@ Json to_json(const Frame& f) {
 
 Json to_json(const SemanticMap& m) {
   return Json{{"sequence", m.sequence}, {"objects", list_json(m.objects, [](const MapObject& o) {
-                                            Json j{{"id", o.id},          {"label", o.label},
-                                                   {"position", vec_json(o.position)}, {"views", o.views},
-                                                   {"scores", to_json(o.scores)}};
-                                            if (!o.sector_views.empty()) j["sector_views"] = o.sector_views;
-                                            return j;
-                                          })}};
+                                           Json j{{"id", o.id},
+                                                  {"label", o.label},
+                                                  {"position", vec_json(o.position)},
+                                                  {"views", o.views},
+                                                  {"scores", to_json(o.scores)}};
+                                           if (!o.sector_views.empty()) j["sector_views"] = o.sector_views;
+                                           return j;
+                                         })}};
 }
 
 Json to_json(const ViewTruth& t) {
-  Json j{{"object_label", t.object_label}, {"object_id", t.object_id}, {"has_instances", t.has_instances},
-         {"viewing_angle", number_or_null(t.viewing_angle)}, {"distance", number_or_null(t.distance)}};
+  Json j{{"object_label", t.object_label},
+         {"object_id", t.object_id},
+         {"has_instances", t.has_instances},
+         {"viewing_angle", number_or_null(t.viewing_angle)},
+         {"distance", number_or_null(t.distance)}};
   j["segments"] = list_json(t.segments, [](const SegmentTruth& s) {
     return Json{{"object_pixels", s.object_pixels}, {"coverage", number_or_null(s.coverage)}};
   });
@@ -392,7 +402,9 @@ Json to_json(const ViewTruth& t) {
 void register_geometry_types(Registry& r) {
   r.type<Plane>(
       "A plane ax+by+cz+d=0 (camera frame)",
-      [](const Plane& p) { return Json{{"coefficients", vec_json(p.coefficients)}, {"valid", p.valid}}; },
+      [](const Plane& p) {
+        return Json{{"coefficients", vec_json(p.coefficients)}, {"valid", p.valid}};
+      },
       [](const Plane& p, std::ostream& os) {
         for (int i = 0; i < 4; ++i) bin::write(os, p.coefficients[i]);
         bin::write(os, p.valid);
@@ -404,11 +416,17 @@ void register_geometry_types(Registry& r) {
         return p;
       });
   r.type<Indices>(
-      "A subset of a frame's points", [](const Indices& i) { return Json{{"points", i.indices.size()}}; },
+      "A subset of a frame's points",
+      [](const Indices& i) {
+        return Json{{"points", i.indices.size()}};
+      },
       [](const Indices& i, std::ostream& os) { bin::write_vector(os, i.indices); },
       [](std::istream& is) { return Indices{bin::read_vector<int>(is)}; });
   r.type<Normals>(
-      "Per-point normals of a frame", [](const Normals& n) { return Json{{"points", n.normals ? n.normals->size() : 0}}; },
+      "Per-point normals of a frame",
+      [](const Normals& n) {
+        return Json{{"points", n.normals ? n.normals->size() : 0}};
+      },
       [](const Normals& n, std::ostream& os) {
         std::vector<pcl::Normal> v;
         if (n.normals) v.assign(n.normals->points.begin(), n.normals->points.end());
@@ -449,34 +467,43 @@ void register_geometry_types(Registry& r) {
 
 void register_shared_types(Registry& r) {
   register_geometry_types(r);
-  r.type<Frame>("An RGB-D frame: organized cloud, intrinsics, camera pose, ground truth",
-                [](const Frame& f) { return to_json(f); }, write_frame, read_frame);
-  r.type<Segments>("Object candidates of a frame (point indices, centroid, bounding box)",
-                   [](const Segments& s) { return list_json(s, [](const Segment& x) { return to_json(x); }); },
-                   [](const Segments& s, std::ostream& os) { write_list(os, s, write_segment); },
-                   [](std::istream& is) { return read_list<Segment>(is, read_segment); }, true);
-  r.type<Histogram>("A global feature histogram (L1-normalised) with its layout",
-                    [](const Histogram& h) { return to_json(h); }, write_hist, read_hist);
-  r.type<Histograms>("One histogram per segment",
-                     [](const Histograms& s) { return list_json(s, [](const Histogram& x) { return to_json(x); }); },
-                     [](const Histograms& s, std::ostream& os) { write_list(os, s, write_hist); },
-                     [](std::istream& is) { return read_list<Histogram>(is, read_hist); }, true);
-  r.type<Scores>("Per-label confidences for one candidate", [](const Scores& s) { return to_json(s); }, write_scores,
-                 read_scores);
-  r.type<ScoresList>("One Scores per segment",
-                     [](const ScoresList& s) { return list_json(s, [](const Scores& x) { return to_json(x); }); },
-                     [](const ScoresList& s, std::ostream& os) { write_list(os, s, write_scores); },
-                     [](std::istream& is) { return read_list<Scores>(is, read_scores); }, true);
-  r.type<Detection>("A recognised candidate with its map position", [](const Detection& d) { return to_json(d); },
-                    write_detection, read_detection);
-  r.type<Detections>("The recognised candidates of a frame",
-                     [](const Detections& s) { return list_json(s, [](const Detection& x) { return to_json(x); }); },
-                     [](const Detections& s, std::ostream& os) { write_list(os, s, write_detection); },
-                     [](std::istream& is) { return read_list<Detection>(is, read_detection); }, true);
-  r.type<ViewTruth>("A sample's ground truth for training: its object, and per segment that object's pixels",
-                    [](const ViewTruth& t) { return to_json(t); }, write_view_truth, read_view_truth);
-  r.type<SemanticMap>("The map of recognised objects of a sequence", [](const SemanticMap& m) { return to_json(m); },
-                      write_map, read_map);
+  r.type<Frame>(
+      "An RGB-D frame: organized cloud, intrinsics, camera pose, ground truth",
+      [](const Frame& f) { return to_json(f); }, write_frame, read_frame);
+  r.type<Segments>(
+      "Object candidates of a frame (point indices, centroid, bounding box)",
+      [](const Segments& s) { return list_json(s, [](const Segment& x) { return to_json(x); }); },
+      [](const Segments& s, std::ostream& os) { write_list(os, s, write_segment); },
+      [](std::istream& is) { return read_list<Segment>(is, read_segment); }, true);
+  r.type<Histogram>(
+      "A global feature histogram (L1-normalised) with its layout", [](const Histogram& h) { return to_json(h); },
+      write_hist, read_hist);
+  r.type<Histograms>(
+      "One histogram per segment",
+      [](const Histograms& s) { return list_json(s, [](const Histogram& x) { return to_json(x); }); },
+      [](const Histograms& s, std::ostream& os) { write_list(os, s, write_hist); },
+      [](std::istream& is) { return read_list<Histogram>(is, read_hist); }, true);
+  r.type<Scores>(
+      "Per-label confidences for one candidate", [](const Scores& s) { return to_json(s); }, write_scores, read_scores);
+  r.type<ScoresList>(
+      "One Scores per segment",
+      [](const ScoresList& s) { return list_json(s, [](const Scores& x) { return to_json(x); }); },
+      [](const ScoresList& s, std::ostream& os) { write_list(os, s, write_scores); },
+      [](std::istream& is) { return read_list<Scores>(is, read_scores); }, true);
+  r.type<Detection>(
+      "A recognised candidate with its map position", [](const Detection& d) { return to_json(d); }, write_detection,
+      read_detection);
+  r.type<Detections>(
+      "The recognised candidates of a frame",
+      [](const Detections& s) { return list_json(s, [](const Detection& x) { return to_json(x); }); },
+      [](const Detections& s, std::ostream& os) { write_list(os, s, write_detection); },
+      [](std::istream& is) { return read_list<Detection>(is, read_detection); }, true);
+  r.type<ViewTruth>(
+      "A sample's ground truth for training: its object, and per segment that object's pixels",
+      [](const ViewTruth& t) { return to_json(t); }, write_view_truth, read_view_truth);
+  r.type<SemanticMap>(
+      "The map of recognised objects of a sequence", [](const SemanticMap& m) { return to_json(m); }, write_map,
+      read_map);
 }
 
 }  // namespace homesight

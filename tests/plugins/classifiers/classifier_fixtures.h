@@ -23,7 +23,8 @@ using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::Ro
 // Euclidean distance, defined here so the selection tests do not depend on the metrics plugin.
 class TestL2 : public DistanceMetric {
  public:
-  float distance(const Eigen::Ref<const Eigen::VectorXf>& a, const Eigen::Ref<const Eigen::VectorXf>& b) const override {
+  float distance(const Eigen::Ref<const Eigen::VectorXf>& a,
+                 const Eigen::Ref<const Eigen::VectorXf>& b) const override {
     return (a - b).norm();
   }
 };

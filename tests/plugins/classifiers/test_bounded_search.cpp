@@ -35,7 +35,8 @@ TEST_CASE("kd-tree and exact scan agree on random data for the thesis' metrics")
     }
     // Thresholds around the distance a perturbation moves a model.
     float typical = 0;
-    for (int i = 0; i < 20; ++i) typical += metric->distance(m.row(i).transpose(), perturbed(m.row(i).transpose())) / 20;
+    for (int i = 0; i < 20; ++i)
+      typical += metric->distance(m.row(i).transpose(), perturbed(m.row(i).transpose())) / 20;
     std::vector<float> thresholds(models);
     for (auto& t : thresholds) t = typical * (0.3f + 2.5f * u(rng));
     // Many models at the largest threshold, the kd-tree's search radius: a tree that searched a

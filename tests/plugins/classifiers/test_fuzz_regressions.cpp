@@ -69,8 +69,8 @@ TEST_CASE("fuzz: an mlp state whose vectors claim 2^31 floats is refused without
 }
 
 TEST_CASE("fuzz: an mlp input layout whose block sizes overflow an int is refused") {
-  const std::string two_blocks = kMlp + u32(1) + u64(0) + u64(2) + u64(1) + "a" + i32(0x7fffffff) + u64(1) + "b" +
-                                 i32(0x7fffffff);
+  const std::string two_blocks =
+      kMlp + u32(1) + u64(0) + u64(2) + u64(1) + "a" + i32(0x7fffffff) + u64(1) + "b" + i32(0x7fffffff);
   const auto msg = data_error_of(two_blocks, [](std::istream& is) { MlpModel::read(is, 0, "mlp state"); });
   CHECK(msg.find("corrupt input layout") != std::string::npos);
 }
@@ -105,6 +105,7 @@ TEST_CASE("fuzz: a model store manifest with a number too big for a double is a 
     CHECK(e.category() == ErrorCategory::Data);
     CHECK(e.message().find("manifest.json: bad JSON") != std::string::npos);
   }
-  const auto msg = data_error_of(kKnnState + u32(1) + u64(9) + "1e9999999", [](std::istream& is) { ModelStore::read_state(is, "knn state"); });
+  const auto msg = data_error_of(kKnnState + u32(1) + u64(9) + "1e9999999",
+                                 [](std::istream& is) { ModelStore::read_state(is, "knn state"); });
   CHECK(msg.find("corrupt manifest") != std::string::npos);
 }

@@ -57,7 +57,8 @@ TEST_CASE("figure 6-3: a red chair and a red sofa are one in colour, two in shap
   CHECK(r["run"]["unknown"] == 1);
 }
 
-TEST_CASE("scoring: margin grades the admitted labels: the tie of figure 6-3 goes to the model the query is deepest in") {
+TEST_CASE(
+    "scoring: margin grades the admitted labels: the tie of figure 6-3 goes to the model the query is deepest in") {
   NodeHarness admitted(plugin_registry(), "classifiers.knn", "metric: l2");
   NodeHarness margin(plugin_registry(), "classifiers.knn", "metric: l2\nscoring: margin");
   std::vector<TrainingSample> a, m;
@@ -102,7 +103,8 @@ TEST_CASE("the camera-to-object distance comes from the segment centroid") {
     segs[1].indices = {1, 2, 3};
     segs[1].centroid = Eigen::Vector3f(0.0f, 0.0f, static_cast<float>(dist[i]));
     s.inputs.add(s.inputs.slot("histograms"),
-                 Value::make(Histograms{histogram(vec({9.0f, 9.0f})), histogram(vec({i == 2 ? 0.4f : 0.1f * static_cast<float>(i), 0.0f}))}));
+                 Value::make(Histograms{histogram(vec({9.0f, 9.0f})),
+                                        histogram(vec({i == 2 ? 0.4f : 0.1f * static_cast<float>(i), 0.0f}))}));
     s.inputs.add(s.inputs.slot("segments"), Value::make(segs));
     s.inputs.add(s.inputs.slot("frame"), Value::make(labelled_frame("box", 0.0, 7.0)));
     train.push_back(std::move(s));
@@ -142,7 +144,9 @@ TEST_CASE("save and load give identical scores; kd-tree and scan nodes agree") {
   CHECK(state_of(loaded) == state);
   std::size_t known = 0;
   for (int q = 0; q < 60; ++q) {
-    Eigen::VectorXf x = q % 2 ? random_histogram(rng, 16) : train[static_cast<std::size_t>(q) % train.size()].inputs.get<Histograms>("histograms")[0].bins;
+    Eigen::VectorXf x =
+        q % 2 ? random_histogram(rng, 16)
+              : train[static_cast<std::size_t>(q) % train.size()].inputs.get<Histograms>("histograms")[0].bins;
     const Scores a = classify(h, x), b = classify(loaded, x), c = classify(scan, x);
     CHECK(a.values == b.values);
     CHECK(a.values == c.values);

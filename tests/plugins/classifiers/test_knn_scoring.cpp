@@ -8,10 +8,11 @@ using namespace homesight::test;
 namespace {
 
 // Three views per object at one angle, 4 cm apart (physical neighbours of each other).
-void add_object(NodeHarness& h, const std::string& label, std::vector<float> xs, float y, std::vector<TrainingSample>& out) {
+void add_object(NodeHarness& h, const std::string& label, std::vector<float> xs, float y,
+                std::vector<TrainingSample>& out) {
   for (std::size_t i = 0; i < xs.size(); ++i)
-    out.push_back(training_sample(h, label + "_" + std::to_string(i), vec({xs[i], y}), label, 0.0, 1.0 + 0.04 * double(i),
-                                  "shape"));
+    out.push_back(training_sample(h, label + "_" + std::to_string(i), vec({xs[i], y}), label, 0.0,
+                                  1.0 + 0.04 * double(i), "shape"));
 }
 
 }  // namespace
@@ -62,7 +63,8 @@ TEST_CASE("exclusive caps each model's threshold at its distance to another obje
 }
 
 TEST_CASE("scoring: nearest_labels grades the k labels whose nearest views are nearest") {
-  NodeHarness h(plugin_registry(), "classifiers.knn", "metric: l2\nselection: all\nscoring: nearest_labels\nnearest_labels: 2");
+  NodeHarness h(plugin_registry(), "classifiers.knn",
+                "metric: l2\nselection: all\nscoring: nearest_labels\nnearest_labels: 2");
   std::vector<TrainingSample> t;
   add_object(h, "chair", {0.10f, 0.12f}, 0.5f, t);
   add_object(h, "sofa", {0.50f, 0.52f}, 0.5f, t);
@@ -70,9 +72,9 @@ TEST_CASE("scoring: nearest_labels grades the k labels whose nearest views are n
   h.fit(t);
   const Scores s = classify(h, vec({0.60f, 0.5f}), "shape");
   REQUIRE(s.labels == std::vector<std::string>{"chair", "sofa", "table"});
-  CHECK(s.values[1] == 1.0f);   // sofa nearest
-  CHECK(s.values[2] == 0.5f);   // then the table
-  CHECK(s.values[0] == 0.0f);   // the chair is third of k = 2
+  CHECK(s.values[1] == 1.0f);  // sofa nearest
+  CHECK(s.values[2] == 0.5f);  // then the table
+  CHECK(s.values[0] == 0.0f);  // the chair is third of k = 2
 }
 
 TEST_CASE("output nearest: the nearest_labels ranking from the same scan as the ratio answer") {
@@ -132,7 +134,8 @@ TEST_CASE("nearest_gap: the nearest labels score only when a few are set apart f
   CHECK(none.values.maxCoeff() == 0.0f);
   CHECK(none.confidence == 0.0f);
   // Without a gap ratio the ranking always holds nearest_labels labels.
-  NodeHarness plain(plugin_registry(), "classifiers.knn", "metric: l2\nselection: all\nscoring: ratio\nnearest_labels: 3");
+  NodeHarness plain(plugin_registry(), "classifiers.knn",
+                    "metric: l2\nselection: all\nscoring: ratio\nnearest_labels: 3");
   std::vector<TrainingSample> u;
   add_object(plain, "chair_red", {0.10f, 0.101f}, 0.5f, u);
   add_object(plain, "chair_blue", {0.14f, 0.141f}, 0.5f, u);

@@ -13,8 +13,8 @@ namespace {
 
 // One object, `angles` viewing angles; per angle one view at each distance in `distances`, the
 // histogram drifting with distance (0.05 per metre) and angle.
-std::vector<TrainingSample> views(NodeHarness& h, const std::string& label, float base, const std::vector<double>& distances,
-                                  int angles) {
+std::vector<TrainingSample> views(NodeHarness& h, const std::string& label, float base,
+                                  const std::vector<double>& distances, int angles) {
   std::vector<TrainingSample> out;
   for (int a = 0; a < angles; ++a)
     for (std::size_t k = 0; k < distances.size(); ++k) {

@@ -72,8 +72,8 @@ std::vector<std::string> labels_of(const std::string& manifest) {
 TEST_CASE("homesight learn adds an object; the other objects' model files stay byte-identical") {
   TempDir dir("homesight-learn");
   const std::string all = dir / "all", models = dir / "models", pipeline = dir / "learn.yaml";
-  const auto sim = run_cli({"simulate", "--preset", "offline", "--objects", "3", "--per-angle", "2", "--threads", "2",
-                            "--out", all});
+  const auto sim = run_cli(
+      {"simulate", "--preset", "offline", "--objects", "3", "--per-angle", "2", "--threads", "2", "--out", all});
   REQUIRE_MESSAGE(sim.exit_code == 0, sim.err);
   int last = -1;
   {
@@ -162,8 +162,8 @@ TEST_CASE("homesight learn adds an object; the other objects' model files stay b
 
   // A damaged store is an error that names the file.
   write_file(models + "/knn_shape/objects/0001.bin", "garbage");
-  const auto bad = run_cli({"learn", "--models", models, "--add", dir / "new", "--out", dir / "run4", "--cache",
-                            dir / "cache"});
+  const auto bad =
+      run_cli({"learn", "--models", models, "--add", dir / "new", "--out", dir / "run4", "--cache", dir / "cache"});
   CHECK(bad.exit_code != 0);
   CHECK(bad.err.find("knn_shape/objects/0001.bin") != std::string::npos);
 }

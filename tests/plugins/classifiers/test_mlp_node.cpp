@@ -113,7 +113,8 @@ TEST_CASE("training is deterministic for a seed; save and load give identical sc
   const std::string sa = state_of(a), sb = state_of(b), sc = state_of(c);
   CHECK(sa == sb);
   CHECK(sa != sc);
-  CHECK(a.node().report()["timing"]["train_ms"].size() == a.node().report()["networks"].size());  // the timing is still reported, apart
+  CHECK(a.node().report()["timing"]["train_ms"].size() ==
+        a.node().report()["networks"].size());  // the timing is still reported, apart
   NodeHarness loaded(plugin_registry(), "classifiers.mlp", "hidden: 8");
   load_state(loaded, sa);
   CHECK(state_of(loaded) == sa);
@@ -153,8 +154,9 @@ TEST_CASE("corrupt or mismatched network state is a clear error") {
   // Histograms of another layout at run time.
   h.input("histograms", Value::make(Histograms{histogram(vec({0.5f, 0.5f}), "shape")}));
   h.input("histograms", Value::make(Histograms{histogram(vec({0.25f, 0.25f, 0.25f, 0.25f}), "colour")}));
-  CHECK_THROWS_WITH_AS(h.process(), doctest::Contains("histograms are shape 2 + colour 4, the network was trained on shape 6 + colour 4"),
-                       Error);
+  CHECK_THROWS_WITH_AS(
+      h.process(),
+      doctest::Contains("histograms are shape 2 + colour 4, the network was trained on shape 6 + colour 4"), Error);
   // An untrained node says so.
   NodeHarness fresh(plugin_registry(), "classifiers.mlp");
   fresh.input("histograms", Value::make(Histograms{histogram(vec({1.0f}))}));

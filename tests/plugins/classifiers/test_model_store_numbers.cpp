@@ -58,8 +58,8 @@ TEST_CASE("a model store with a NaN or infinite bin is refused when read, naming
     test::write_file(file, bytes);
     const std::string msg = data_error_of([&] { ModelStore::read_directory(dir); });
     CHECK_MESSAGE(msg.find(file) != std::string::npos, msg);
-    CHECK_MESSAGE(msg.find("histogram 0 has a non-finite value (" + std::string(std::isnan(bad) ? "nan" : "inf") + ") in bin 5") !=
-                      std::string::npos,
+    CHECK_MESSAGE(msg.find("histogram 0 has a non-finite value (" + std::string(std::isnan(bad) ? "nan" : "inf") +
+                           ") in bin 5") != std::string::npos,
                   msg);
   }
 }

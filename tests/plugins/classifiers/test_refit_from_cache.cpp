@@ -18,7 +18,8 @@ struct Pipeline {
 
 std::vector<std::string> run_args(const Pipeline& p, const std::string& out, const std::string& cache,
                                   const std::vector<std::string>& sets = {}) {
-  std::vector<std::string> a{"run", test::source_dir() + "/" + p.file, "--threads", "2", "--out", out, "--cache", cache};
+  std::vector<std::string> a{"run", test::source_dir() + "/" + p.file, "--threads", "2", "--out", out, "--cache",
+                             cache};
   for (const auto& v : p.vars) a.insert(a.end(), {"--var", v});
   for (const auto& s : sets) a.insert(a.end(), {"--set", s});
   return a;

@@ -49,8 +49,10 @@ TEST_CASE("without an instance image: the largest segment; without segments: the
   CHECK(one->segment == 0);
   CHECK(one->distance == 2.0);  // the frame's distance
   CHECK(training_view(info, &f, nullptr, 1, "renamed", "n")->label == "renamed");
-  CHECK_THROWS_WITH_AS(training_view(info, &f, nullptr, 2, "", "n"), doctest::Contains("connect the segments port"), Error);
-  CHECK_THROWS_WITH_AS(training_view(info, &f, &s, 2, "", "n"), doctest::Contains("2 histograms for 3 segments"), Error);
+  CHECK_THROWS_WITH_AS(training_view(info, &f, nullptr, 2, "", "n"), doctest::Contains("connect the segments port"),
+                       Error);
+  CHECK_THROWS_WITH_AS(training_view(info, &f, &s, 2, "", "n"), doctest::Contains("2 histograms for 3 segments"),
+                       Error);
   // No label anywhere: skipped. A label in the sample metadata (io.dataset) is used.
   CHECK_FALSE(training_view(info, static_cast<const Frame*>(nullptr), nullptr, 1, "", "n"));
   info.meta = {{"object_label", "cup"}, {"viewing_angle", 3.0}, {"distance", 1.5}};

@@ -24,13 +24,13 @@ namespace fs = std::filesystem;
 namespace {
 
 std::vector<std::string> run_args(const std::string& out, const std::string& cache) {
-  return {"run",   test::source_dir() + "/pipelines/thesis/knn.yaml",
-          "--var", "objects=3",
-          "--var", "per_angle=6",
-          "--var", "test_per_angle=2",
+  return {"run",       test::source_dir() + "/pipelines/thesis/knn.yaml",
+          "--var",     "objects=3",
+          "--var",     "per_angle=6",
+          "--var",     "test_per_angle=2",
           "--threads", "2",
-          "--out", out,
-          "--cache", cache};
+          "--out",     out,
+          "--cache",   cache};
 }
 
 // results.json without `timing`; everything else in it must not depend on the cache.

@@ -21,8 +21,8 @@ RecognitionView view(std::string truth, std::vector<std::string> answer, double 
 //   v6 C → {B}      0.5  wrong
 //   v7 background → {C} 0.95
 std::vector<RecognitionView> views() {
-  return {view("A", {"A"}, 0.9), view("A", {"A", "B", "C"}, 0.8), view("A", {}, 0.0), view("B", {"A"}, 0.7),
-          view("B", {"B"}, 0.6),  view("C", {"B"}, 0.5),           view("", {"C"}, 0.95)};
+  return {view("A", {"A"}, 0.9), view("A", {"A", "B", "C"}, 0.8), view("A", {}, 0.0),   view("B", {"A"}, 0.7),
+          view("B", {"B"}, 0.6), view("C", {"B"}, 0.5),           view("", {"C"}, 0.95)};
 }
 const std::vector<std::string> kLabels{"A", "B", "C"};
 
@@ -70,8 +70,8 @@ TEST_CASE("precision is undefined (null) for a label nobody answered; macro aver
   const Json r = recognition_measures({view("A", {"A"}, 1), view("B", {"A"}, 1)}, {"A", "B", "D"});
   CHECK(r["per_label"]["B"]["precision"].is_null());  // never answered
   CHECK(r["per_label"]["D"]["precision"].is_null());
-  CHECK(r["per_label"]["D"]["recall"].is_null());     // never true
-  CHECK(num(r["macro"]["precision"]) == doctest::Approx(0.5));        // A only: 1 / 2
+  CHECK(r["per_label"]["D"]["recall"].is_null());                      // never true
+  CHECK(num(r["macro"]["precision"]) == doctest::Approx(0.5));         // A only: 1 / 2
   CHECK(num(r["macro"]["recall"]) == doctest::Approx((1.0 + 0) / 2));  // A 1, B 0
   const Json empty = recognition_measures({}, {});
   CHECK(empty["recall"].is_null());
@@ -94,8 +94,8 @@ TEST_CASE("the confusion matrix: true label rows; the single answer, tie or unkn
   const Json r = recognition_measures(views(), kLabels);
   CHECK(r["confusion"]["rows"] == Json::array({"A", "B", "C"}));
   CHECK(r["confusion"]["columns"] == Json::array({"A", "B", "C", "tie", "unknown"}));
-  CHECK(r["confusion"]["counts"] == Json::array({Json::array({1, 0, 0, 1, 1}), Json::array({1, 1, 0, 0, 0}),
-                                                 Json::array({0, 1, 0, 0, 0})}));
+  CHECK(r["confusion"]["counts"] ==
+        Json::array({Json::array({1, 0, 0, 1, 1}), Json::array({1, 1, 0, 0, 0}), Json::array({0, 1, 0, 0, 0})}));
   const Json b = recognition_measures(views(), kLabels, RecognitionOptions{true});
   CHECK(b["confusion"]["rows"] == Json::array({"A", "B", "C", "background"}));
   CHECK(b["confusion"]["counts"][3] == Json::array({0, 0, 1, 0, 0}));
@@ -148,12 +148,12 @@ TEST_CASE("map measures: correct_objects are decided map objects whose majority 
     return o;
   };
   const Json m = map_measures({
-      obj("s", 0, "A", {{"A", 3}, {"", 1}}),  // right
-      obj("s", 1, "undecided", {{"B", 2}}),   // a tie is not an answer
-      obj("s", 2, "B", {{"", 3}, {"B", 1}}),  // mostly background: wrong
-      obj("s", 3, "C", {{"B", 1}, {"C", 1}}), // a truth tie goes to the first label (B): wrong
-      obj("s", 4, "", {{"C", 2}}),            // unknown
-      obj("t", 0, "A", {{"A", 1}}),           // right, in another sequence
+      obj("s", 0, "A", {{"A", 3}, {"", 1}}),   // right
+      obj("s", 1, "undecided", {{"B", 2}}),    // a tie is not an answer
+      obj("s", 2, "B", {{"", 3}, {"B", 1}}),   // mostly background: wrong
+      obj("s", 3, "C", {{"B", 1}, {"C", 1}}),  // a truth tie goes to the first label (B): wrong
+      obj("s", 4, "", {{"C", 2}}),             // unknown
+      obj("t", 0, "A", {{"A", 1}}),            // right, in another sequence
   });
   CHECK(m["correct_objects"] == 2);
   CHECK(m["map_objects"] == 6);
@@ -161,7 +161,8 @@ TEST_CASE("map measures: correct_objects are decided map objects whose majority 
   CHECK(num(m["map_precision"]) == doctest::Approx(2.0 / 4));
   CHECK(m["true_objects"] == 4);  // (s, A), (s, B), (s, C), (t, A)
   CHECK(num(m["map_recall"]) == doctest::Approx(2.0 / 4));
-  CHECK(m["objects"][2] == Json{{"sequence", "s"}, {"id", 2}, {"label", "B"}, {"truth", "background"}, {"correct", false}});
+  CHECK(m["objects"][2] ==
+        Json{{"sequence", "s"}, {"id", 2}, {"label", "B"}, {"truth", "background"}, {"correct", false}});
   CHECK(m["objects"][4]["label"] == "unknown");
   CHECK(m["objects"][0]["correct"] == true);
 }

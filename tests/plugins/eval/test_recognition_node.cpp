@@ -75,7 +75,7 @@ TEST_CASE("candidates are matched to objects by their pixels' majority instance 
   CHECK(r["candidates"] == 5);
   CHECK(r["views"] == 4);
   CHECK(r["background"] == 1);
-  CHECK(r["recall"].get<double>() == doctest::Approx(3.0 / 4));        // cup, tie(mug), mug
+  CHECK(r["recall"].get<double>() == doctest::Approx(3.0 / 4));         // cup, tie(mug), mug
   CHECK(r["strict_recall"].get<double>() == doctest::Approx(2.0 / 4));  // cup, mug
   CHECK(r["ties"].get<double>() == doctest::Approx(1.0 / 4));
   CHECK(r["unknown"].get<double>() == doctest::Approx(1.0 / 4));

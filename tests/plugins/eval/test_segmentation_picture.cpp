@@ -70,7 +70,7 @@ TEST_CASE("the interpretation picture: red floor, blue walls, green objects, bla
   const Png png = read_png(dir / "frame7.png");
   CHECK(png.width == 3);
   CHECK(png.height == 2);
-  CHECK(png.colour_type == 2);  // RGB
+  CHECK(png.colour_type == 2);         // RGB
   CHECK(is(png.at(1, 0), 255, 0, 0));  // floor: red
   CHECK(is(png.at(2, 0), 0, 0, 255));  // wall: blue
   CHECK(png.at(0, 1).g > 100);         // object: green

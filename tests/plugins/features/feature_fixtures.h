@@ -37,7 +37,8 @@ inline Frame make_frame(const std::vector<ColouredPoint>& pts) {
 
 inline Frame frame_of(const Eigen::Matrix3Xf& points) {
   std::vector<ColouredPoint> pts;
-  for (Eigen::Index i = 0; i < points.cols(); ++i) pts.push_back({points(0, i), points(1, i), points(2, i), 128, 128, 128});
+  for (Eigen::Index i = 0; i < points.cols(); ++i)
+    pts.push_back({points(0, i), points(1, i), points(2, i), 128, 128, 128});
   return make_frame(pts);
 }
 

@@ -49,8 +49,8 @@ TEST_CASE("transformed RGB: hand-computed bins") {
   CHECK(h[0].feature == "transformed_rgb");
   CHECK(h[0].layout == std::vector<int>{3, 6});
   Eigen::VectorXf want = Eigen::VectorXf::Zero(18);
-  want[2] = want[4] = 1.0f / 6;   // R
-  want[6 + 3] = 1.0f / 3;         // G
+  want[2] = want[4] = 1.0f / 6;            // R
+  want[6 + 3] = 1.0f / 3;                  // G
   want[12 + 2] = want[12 + 4] = 1.0f / 6;  // B
   CHECK((h[0].bins - want).cwiseAbs().maxCoeff() < 1e-6f);
 }
@@ -71,7 +71,8 @@ TEST_CASE("transformed RGB: unchanged under per-channel colour scaling and offse
 TEST_CASE("hue-saturation: hand-computed bins") {
   // Red: hue 0, S 1 → bin 0. Green: hue 2 → 2·16/6 = 5.3 → bin 5, S 1. Grey: no hue, adds nothing.
   // (200, 100, 100): hue 0, S = 0.5 → bin 0. Total 2.5: bin 0 = 0.6, bin 5 = 0.4.
-  const Frame f = make_frame({{0, 0, 1, 255, 0, 0}, {0, 0, 1, 0, 255, 0}, {0, 0, 1, 100, 100, 100}, {0, 0, 1, 200, 100, 100}});
+  const Frame f =
+      make_frame({{0, 0, 1, 255, 0, 0}, {0, 0, 1, 0, 255, 0}, {0, 0, 1, 100, 100, 100}, {0, 0, 1, 200, 100, 100}});
   const auto h = run_feature("features.hue_saturation", "", f, whole(f));
   CHECK(h[0].feature == "hue_saturation");
   CHECK(h[0].layout == std::vector<int>{16});

@@ -32,7 +32,8 @@ TEST_CASE("the sweep bound is exact on a line and on a box's corners") {
   line << 0.3f, -1.0f, 2.0f, 0.0f, 1.0f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0;
   CHECK(object_size(line) == doctest::Approx(3.0));
   Eigen::Matrix3Xf box(3, 8);
-  for (int i = 0; i < 8; ++i) box.col(i) = Eigen::Vector3f(i & 1 ? 0.4f : 0.0f, i & 2 ? 0.3f : 0.0f, i & 4 ? 1.2f : 0.0f);
+  for (int i = 0; i < 8; ++i)
+    box.col(i) = Eigen::Vector3f(i & 1 ? 0.4f : 0.0f, i & 2 ? 0.3f : 0.0f, i & 4 ? 1.2f : 0.0f);
   CHECK(object_size(box) == doctest::Approx(std::sqrt(0.16 + 0.09 + 1.44)));
   Eigen::Matrix3Xf one(3, 1);
   one << 1, 2, 3;

@@ -14,8 +14,9 @@ struct Scan {
 std::vector<Scan> scans() {
   std::vector<Scan> out;
   if (real_data_dir().empty()) return out;
-  for (const char* name : {"milk_cartoon_all_small_clorox.pcd", "region_growing_rgb_tutorial.pcd",
-                           "table_scene_mug_stereo_textured.pcd", "frame_20121214T142255.814212.pcd", "milk_color.pcd"}) {
+  for (const char* name :
+       {"milk_cartoon_all_small_clorox.pcd", "region_growing_rgb_tutorial.pcd", "table_scene_mug_stereo_textured.pcd",
+        "frame_20121214T142255.814212.pcd", "milk_color.pcd"}) {
     Scan s;
     s.name = name;
     s.frame = load_frame(real_pcd(name));

@@ -121,7 +121,8 @@ TEST_CASE("linear spreading keeps the histogram normalised and smooths it") {
   const Frame f = frame_of(p);
   const Normals m = make_normals(n);
   const auto plain = run_feature("features.sprh", "angle_bins: 3\ndistance_bins: 3", f, whole(f), &m);
-  const auto spread = run_feature("features.sprh", "angle_bins: 3\ndistance_bins: 3\nspreading: linear", f, whole(f), &m);
+  const auto spread =
+      run_feature("features.sprh", "angle_bins: 3\ndistance_bins: 3\nspreading: linear", f, whole(f), &m);
   check_normalised(spread[0]);
   CHECK(spread[0].layout == std::vector<int>{3, 3, 3, 3});
   CHECK((spread[0].bins.array() > 0).count() >= (plain[0].bins.array() > 0).count());

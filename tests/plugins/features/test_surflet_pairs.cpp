@@ -68,7 +68,8 @@ TEST_CASE("batched relations equal the pair-by-pair definition bit for bit") {
   auto rel = std::make_unique<RelationArrays>();
   std::size_t compared = 0, without = 0;
   for (int round = 0; round < 200; ++round) {
-    const std::size_t count = round % 7 == 0 ? 1 + std::size_t(round) % SurfletPairBatch::kSize : SurfletPairBatch::kSize;
+    const std::size_t count =
+        round % 7 == 0 ? 1 + std::size_t(round) % SurfletPairBatch::kSize : SurfletPairBatch::kSize;
     std::vector<Eigen::Vector3f> p1(count), n1(count), p2(count), n2(count);
     for (std::size_t k = 0; k < count; ++k) {
       p1[k] = {pos(gen), pos(gen), 1.0f + pos(gen)};
@@ -76,11 +77,20 @@ TEST_CASE("batched relations equal the pair-by-pair definition bit for bit") {
       n2[k] = Eigen::Vector3f(g(gen), g(gen), g(gen)).normalized();
       p2[k] = {pos(gen), pos(gen), 1.0f + pos(gen)};
       switch (k % 16) {  // degenerate pairs among the random ones
-        case 3: p2[k] = p1[k]; break;                                      // coincident points
-        case 7: p2[k] = p1[k] + 0.3f * n1[k], n2[k] = n1[k]; break;        // normals along the line
-        case 11: n2[k] = n1[k]; break;                                     // parallel normals
-        case 13: p2[k] = p1[k] + Eigen::Vector3f(1e-7f, 0.f, 0.f); break;  // nearly coincident
-        default: break;
+        case 3:
+          p2[k] = p1[k];
+          break;  // coincident points
+        case 7:
+          p2[k] = p1[k] + 0.3f * n1[k], n2[k] = n1[k];
+          break;  // normals along the line
+        case 11:
+          n2[k] = n1[k];
+          break;  // parallel normals
+        case 13:
+          p2[k] = p1[k] + Eigen::Vector3f(1e-7f, 0.f, 0.f);
+          break;  // nearly coincident
+        default:
+          break;
       }
       put(*batch, k, p1[k], n1[k], p2[k], n2[k]);
     }

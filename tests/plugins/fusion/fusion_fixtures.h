@@ -20,7 +20,9 @@ inline Scores scores(std::vector<std::string> labels, std::vector<float> values)
   return s;
 }
 
-inline std::vector<float> values(const Scores& s) { return std::vector<float>(s.values.data(), s.values.data() + s.values.size()); }
+inline std::vector<float> values(const Scores& s) {
+  return std::vector<float>(s.values.data(), s.values.data() + s.values.size());
+}
 
 // A frame whose camera sits at (x, y, 1 m) in the map, looking along the map's +x axis rotated by
 // yaw (optical z forward = map direction yaw, optical x right, optical y down).

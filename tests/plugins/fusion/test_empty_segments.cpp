@@ -26,8 +26,10 @@ class DropSegments : public Node {
   }
   void process(ProcessContext& ctx) override {
     const bool online = !ctx.sample().sequence.empty();  // the simulator's online tour is a sequence
-    if (online && ctx.sample().index % 2) ctx.out("segments", Segments{});
-    else ctx.output("segments", ctx.input("segments"));
+    if (online && ctx.sample().index % 2)
+      ctx.out("segments", Segments{});
+    else
+      ctx.output("segments", ctx.input("segments"));
   }
 };
 
@@ -53,7 +55,9 @@ RunSummary run_demo(const test::TempDir& tmp, const std::string& name, bool drop
   if (drop) {
     // Everything downstream of the segmentation reads the emptied set.
     REQUIRE(replace_all(yaml, "segments: segment.segments", "segments: drop.segments") > 0);
-    REQUIRE(replace_all(yaml, "\n  # §3.3.4", "\n  drop:\n    type: test.drop_segments\n    inputs: {segments: segment.segments}\n  # §3.3.4") == 1);
+    REQUIRE(replace_all(
+                yaml, "\n  # §3.3.4",
+                "\n  drop:\n    type: test.drop_segments\n    inputs: {segments: segment.segments}\n  # §3.3.4") == 1);
   }
   test::write_file(tmp / (name + ".yaml"), yaml);
   LoadOptions load;

@@ -45,7 +45,8 @@ TEST_CASE("plain majority is fooled by two colour features agreeing against shap
 
 TEST_CASE("a confirming feature never adds a label, it only strengthens one") {
   NodeHarness h(test::plugin_registry(), "fusion.hierarchical",
-                "features: [transformed_rgb, opponent_color]\ntree: [{rule: confirm, children: [transformed_rgb, opponent_color]}]");
+                "features: [transformed_rgb, opponent_color]\ntree: [{rule: confirm, children: [transformed_rgb, "
+                "opponent_color]}]");
   h.input("scores", Value::make(ScoresList{scores(kLabels, {1, 1, 0})}));
   h.input("scores", Value::make(ScoresList{scores(kLabels, {0, 1, 1})}));
   const Scores t = h.process().get<ScoresList>("scores").at(0);

@@ -7,7 +7,9 @@ using namespace homesight::fusiontest;
 
 namespace {
 const std::vector<std::string> kLabels = {"red sofa", "red chair", "cardboard box", "yellow ball"};
-NodeHarness make(const std::string& params = "") { return NodeHarness(test::plugin_registry(), "fusion.majority", params); }
+NodeHarness make(const std::string& params = "") {
+  return NodeHarness(test::plugin_registry(), "fusion.majority", params);
+}
 }  // namespace
 
 TEST_CASE("figure 6-4: three features' 0/1 vectors fuse to the labels most of them admit") {
@@ -32,9 +34,12 @@ TEST_CASE("ties (several labels kept) and unknowns (none) are reported") {
   NodeHarness h = make();
   // Segment 0: two of three vote for sofa and chair -> tie. Segment 1: every label once -> unknown.
   // Segment 2: two of three for the box -> decided.
-  h.input("scores", Value::make(ScoresList{scores(kLabels, {1, 1, 0, 0}), scores(kLabels, {1, 0, 0, 0}), scores(kLabels, {0, 0, 1, 0})}));
-  h.input("scores", Value::make(ScoresList{scores(kLabels, {1, 1, 0, 0}), scores(kLabels, {0, 1, 0, 0}), scores(kLabels, {0, 0, 1, 0})}));
-  h.input("scores", Value::make(ScoresList{scores(kLabels, {0, 0, 0, 0}), scores(kLabels, {0, 0, 1, 0}), scores(kLabels, {0, 0, 0, 0})}));
+  h.input("scores", Value::make(ScoresList{scores(kLabels, {1, 1, 0, 0}), scores(kLabels, {1, 0, 0, 0}),
+                                           scores(kLabels, {0, 0, 1, 0})}));
+  h.input("scores", Value::make(ScoresList{scores(kLabels, {1, 1, 0, 0}), scores(kLabels, {0, 1, 0, 0}),
+                                           scores(kLabels, {0, 0, 1, 0})}));
+  h.input("scores", Value::make(ScoresList{scores(kLabels, {0, 0, 0, 0}), scores(kLabels, {0, 0, 1, 0}),
+                                           scores(kLabels, {0, 0, 0, 0})}));
   const ScoresList fused = h.process().get<ScoresList>("scores");
   REQUIRE(fused.size() == 3);
   CHECK(fused[0].best().size() == 2);
@@ -66,21 +71,25 @@ TEST_CASE("different label sets are united in first-appearance order") {
 }
 
 TEST_CASE("vote_threshold decides what a real-valued score votes for") {
-  const Scores a = scores({"x", "y"}, {0.7f, 0.3f}), b = scores({"x", "y"}, {0.4f, 0.6f}), c = scores({"x", "y"}, {0.45f, 0.55f});
+  const Scores a = scores({"x", "y"}, {0.7f, 0.3f}), b = scores({"x", "y"}, {0.4f, 0.6f}),
+               c = scores({"x", "y"}, {0.45f, 0.55f});
   CHECK(values(fusion::majority_vote({&a, &b, &c}, 0.5f)) == std::vector<float>{0, 1});
   CHECK(values(fusion::majority_vote({&a, &b, &c}, 0.4f)) == std::vector<float>{1, 1});
 }
 
 TEST_CASE("vote: best — each input votes for its top label only (graded answers, knn scoring: margin)") {
   // Margins: x is admitted by all three, but is the best answer of only one; y is the best of two.
-  const Scores a = scores({"x", "y"}, {0.9f, 0.2f}), b = scores({"x", "y"}, {0.1f, 0.3f}), c = scores({"x", "y"}, {0.2f, 0.6f});
+  const Scores a = scores({"x", "y"}, {0.9f, 0.2f}), b = scores({"x", "y"}, {0.1f, 0.3f}),
+               c = scores({"x", "y"}, {0.2f, 0.6f});
   CHECK(values(fusion::majority_vote({&a, &b, &c}, 0.0f)) == std::vector<float>{1, 1});  // thresholds: a tie
   CHECK(values(fusion::majority_vote({&a, &b, &c}, 0.5f, true)) == std::vector<float>{0, 1});
   // An all-zero input (unknown) votes for nothing; equal top scores vote for both.
   const Scores none = scores({"x", "y"}, {0, 0}), both = scores({"x", "y"}, {0.5f, 0.5f});
   CHECK(values(fusion::majority_vote({&none, &both, &a}, 0.5f, true)) == std::vector<float>{1, 0});
   NodeHarness h = make("vote: best");
-  h.input("scores", Value::make(ScoresList{a})).input("scores", Value::make(ScoresList{b})).input("scores", Value::make(ScoresList{c}));
+  h.input("scores", Value::make(ScoresList{a}))
+      .input("scores", Value::make(ScoresList{b}))
+      .input("scores", Value::make(ScoresList{c}));
   CHECK(h.process().get<ScoresList>("scores")[0].best() == std::vector<std::string>{"y"});
 }
 

@@ -62,6 +62,6 @@ TEST_CASE("weights must match the wired inputs") {
     CHECK(e.param() == "weights");
     CHECK(e.node() == "fusion.mean");
   }
-  CHECK_THROWS_WITH_AS(NodeHarness(test::plugin_registry(), "fusion.product", "weights: [-1]"), doctest::Contains("weights"),
-                       ConfigErrors);
+  CHECK_THROWS_WITH_AS(NodeHarness(test::plugin_registry(), "fusion.product", "weights: [-1]"),
+                       doctest::Contains("weights"), ConfigErrors);
 }

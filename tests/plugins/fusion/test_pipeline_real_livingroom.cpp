@@ -47,8 +47,9 @@ TEST_CASE("real_livingroom.yaml: the armchair and the chairs each become one map
   const Json& objects = seq["objects"];
   // Association merges: fewer map objects than candidates over the five views.
   CHECK(objects.size() < seq["views"].get<std::size_t>());
-  for (const Expected& e : {Expected{"the armchair", 4.46, 1.29, 3}, Expected{"the dining chair by the table end", 2.41, 0.41, 3},
-                            Expected{"the dining chair across the table", 3.87, 0.32, 3}}) {
+  for (const Expected& e :
+       {Expected{"the armchair", 4.46, 1.29, 3}, Expected{"the dining chair by the table end", 2.41, 0.41, 3},
+        Expected{"the dining chair across the table", 3.87, 0.32, 3}}) {
     CAPTURE(e.what);
     int near = 0, views = 0;
     for (const auto& obj : objects) {

@@ -38,7 +38,8 @@ TEST_CASE("a camera pose that is not a rigid transform fails its sample only, na
                    "zero 0 0 0 0 0 0 0\n"
                    "z 0 0 1 0 0 0.7071068 0.7071068\n");
   const std::string yaml = "pipeline: poses\nsources:\n  src: {type: io.pcd, params: {path: " + q(tmp / "*.pcd") +
-                           ", pose_file: " + q(poses) + "}}\nnodes:\n  normals: {type: segmentation.normals, inputs: {frame: source.frame}}\n";
+                           ", pose_file: " + q(poses) +
+                           "}}\nnodes:\n  normals: {type: segmentation.normals, inputs: {frame: source.frame}}\n";
   const Graph g = load_graph_text(yaml, tmp / "p.yaml", registry());
   RunOptions o;
   o.out_dir = tmp / "run";
@@ -50,7 +51,8 @@ TEST_CASE("a camera pose that is not a rigid transform fails its sample only, na
   CHECK(s.failed == 3);
   const Json errors = Json::parse(test::read_file(tmp / "run/errors.json"));
   std::map<std::string, std::string> why;
-  for (const auto& e : errors) why[e["sample"].get<std::string>()] = e["message"].get<std::string>() + " @" + e["node"].get<std::string>();
+  for (const auto& e : errors)
+    why[e["sample"].get<std::string>()] = e["message"].get<std::string>() + " @" + e["node"].get<std::string>();
   REQUIRE(why.size() == 3);
   CHECK_MESSAGE(contains(why["far"], "camera pose is more than 1e6 m from the origin"), why["far"]);
   CHECK_MESSAGE(contains(why["far"], "@src"), why["far"]);  // the reader's sample, not a later node's

@@ -151,7 +151,8 @@ TEST_CASE("io.dataset on an online run: frame range by view, objects by visibili
     for (auto it = s.meta["instances"].begin(); it != s.meta["instances"].end(); ++it) ++seen[std::stoi(it.key()) - 1];
   }
   REQUIRE(!seen.empty());
-  const int object = std::max_element(seen.begin(), seen.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+  const int object =
+      std::max_element(seen.begin(), seen.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
   auto filtered = test::make_source("io.dataset", {{"path", dir}, {"objects", {object}}});
   CHECK(static_cast<int>(filtered.samples.size()) == seen[object]);
   for (const auto& s : filtered.samples) {

@@ -110,10 +110,11 @@ TEST_CASE("index lines without an id or cloud, or with fields of the wrong type"
   struct Case {
     std::string line, expect;
   };
-  for (const Case& c : {Case{"{\"cloud\": \"cloud/s000.pcd\"}", "missing \"id\""},
-                        Case{"{\"id\": \"x\"}", "missing \"cloud\""}, Case{"[1, 2]", "a JSON object"},
-                        Case{"{\"id\": \"x\", \"cloud\": \"c.pcd\", \"view\": \"three\"}", "\"view\" must be an integer"},
-                        Case{"{\"id\": \"s000\", \"cloud\": \"cloud/s000.pcd\"}", "appears twice"}}) {
+  for (const Case& c :
+       {Case{"{\"cloud\": \"cloud/s000.pcd\"}", "missing \"id\""}, Case{"{\"id\": \"x\"}", "missing \"cloud\""},
+        Case{"[1, 2]", "a JSON object"},
+        Case{"{\"id\": \"x\", \"cloud\": \"c.pcd\", \"view\": \"three\"}", "\"view\" must be an integer"},
+        Case{"{\"id\": \"s000\", \"cloud\": \"cloud/s000.pcd\"}", "appears twice"}}) {
     test::write_file(dir + "/index.jsonl", original + c.line + "\n");
     auto s = test::make_source("io.dataset", {{"path", dir}}, false);
     const Error e = error_of([&] { s.source->enumerate(); });
@@ -171,7 +172,8 @@ TEST_CASE("a failing sample in a run is skipped and reported, the others are rea
 TEST_CASE("a 105-byte PCD claiming 65536 x 65536 points with POINTS 0 is a data error, not a segfault") {
   test::TempDir tmp("homesight-bad-dataset");
   const std::string pcd =
-      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 65536\nHEIGHT 65536\nPOINTS 0\nDATA binary\n";
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 65536\nHEIGHT 65536\nPOINTS 0\nDATA "
+      "binary\n";
   REQUIRE(pcd.size() == 105);
   const std::string dir = hand_made(tmp, pcd, "cloud/x.pcd", ",\"width\":65536,\"height\":65536");
   const Error e = sample_error_of(dir);
@@ -193,8 +195,10 @@ TEST_CASE("a 105-byte PCD claiming 65536 x 65536 points with POINTS 0 is a data 
 TEST_CASE("a 136-byte binary_compressed PCD claiming 2^28 points is refused before allocating") {
   test::TempDir tmp("homesight-bad-dataset");
   const std::uint32_t raw = (1u << 28) * 12u;
-  const std::string pcd = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 268435456\nHEIGHT 1\n"
-                          "POINTS 268435456\nDATA binary_compressed\n" + u32(4) + u32(raw) + std::string(4, '\0');
+  const std::string pcd =
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 268435456\nHEIGHT 1\n"
+      "POINTS 268435456\nDATA binary_compressed\n" +
+      u32(4) + u32(raw) + std::string(4, '\0');
   const Error e = sample_error_of(hand_made(tmp, pcd));
   INFO(e.message());
   CHECK(e.message().find("cannot unpack to 3221225472 bytes") != std::string::npos);
@@ -297,13 +301,15 @@ TEST_CASE("a camera_pose that is not a rigid transform is that sample's data err
   fs::copy_file(all + "/cloud/s000.pcd", dir + "/cloud/x.pcd");
   for (const char* pose : {"[[0,0,0,0],[0,0,0,0],[0,0,0,0],[0,0,0,0]]", "[[1,0,0,1e30],[0,1,0,0],[0,0,1,0],[0,0,0,1]]",
                            "[[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]", "[[-1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"}) {
-    test::write_file(dir + "/index.jsonl", std::string("{\"id\":\"x\",\"cloud\":\"cloud/x.pcd\",\"camera_pose\":") + pose + "}\n");
+    test::write_file(dir + "/index.jsonl",
+                     std::string("{\"id\":\"x\",\"cloud\":\"cloud/x.pcd\",\"camera_pose\":") + pose + "}\n");
     const Error e = sample_error_of(dir);
     INFO(pose << ": " << e.message());
     CHECK(e.message().find("camera_pose is not a rigid transform") != std::string::npos);
   }
-  test::write_file(dir + "/index.jsonl",
-                   "{\"id\":\"x\",\"cloud\":\"cloud/x.pcd\",\"camera_pose\":[[0,-1,0,2],[1,0,0,3],[0,0,1,0.5],[0,0,0,1]]}\n");
+  test::write_file(
+      dir + "/index.jsonl",
+      "{\"id\":\"x\",\"cloud\":\"cloud/x.pcd\",\"camera_pose\":[[0,-1,0,2],[1,0,0,3],[0,0,1,0.5],[0,0,0,1]]}\n");
   auto s = test::make_source("io.dataset", {{"path", dir}});
   CHECK(s.frame(s.samples[0]).has_pose);
 }

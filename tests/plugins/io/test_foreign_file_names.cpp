@@ -16,9 +16,13 @@ TEST_CASE("a corrupt PCD file named in Latin-1 costs its sample; results.json an
   fs::create_directories(tmp / "scans");
   const std::string latin1 = tmp / "scans/b\xe4r.pcd";  // "bär" in Latin-1: not UTF-8
   { std::ofstream(latin1) << "not a PCD file\n"; }
-  { std::ofstream(tmp / "scans/good.pcd") << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n"; }
-  test::write_file(tmp / "p.yaml", "pipeline: latin1\nsources:\n  test: {type: io.pcd, params: {path: '" + tmp / "scans" +
-                                       "'}}\nnodes:\n  range: {type: segmentation.distance_filter, inputs: {frame: source.frame}}\n");
+  {
+    std::ofstream(tmp / "scans/good.pcd") << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH "
+                                             "1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n";
+  }
+  test::write_file(tmp / "p.yaml",
+                   "pipeline: latin1\nsources:\n  test: {type: io.pcd, params: {path: '" + tmp / "scans" +
+                       "'}}\nnodes:\n  range: {type: segmentation.distance_filter, inputs: {frame: source.frame}}\n");
   const auto r = test::run_cli({"run", tmp / "p.yaml", "--out", tmp / "run", "--no-cache", "--tap", "range.indices"});
   CHECK_MESSAGE(r.exit_code == 3, r.err);
   const Json errors = Json::parse(test::read_file(tmp / "run/errors.json"));

@@ -56,7 +56,8 @@ TEST_CASE("fuzz: a 130-byte binary_compressed PCD claiming 2^28 points is refuse
 }
 
 TEST_CASE("fuzz: a PCD point of more than 64 KiB is refused") {
-  std::string h = "VERSION 0.7\nFIELDS x y z big\nSIZE 4 4 4 8\nTYPE F F F F\nCOUNT 1 1 1 65536\nWIDTH 1\nPOINTS 1\nDATA binary\n";
+  std::string h =
+      "VERSION 0.7\nFIELDS x y z big\nSIZE 4 4 4 8\nTYPE F F F F\nCOUNT 1 1 1 65536\nWIDTH 1\nPOINTS 1\nDATA binary\n";
   CHECK(pcd_error(h + std::string(16, '\0')).find("implausibly large") != std::string::npos);
 }
 
@@ -65,14 +66,16 @@ TEST_CASE("fuzz: a PCD header with a second POINTS line is refused before PCL si
   // every POINTS line as it reads it, and only the last one was checked here. Every key may now
   // appear once.
   const long before = peak_rss_mb();
-  const std::string h = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\n"
-                        "POINTS 8000000000000\nPOINTS 1\nDATA ascii\n1 2 3\n";
+  const std::string h =
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\n"
+      "POINTS 8000000000000\nPOINTS 1\nDATA ascii\n1 2 3\n";
   CHECK(pcd_error(h).find("two POINTS lines") != std::string::npos);
   CHECK(peak_rss_mb() - before < 256);
   for (const std::string key : {"FIELDS x y z", "SIZE 4 4 4", "WIDTH 1", "VERSION 0.7"}) {
     CAPTURE(key);
-    const std::string twice = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\n" +
-                              key + "\nDATA ascii\n1 2 3\n";
+    const std::string twice =
+        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\n" + key +
+        "\nDATA ascii\n1 2 3\n";
     CHECK(pcd_error(twice).find("two " + key.substr(0, key.find(' ')) + " lines") != std::string::npos);
   }
 }
@@ -81,8 +84,9 @@ TEST_CASE("fuzz: a binary PCD whose body starts with a header keyword decodes fr
   // CI's fuzz_pcd_reader (crash-0c274527, allocation-size-too-big inside pcl::PCDReader::read, and
   // a SEGV there the run after): a header ours accepted, a body starting with "COLUMNS" (PCL's old
   // name for FIELDS). The body is decoded by our own header now, so PCL's parser never sees it.
-  const std::string h = "# .PC@ v5.77\nFIELDS x y z rgb[\nSIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\nWIDTH 6\nHEIGHT 1\n"
-                        "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 6\nDATA binary\n";
+  const std::string h =
+      "# .PC@ v5.77\nFIELDS x y z rgb[\nSIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\nWIDTH 6\nHEIGHT 1\n"
+      "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 6\nDATA binary\n";
   const std::string body(
       "\x43\x4f\x4c\x55\x4d\x4e\x53\x00\x00\x00\x00\x00\x00\x00\x80\x00\x00\x80\x3f\x40\x80\xff\x00\xcd\xcc\xcc\x3d\xcd"
       "\xcc\x4c\xbe\x80\x81\x47\xae\x41\x3f\xff\x00\xcd\xcc\x4c\x3e\xcd\xcc\xcc\xbe\x5c\x8f\x82\x3f\x00\x42\x80\xff\x9a"
@@ -106,6 +110,7 @@ TEST_CASE("fuzz: a binary PCD whose body starts with a header keyword decodes fr
 TEST_CASE("fuzz: an empty binary_compressed block is refused") {
   // CI's fuzz_pcd_reader (crash-aa5cfb37, SEGV in pcl::lzfDecompress): PCL's unpacker reads a
   // control byte before it checks the input length, so an empty block dereferenced a null buffer.
-  CHECK(pcd_error(header(1, "binary_compressed") + u32(0) + u32(12)).find("compressed block is empty") != std::string::npos);
+  CHECK(pcd_error(header(1, "binary_compressed") + u32(0) + u32(12)).find("compressed block is empty") !=
+        std::string::npos);
   CHECK(pcd_error(header(0, "binary_compressed") + u32(0) + u32(0)).find("holds no points") != std::string::npos);
 }

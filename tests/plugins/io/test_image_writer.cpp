@@ -43,7 +43,8 @@ TEST_CASE("io.image_writer writes colour, instance, class and depth images that 
   const Frame f = labelled_frame();
   w.sample(sample("v1")).input("frame", Value::make(f));
   w.process();
-  CHECK(list_dir(tmp.path()) == std::vector<std::string>{"v1_class.png", "v1_color.png", "v1_depth.png", "v1_instance.png"});
+  CHECK(list_dir(tmp.path()) ==
+        std::vector<std::string>{"v1_class.png", "v1_color.png", "v1_depth.png", "v1_instance.png"});
   CHECK(w.node().report()["files_written"] == 4);
 
   Image8 color = read_png8(tmp / "v1_color.png");
@@ -87,9 +88,12 @@ TEST_CASE("io.image_writer: parameters choose the images; frames without labels 
   CHECK(list_dir(tmp2.path()) == std::vector<std::string>{"b_color.png"});
 }
 
-TEST_CASE("io.image_writer: an unorganized cloud has no image (skipped, reported); a wrong-size label image is a data error") {
+TEST_CASE(
+    "io.image_writer: an unorganized cloud has no image (skipped, reported); a wrong-size label image is a data "
+    "error") {
   homesight::test::TempDir tmp;
-  NodeHarness w(registry(), "io.image_writer", "dir: " + q(tmp.path()) + "\ninstance_labels: false\nclass_labels: false");
+  NodeHarness w(registry(), "io.image_writer",
+                "dir: " + q(tmp.path()) + "\ninstance_labels: false\nclass_labels: false");
   Frame unorg = labelled_frame();
   auto c = pcl::make_shared<Frame::Cloud>(*unorg.cloud);
   c->width = W * H, c->height = 1;

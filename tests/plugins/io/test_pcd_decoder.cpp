@@ -73,7 +73,8 @@ TEST_CASE("io::pcd::load agrees with pcl::PCDReader on PCL's point types in ever
     auto& p = organized[i];
     p.x = u(rng), p.y = u(rng), p.z = u(rng);
     if (i % 7 == 3) p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
-    p.r = std::uint8_t(byte(rng)), p.g = std::uint8_t(byte(rng)), p.b = std::uint8_t(byte(rng)), p.a = std::uint8_t(byte(rng));
+    p.r = std::uint8_t(byte(rng)), p.g = std::uint8_t(byte(rng)), p.b = std::uint8_t(byte(rng)),
+    p.a = std::uint8_t(byte(rng));
   }
   organized.is_dense = false;
   pcl::PointCloud<pcl::PointXYZRGB> rgb;
@@ -120,7 +121,8 @@ TEST_CASE("io::pcd::load agrees with pcl::PCDReader on fields of every element t
     ascii += std::to_string(colour(rng)) + " 1e-3 -2.5e7\n";
   }
   const std::string file = tmp / "fields.pcd";
-  test::write_file(file, "# .PCD v0.7\nVERSION 0.7\nFIELDS " + fields + "\nSIZE " + sizes + "\nTYPE " + types + "\nCOUNT " + counts +
+  test::write_file(file, "# .PCD v0.7\nVERSION 0.7\nFIELDS " + fields + "\nSIZE " + sizes + "\nTYPE " + types +
+                             "\nCOUNT " + counts +
                              "\nWIDTH 20\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 20\nDATA ascii\n" + ascii);
   check_same(file);
 

@@ -25,8 +25,8 @@ namespace {
 void write_sparse_pcd(const std::string& path, std::uint64_t points) {
   {
     std::ofstream f(path, std::ios::binary);
-    f << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " << points << "\nHEIGHT 1\nPOINTS " << points
-      << "\nDATA binary\n";
+    f << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " << points << "\nHEIGHT 1\nPOINTS "
+      << points << "\nDATA binary\n";
   }
   fs::resize_file(path, fs::file_size(path) + points * 12);
 }
@@ -77,8 +77,9 @@ TEST_CASE("homesight run --max-memory: the 100 M-point PCD costs its sample; the
   fs::create_directories(tmp / "scans");
   write_sparse_pcd(tmp / "scans/big.pcd", 100'000'000);
   write_sparse_pcd(tmp / "scans/small.pcd", 1'000);
-  test::write_file(tmp / "p.yaml", "pipeline: huge\nsources:\n  test: {type: io.pcd, params: {path: '" + tmp / "scans" +
-                                       "'}}\nnodes:\n  range: {type: segmentation.distance_filter, inputs: {frame: source.frame}}\n");
+  test::write_file(tmp / "p.yaml",
+                   "pipeline: huge\nsources:\n  test: {type: io.pcd, params: {path: '" + tmp / "scans" +
+                       "'}}\nnodes:\n  range: {type: segmentation.distance_filter, inputs: {frame: source.frame}}\n");
   const auto r = test::run_cli({"run", tmp / "p.yaml", "--out", tmp / "run", "--no-cache", "--max-memory", "1G"});
   CHECK_MESSAGE(r.exit_code == 3, r.err);
   const Json errors = Json::parse(test::read_file(tmp / "run/errors.json"));

@@ -168,7 +168,8 @@ TEST_CASE("io.pcd reads other PCL point types (padding fields, normals, extra fi
 
 TEST_CASE("io.pcd takes a glob; an empty match is a config error naming the path") {
   homesight::test::TempDir tmp;
-  for (const char* n : {"a1", "a2", "b1"}) REQUIRE(pcl::io::savePCDFileBinary(tmp / (std::string(n) + ".pcd"), organized_cloud()) == 0);
+  for (const char* n : {"a1", "a2", "b1"})
+    REQUIRE(pcl::io::savePCDFileBinary(tmp / (std::string(n) + ".pcd"), organized_cloud()) == 0);
   homesight::test::write_file(tmp / "a3.txt", "not a cloud");  // globs keep only .pcd files
   {
     auto h = pcd_source(tmp / "a*");
@@ -253,15 +254,19 @@ TEST_CASE("io.pcd: corrupt files are data errors naming the file, never a crash"
       {"short_line", pcd_text("x y z", "F F F", "4 4 4", 3, "1 2 3\n4 5\n6 7 8\n"), "line 13 has 2 values"},
       {"not_number", pcd_text("x y z", "F F F", "4 4 4", 2, "1 2 3\nfoo 5 6\n"), "'foo' is not a number"},
       {"few_points", pcd_text("x y z", "F F F", "4 4 4", 3, "1.0 2.0 3.0\n"), "1 points but its header says 3"},
-      {"many_points", pcd_text("x y z", "F F F", "4 4 4", 1, "1 2 3\n4 5 6\n"), "more than 1 points but its header says 1"},
+      {"many_points", pcd_text("x y z", "F F F", "4 4 4", 1, "1 2 3\n4 5 6\n"),
+       "more than 1 points but its header says 1"},
       {"ascii_truncated", pcd_text("x y z", "F F F", "4 4 4", 3, "1 2 3\n"), "cannot hold 3 points of 3 values"},
-      {"bad_element", pcd_text("x y z w", "F F F F", "4 4 4 2", 1, "1 2 3 4\n"), "TYPE F and SIZE 2, which PCD does not define"},
-      {"int_range", pcd_text("x y z k", "F F F U", "4 4 4 1", 1, "1 2 3 300\n"), "'300' is not a 8-bit integer (field 'k')"},
+      {"bad_element", pcd_text("x y z w", "F F F F", "4 4 4 2", 1, "1 2 3 4\n"),
+       "TYPE F and SIZE 2, which PCD does not define"},
+      {"int_range", pcd_text("x y z k", "F F F U", "4 4 4 1", 1, "1 2 3 300\n"),
+       "'300' is not a 8-bit integer (field 'k')"},
       {"negative_unsigned", pcd_text("x y z k", "F F F U", "4 4 4 2", 1, "1 2 3 -1\n"), "'-1' is not a 16-bit integer"},
       {"float_range", pcd_text("x y z", "F F F", "4 4 4", 1, "1 2 1e39\n"), "'1e39' is not a number"},
       {"double_xyz", pcd_text("x y z", "F F F", "8 8 8", 1, "1 2 3\n"), "not a 32-bit float"},
       {"no_z", pcd_text("x y", "F F", "4 4", 1, "1 2\n"), "no 'z' field"},
-      {"mismatch", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n", "different numbers"},
+      {"mismatch", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n",
+       "different numbers"},
       {"zero", pcd_text("x y z", "F F F", "4 4 4", 0, ""), "no points"},
   };
   for (const auto& c : cases) {
@@ -278,9 +283,11 @@ TEST_CASE("io.pcd: corrupt files are data errors naming the file, never a crash"
 
 TEST_CASE("io.pcd pose_file: poses per sample id; a bad line fails only its sample, naming file and line") {
   homesight::test::TempDir tmp;
-  for (const char* n : {"a", "b", "c"}) REQUIRE(pcl::io::savePCDFileBinary(tmp / (std::string(n) + ".pcd"), organized_cloud()) == 0);
+  for (const char* n : {"a", "b", "c"})
+    REQUIRE(pcl::io::savePCDFileBinary(tmp / (std::string(n) + ".pcd"), organized_cloud()) == 0);
   const std::string poses = tmp / "poses.txt";
-  homesight::test::write_file(poses, "# id tx ty tz qx qy qz qw\na 1 2 3 0 0 0.7071068 0.7071068\n\nb 1 2 3 0 0 oops 1\n");
+  homesight::test::write_file(poses,
+                              "# id tx ty tz qx qy qz qw\na 1 2 3 0 0 0.7071068 0.7071068\n\nb 1 2 3 0 0 oops 1\n");
   auto h = pcd_source(tmp / "*.pcd", "pose_file: " + q(poses));
   auto s = enumerate(h);
   REQUIRE(s.size() == 3);

@@ -189,7 +189,9 @@ TEST_CASE("an ascii PCD that does not fit on the disk is an error with the reaso
   CHECK_FALSE(std::filesystem::exists(path));
 }
 
-TEST_CASE("a full disk in a run: the write is that sample's data error with the reason; errors.json and results.json are written") {
+TEST_CASE(
+    "a full disk in a run: the write is that sample's data error with the reason; errors.json and results.json are "
+    "written") {
   test::TempDir tmp;
   // A 200 x 100 cloud: about 700 KB as ascii, past the 256 KB the run may write per file.
   Frame::Cloud cloud(200, 100);
@@ -200,7 +202,8 @@ TEST_CASE("a full disk in a run: the write is that sample's data error with the 
                                        ", format: ascii}, inputs: {frame: source.frame}}\n");
   // RLIMIT_FSIZE plays the full disk (dash counts 512-byte blocks); SIGXFSZ ignored, so the
   // write fails with EFBIG instead of killing the process.
-  const auto r = test::run_cli({"run", tmp / "p.yaml", "--out", tmp / "run", "--no-cache"}, "trap '' XFSZ; ulimit -f 512;");
+  const auto r =
+      test::run_cli({"run", tmp / "p.yaml", "--out", tmp / "run", "--no-cache"}, "trap '' XFSZ; ulimit -f 512;");
   INFO(r.out << r.err);
   CHECK(r.exit_code == 3);
   const Json errors = Json::parse(test::read_file(tmp / "run/errors.json"));

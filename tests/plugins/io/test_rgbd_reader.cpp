@@ -45,7 +45,8 @@ void write_pair(const std::string& colour, const std::string& depth, int tag = 7
 NodeHarness rgbd(const std::string& yaml) { return NodeHarness(registry(), "io.rgbd", yaml); }
 
 // Checks the back-projection of the generated pair with the given scale and intrinsics.
-void check_cloud(const Frame& f, double scale, double fx, double fy, double cx, double cy, int tag = 7, int offset = 0) {
+void check_cloud(const Frame& f, double scale, double fx, double fy, double cx, double cy, int tag = 7,
+                 int offset = 0) {
   REQUIRE(f.cloud);
   REQUIRE(f.organized());
   CHECK(f.cloud->width == W);
@@ -83,12 +84,14 @@ Error sample_error(NodeHarness& h, const SampleInfo& s) {
 TEST_CASE("io.rgbd TUM layout: nearest-timestamp association, depth / 5000, interpolated ground truth") {
   homesight::test::TempDir tmp;
   const std::string d = tmp / "freiburg_test";
-  for (const char* t : {"1.000", "1.100", "1.110", "1.500"}) write_rgb_png(d + "/rgb/" + t + ".png", colour_pixels(7), W, H);
+  for (const char* t : {"1.000", "1.100", "1.110", "1.500"})
+    write_rgb_png(d + "/rgb/" + t + ".png", colour_pixels(7), W, H);
   for (const char* t : {"1.005", "1.104", "1.300"}) write_gray16_png(d + "/depth/" + t + ".png", depth_pixels(), W, H);
   homesight::test::write_file(d + "/rgb.txt",
                               "# color images\n# timestamp filename\n1.000 rgb/1.000.png\n1.100 rgb/1.100.png\n"
                               "1.110 rgb/1.110.png\n1.500 rgb/1.500.png\n");
-  homesight::test::write_file(d + "/depth.txt", "# depth maps\n1.005 depth/1.005.png\n1.104 depth/1.104.png\n1.300 depth/1.300.png\n");
+  homesight::test::write_file(d + "/depth.txt",
+                              "# depth maps\n1.005 depth/1.005.png\n1.104 depth/1.104.png\n1.300 depth/1.300.png\n");
   homesight::test::write_file(d + "/groundtruth.txt",
                               "# ground truth trajectory\n# timestamp tx ty tz qx qy qz qw\n0.990 0 0 0 0 0 0 1\n"
                               "1.010 2 0 0 0 0 0.3826834 0.9238795\n1.095 1 2 3 0 0 0\n1.105 1 2 3 0 0 0 1\n");
@@ -130,7 +133,8 @@ TEST_CASE("io.rgbd TUM layout: a malformed rgb.txt line is a config error with f
 TEST_CASE("io.rgbd slambook layout: numeric frame order, depth in mm, pose.txt line k for frame k") {
   homesight::test::TempDir tmp;
   const std::string d = tmp / "joinMap";
-  for (int n : {1, 2, 10}) write_pair(d + "/color/" + std::to_string(n) + ".png", d + "/depth/" + std::to_string(n) + ".pgm", n, n);
+  for (int n : {1, 2, 10})
+    write_pair(d + "/color/" + std::to_string(n) + ".png", d + "/depth/" + std::to_string(n) + ".pgm", n, n);
   homesight::test::write_file(d + "/pose.txt", "0.1 0.2 0.3 0 0 0 1\n-1 0 2 0.7071068 0 0 0.7071068\n1 2 3 0 0 0 0\n");
   auto h = rgbd("path: " + q(d) + "\nfx: 518\nfy: 519\ncx: 325.5\ncy: 253.5");
   auto s = enumerate(h);
@@ -169,8 +173,7 @@ TEST_CASE("io.rgbd 7-Scenes layout: seq folders, 4x4 pose files, 65535 = no dept
   px[1] = 65535;
   write_gray16_png(d + "/seq-02/frame-000000.depth.png", px, W, H);
   write_rgb_png(d + "/seq-02/frame-000000.color.png", colour_pixels(7), W, H);
-  homesight::test::write_file(d + "/seq-01/frame-000000.pose.txt",
-                              "0 -1 0 0.5\n1 0 0 0.25\n0 0 1 -1\n0 0 0 1\n");
+  homesight::test::write_file(d + "/seq-01/frame-000000.pose.txt", "0 -1 0 0.5\n1 0 0 0.25\n0 0 1 -1\n0 0 0 1\n");
   homesight::test::write_file(d + "/seq-01/frame-000001.pose.txt", "1 0 0 0\n0 1 0 0\n0 0 1 x\n0 0 0 1\n");
   homesight::test::write_file(d + "/seq-02/frame-000000.pose.txt", "1 0 0 0\n0 1 0 0\n0 0 1 0\n");
   auto h = rgbd("path: " + q(d));
@@ -221,7 +224,8 @@ TEST_CASE("io.rgbd plain folder pairs and explicit pairs; depth limits") {
   CHECK(contains(sample_error(h, s[2]).message(), "no colour image for depth image " + tmp / "lonely_depth.png"));
 
   // min/max depth: 1000 + 10u + 50v mm; keep 1.1 m .. 1.2 m.
-  auto lim = rgbd("color: " + q(tmp / "1.png") + "\ndepth: " + q(tmp / "1_depth.png") + "\nmin_depth: 1.1\nmax_depth: 1.2");
+  auto lim =
+      rgbd("color: " + q(tmp / "1.png") + "\ndepth: " + q(tmp / "1_depth.png") + "\nmin_depth: 1.1\nmax_depth: 1.2");
   auto ls = enumerate(lim);
   REQUIRE(ls.size() == 1);
   CHECK(ls[0].id == "1");
@@ -325,9 +329,10 @@ TEST_CASE("io.rgbd on the real slambook and TUM frames in ../shared/data/real") 
       std::string yaml;
       std::size_t n;
     };
-    for (const Pair& p : {Pair{"path: " + q(real + "/slambook/ch7") + "\nlayout: pairs\nfx: 520.9\nfy: 521.0\ncx: 325.1\ncy: 249.7", 2},
-                          Pair{"path: " + q(real + "/tum-open3d"), 1},
-                          Pair{"color: " + q(real + "/slambook/ch7/1.png") + "\ndepth: " + q(real + "/slambook/ch7/1_depth.png"), 1}}) {
+    for (const Pair& p :
+         {Pair{"path: " + q(real + "/slambook/ch7") + "\nlayout: pairs\nfx: 520.9\nfy: 521.0\ncx: 325.1\ncy: 249.7", 2},
+          Pair{"path: " + q(real + "/tum-open3d"), 1},
+          Pair{"color: " + q(real + "/slambook/ch7/1.png") + "\ndepth: " + q(real + "/slambook/ch7/1_depth.png"), 1}}) {
       CAPTURE(p.yaml);
       auto h = rgbd(p.yaml + "\ndepth_scale: 5000");
       auto frames = read_all(h);
@@ -339,8 +344,8 @@ TEST_CASE("io.rgbd on the real slambook and TUM frames in ../shared/data/real") 
           if (std::isfinite(pt.z)) z.push_back(pt.z);
         REQUIRE(z.size() > 50000);
         std::sort(z.begin(), z.end());
-        CHECK(z[z.size() / 20] > 0.3f);       // 5th percentile
-        CHECK(z[z.size() / 2] > 0.5f);        // median
+        CHECK(z[z.size() / 20] > 0.3f);  // 5th percentile
+        CHECK(z[z.size() / 2] > 0.5f);   // median
         CHECK(z[z.size() / 2] < 5.0f);
         CHECK(z[z.size() * 19 / 20] < 8.0f);  // 95th percentile
       }

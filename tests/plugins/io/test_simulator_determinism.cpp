@@ -33,7 +33,8 @@ std::map<std::string, std::string> snapshot(const std::string& dir) {
 
 bool same_frame(const Frame& a, const Frame& b) {
   if (a.cloud->size() != b.cloud->size()) return false;
-  return std::memcmp(a.cloud->points.data(), b.cloud->points.data(), a.cloud->size() * sizeof(pcl::PointXYZRGBA)) == 0 &&
+  return std::memcmp(a.cloud->points.data(), b.cloud->points.data(), a.cloud->size() * sizeof(pcl::PointXYZRGBA)) ==
+             0 &&
          a.instance_labels == b.instance_labels && a.class_labels == b.class_labels;
 }
 
@@ -104,8 +105,8 @@ TEST_CASE("another seed gives another dataset") {
   std::map<std::string, std::string> runs[2];
   for (int seed : {1, 2}) {
     const std::string out = tmp / ("s" + std::to_string(seed));
-    const auto r = test::run_cli({"simulate", "--preset", "segmentation", "--frames", "2", "--out", out, "--seed",
-                                  std::to_string(seed)});
+    const auto r = test::run_cli(
+        {"simulate", "--preset", "segmentation", "--frames", "2", "--out", out, "--seed", std::to_string(seed)});
     REQUIRE(r.exit_code == 0);
     runs[seed - 1] = snapshot(out);
   }

@@ -103,7 +103,8 @@ TEST_CASE("a box's mask fills the box's projected outline") {
   render_frame(s, Eigen::Isometry3d::Identity(), SensorModel{}, RenderRequest{}, f);
   double u0 = 1e9, u1 = -1e9, v0 = 1e9, v1 = -1e9;
   for (int k = 0; k < 8; ++k) {
-    const Vec3 c = centre + R * Vec3(k & 1 ? half[0] : -half[0], k & 2 ? half[1] : -half[1], k & 4 ? half[2] : -half[2]);
+    const Vec3 c =
+        centre + R * Vec3(k & 1 ? half[0] : -half[0], k & 2 ? half[1] : -half[1], k & 4 ? half[2] : -half[2]);
     const double u = 525.0 * c[0] / c[2] + 319.5, v = 525.0 * c[1] / c[2] + 239.5;
     u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
   }

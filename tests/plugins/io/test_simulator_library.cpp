@@ -90,8 +90,9 @@ TEST_CASE("io.object_library enumerates the library, and docs/object-library.md 
   for (const SampleInfo& s : library.samples) {
     const Json& m = s.meta;
     const int id = m["id"];
-    INFO("object " << id << " (" << m["name"].get<std::string>() << "): regenerate the table with "
-                   "`homesight simulate --list-objects`");
+    INFO("object " << id << " (" << m["name"].get<std::string>()
+                   << "): regenerate the table with "
+                      "`homesight simulate --list-objects`");
     REQUIRE(rows.count(id));
     const auto& r = rows[id];
     CHECK(r[1] == m["name"].get<std::string>());

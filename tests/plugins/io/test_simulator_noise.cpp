@@ -182,7 +182,7 @@ TEST_CASE("auto white balance removes most of a warm light's cast from a grey wa
   };
   const double off = red_over_blue(0.0), half = red_over_blue(0.5), on = red_over_blue(1.0);
   MESSAGE("R/B: off " << off << ", 0.5 " << half << ", 1.0 " << on);
-  CHECK(off > 1.3);                          // the cast, through the camera's gamma
+  CHECK(off > 1.3);  // the cast, through the camera's gamma
   CHECK(half < off);
   CHECK(on == doctest::Approx(1.0).epsilon(0.03));  // a perfect balance makes grey grey
 }

@@ -69,7 +69,8 @@ TEST_CASE("the BVH finds the same nearest hit as brute force") {
                  static_cast<float>(rng.uniform(-5, 5)));
     const Vec3 size(static_cast<float>(rng.uniform(0.05, 0.6)), static_cast<float>(rng.uniform(0.05, 0.6)),
                     static_cast<float>(rng.uniform(0.05, 0.6)));
-    prims.push_back(make(s, t, size, rot_z(static_cast<float>(rng.uniform(0, 3))) * rot_x(static_cast<float>(rng.uniform(0, 3)))));
+    prims.push_back(
+        make(s, t, size, rot_z(static_cast<float>(rng.uniform(0, 3))) * rot_x(static_cast<float>(rng.uniform(0, 3)))));
     bounds.push_back(world_bounds(prims.back()));
   }
   Bvh bvh;
@@ -77,7 +78,8 @@ TEST_CASE("the BVH finds the same nearest hit as brute force") {
   int hits = 0;
   for (int k = 0; k < 2000; ++k) {
     const Vec3 o(static_cast<float>(rng.uniform(-8, 8)), static_cast<float>(rng.uniform(-8, 8)), 8.0f);
-    const Vec3 d = (Vec3(static_cast<float>(rng.uniform(-4, 4)), static_cast<float>(rng.uniform(-4, 4)), 0) - o).normalized();
+    const Vec3 d =
+        (Vec3(static_cast<float>(rng.uniform(-4, 4)), static_cast<float>(rng.uniform(-4, 4)), 0) - o).normalized();
     float tb, tf;
     const int a = bvh.closest_hit(prims, o, d, 1e30f, tb);
     const int b = brute_force(prims, o, d, tf);

@@ -10,8 +10,8 @@
 using namespace homesight::io::sim;
 
 TEST_CASE("floor_int equals std::floor") {
-  const float edges[] = {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, -0.5f, 1e-7f, -1e-7f, 2.9999998f, -2.9999998f, 16777216.0f,
-                         -16777215.0f, 1e6f + 0.5f, -1e6f - 0.5f};
+  const float edges[] = {0.0f,   -0.0f,      1.0f,        -1.0f,       0.5f,         -0.5f,       1e-7f,
+                         -1e-7f, 2.9999998f, -2.9999998f, 16777216.0f, -16777215.0f, 1e6f + 0.5f, -1e6f - 0.5f};
   for (float v : edges) CHECK(floor_int(v) == static_cast<int>(std::floor(v)));
   Rng rng(3);
   for (int i = 0; i < 100000; ++i) {
@@ -41,7 +41,8 @@ TEST_CASE("value noise lies in [0, 1) and is continuous across lattice cells") {
   // Either side of a cell face the value is the same to within the slope over the step.
   for (int k = -5; k <= 5; ++k) {
     const float face = static_cast<float>(k);
-    const float below = value_noise(Vec3(face - 1e-4f, 0.3f, 0.7f), 17u), above = value_noise(Vec3(face, 0.3f, 0.7f), 17u);
+    const float below = value_noise(Vec3(face - 1e-4f, 0.3f, 0.7f), 17u),
+                above = value_noise(Vec3(face, 0.3f, 0.7f), 17u);
     CHECK(std::abs(below - above) < 1e-3f);
   }
 }

@@ -36,7 +36,7 @@ TEST_CASE("io.snapshot crops each segment's bounding box plus margin and greys t
   const Frame f = colourful_frame();
   Segments segs(3);
   segs[0].indices = {idx(3, 2), idx(4, 2), idx(5, 4)};  // box u 3-5, v 2-4 -> with margin u 2-6, v 1-5
-  segs[2].indices = {idx(0, 0)};                          // at the corner: the margin is clipped
+  segs[2].indices = {idx(0, 0)};                        // at the corner: the margin is clipped
   h.sample(sample("s")).input("frame", Value::make(f)).input("segments", Value::make(segs));
   h.process();
   CHECK(list_dir(tmp.path()) == std::vector<std::string>{"s_seg0.png", "s_seg2.png"});

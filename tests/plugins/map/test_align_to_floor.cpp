@@ -100,7 +100,8 @@ TEST_CASE("multiview without scores: candidates are associated, every map object
   NodeHarness h(test::plugin_registry(), "multiview.position");
   for (int k = 0; k < 3; ++k) {
     const Frame f = posed_frame(0.2 * k, 0, 0);
-    Segments segs{candidate_at(f, Eigen::Vector3d(2.0, 0.5, 0.4), 800), candidate_at(f, Eigen::Vector3d(2.0, -1.0, 0.4), 500)};
+    Segments segs{candidate_at(f, Eigen::Vector3d(2.0, 0.5, 0.4), 800),
+                  candidate_at(f, Eigen::Vector3d(2.0, -1.0, 0.4), 500)};
     h.sample(sample("f" + std::to_string(k), "run", k));
     h.input("frame", Value::make(f)).input("segments", Value::make(segs));
     const PortValues out = h.process();

@@ -36,8 +36,9 @@ void check_disjoint(const std::vector<fusion::Box>& boxes) {
     }
 }
 
-const char* kNames[] = {"red sofa", "blue office chair", "black backpack", "cardboard box", "yellow ball",
-                        "red fire extinguisher", "grey trashcan", "white lamp", "wooden cabinet", "green suitcase"};
+const char* kNames[] = {"red sofa",       "blue office chair",     "black backpack", "cardboard box",
+                        "yellow ball",    "red fire extinguisher", "grey trashcan",  "white lamp",
+                        "wooden cabinet", "green suitcase"};
 }  // namespace
 
 TEST_CASE("place_labels: 25 crowded objects, no two label boxes intersect, no box hides a marker") {
@@ -45,8 +46,7 @@ TEST_CASE("place_labels: 25 crowded objects, no two label boxes intersect, no bo
     CAPTURE(seed);
     const auto pos = crowded(25, seed);
     std::vector<fusion::LabelRequest> req;
-    for (std::size_t i = 0; i < pos.size(); ++i)
-      req.push_back({pos[i] * 80.0, 110.0 + 10.0 * double(i % 4), 40.0});
+    for (std::size_t i = 0; i < pos.size(); ++i) req.push_back({pos[i] * 80.0, 110.0 + 10.0 * double(i % 4), 40.0});
     const auto boxes = fusion::place_labels(req, 6.0);
     REQUIRE(boxes.size() == 25);
     check_disjoint(boxes);
@@ -72,8 +72,12 @@ TEST_CASE("draw_map: 25 objects with snapshots, every label in the SVG, boxes di
     fusion::MapPictureObject o;
     o.id = int(i);
     o.position = pos[i];
-    o.label = i == 3 ? "undecided" : i == 4 ? "unknown" : std::string(kNames[i % 10]) + (i >= 10 ? " " + std::to_string(i) : "");
-    o.kind = i == 3 ? fusion::MapLabelKind::Undecided : i == 4 ? fusion::MapLabelKind::Unknown : fusion::MapLabelKind::Decided;
+    o.label = i == 3   ? "undecided"
+              : i == 4 ? "unknown"
+                       : std::string(kNames[i % 10]) + (i >= 10 ? " " + std::to_string(i) : "");
+    o.kind = i == 3   ? fusion::MapLabelKind::Undecided
+             : i == 4 ? fusion::MapLabelKind::Unknown
+                      : fusion::MapLabelKind::Decided;
     o.confidence = 0.5 + 0.02 * double(i);
     o.views = i + 1;
     o.snapshot = cv::Mat(40 + int(i), 30, CV_8UC3, cv::Scalar(30, 60, 200));
@@ -102,7 +106,8 @@ TEST_CASE("draw_map: 25 objects with snapshots, every label in the SVG, boxes di
     for (int x = 0; x < pic.png.cols; ++x) red += pic.png.at<cv::Vec3b>(y, x) == cv::Vec3b(30, 30, 220);
   CHECK(red > 50);
   CHECK(fusion::xml_escape("a<b&\"c\"") == "a&lt;b&amp;&quot;c&quot;");
-  if (const char* dir = std::getenv("HOMESIGHT_FUSION_PICTURES")) cv::imwrite(std::string(dir) + "/layout25.png", pic.png);
+  if (const char* dir = std::getenv("HOMESIGHT_FUSION_PICTURES"))
+    cv::imwrite(std::string(dir) + "/layout25.png", pic.png);
 }
 
 TEST_CASE("map.semantic: json, svg, png and snapshots of a small run") {

@@ -171,7 +171,8 @@ TEST_CASE("map.walls, one frame without a pose: the wall piece is dropped, the c
 TEST_CASE("map.walls, a posed sequence in a z-up map: walls accumulate, drops as in one frame") {
   NodeHarness h(test::plugin_registry(), "map.walls");
   std::size_t dropped_wall = 0, kept_objects = 0, frames = 0;
-  for (const auto& [x, y, yaw] : std::vector<std::tuple<double, double, double>>{{0.0, 0.0, 0.0}, {0.3, -0.4, 0.15}, {0.5, 0.5, -0.2}}) {
+  for (const auto& [x, y, yaw] :
+       std::vector<std::tuple<double, double, double>>{{0.0, 0.0, 0.0}, {0.3, -0.4, 0.15}, {0.5, 0.5, -0.2}}) {
     const Eigen::Isometry3d pose = camera(x, y, yaw);
     std::vector<int> ids;
     Frame f = render(Scene{}, pose, ids);
@@ -218,7 +219,8 @@ TEST_CASE("map.walls: a long low object with nothing seen behind it is no wall (
   // walls on the sofa's line (x = 1.6 in the scene's map)
   auto across = [&](const fusion::MapWalls& w) {
     int n = 0;
-    for (const fusion::MapWall& m : w.walls) n += std::abs((pose * m.a).x() - 1.6) < 0.2 && std::abs((pose * m.b).x() - 1.6) < 0.2;
+    for (const fusion::MapWall& m : w.walls)
+      n += std::abs((pose * m.a).x() - 1.6) < 0.2 && std::abs((pose * m.b).x() - 1.6) < 0.2;
     return n;
   };
   const PortValues out = h.process();
@@ -271,7 +273,7 @@ TEST_CASE("WallMap: a straight run shorter than min_length or with a long gap is
   };
   CHECK(walls_of(2.0, 10, 0).size() == 1);
   CHECK(walls_of(2.0, 10, 0)[0].length() == doctest::Approx(2.0).epsilon(0.03));
-  CHECK(walls_of(1.0, 10, 0).empty());  // min_length is 1.2 m
+  CHECK(walls_of(1.0, 10, 0).empty());         // min_length is 1.2 m
   CHECK(walls_of(2.0, 0.9, 0.2).size() == 1);  // a gap within max_gap (0.3 m)
   CHECK(walls_of(2.0, 0.9, 0.5).empty());      // two runs of ~0.9 m
   // Something seen all along behind it: the edge of a large object, not a wall.

@@ -119,7 +119,8 @@ TEST_CASE("map.walls on the simulated tour: pieces of wall and clutter dropped, 
       "    params: {max_distance: 4.5, border_margin: 0.0, max_voxels: 100000}\n"
       "    inputs: {frame: source.frame, plane: floor.plane}\n"
       "  walls: {type: map.walls, inputs: {frame: source.frame, segments: segment.segments, plane: floor.plane}}\n"
-      "  truth: {type: test.truth_kinds, inputs: {frame: source.frame, kept: walls.segments, dropped: walls.dropped}}\n";
+      "  truth: {type: test.truth_kinds, inputs: {frame: source.frame, kept: walls.segments, dropped: "
+      "walls.dropped}}\n";
   const RunSummary s = run_yaml(tmp, yaml, 2);
   REQUIRE(s.samples == 40);
   REQUIRE(s.failed == 0);
@@ -146,8 +147,9 @@ TEST_CASE("map.walls on the simulated tour: pieces of wall and clutter dropped, 
   for (const Json& w : found) {
     if (w["length"].get<double>() < 1.45) continue;
     const double ax = w["a"][0], ay = w["a"][1], bx = w["b"][0], by = w["b"][1];
-    const bool side = (std::abs(ax) < 0.15 && std::abs(bx) < 0.15) || (std::abs(ax - 6.5) < 0.15 && std::abs(bx - 6.5) < 0.15) ||
-                      (std::abs(ay) < 0.15 && std::abs(by) < 0.15) || (std::abs(ay - 5.5) < 0.15 && std::abs(by - 5.5) < 0.15);
+    const bool side =
+        (std::abs(ax) < 0.15 && std::abs(bx) < 0.15) || (std::abs(ax - 6.5) < 0.15 && std::abs(bx - 6.5) < 0.15) ||
+        (std::abs(ay) < 0.15 && std::abs(by) < 0.15) || (std::abs(ay - 5.5) < 0.15 && std::abs(by - 5.5) < 0.15);
     CHECK_MESSAGE(side, w.dump());
   }
 }
@@ -163,7 +165,9 @@ TEST_CASE("map.walls on the real living room: the chairs, the armchair and the s
   const std::string yaml =
       "pipeline: walls_real\n"
       "sources:\n"
-      "  test: {type: io.rgbd, params: {path: \"" + real + "/slambook/ch5/joinMap\", layout: slambook, fx: 518.0, "
+      "  test: {type: io.rgbd, params: {path: \"" +
+      real +
+      "/slambook/ch5/joinMap\", layout: slambook, fx: 518.0, "
       "fy: 519.0, cx: 325.5, cy: 253.5}}\n"
       "settings: {fit_source: test, run_source: test}\n"
       "nodes:\n"

@@ -41,8 +41,8 @@ inline ModelMatrix random_histograms(Eigen::Index rows, Eigen::Index bins, unsig
 }
 
 inline const std::vector<std::string>& all_metrics() {
-  static const std::vector<std::string> names{"l2",  "l1",        "chi2",             "jeffreys",        "squared_chord",
-                                              "emd", "diffusion", "diffusion_sigma1", "diffusion_sigma2"};
+  static const std::vector<std::string> names{
+      "l2", "l1", "chi2", "jeffreys", "squared_chord", "emd", "diffusion", "diffusion_sigma1", "diffusion_sigma2"};
   return names;
 }
 

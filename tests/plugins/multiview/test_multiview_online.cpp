@@ -61,11 +61,14 @@ class NoisyOracle : public Node {
       const std::uint64_t h = fnv(ctx.sample().id + "#" + std::to_string(k), seed_ * 7919 + 17);
       std::vector<float> v(labels.size());
       for (std::size_t i = 0; i < v.size(); ++i) v[i] = float(0.2 * unit(fnv(labels[i], h)));
-      std::size_t top = std::size_t(unit(h ^ 0x9e3779b97f4a7c15ull) * double(labels.size())) % std::max<std::size_t>(labels.size(), 1);
+      std::size_t top = std::size_t(unit(h ^ 0x9e3779b97f4a7c15ull) * double(labels.size())) %
+                        std::max<std::size_t>(labels.size(), 1);
       const long ti = std::find(labels.begin(), labels.end(), truth) - labels.begin();
       if (!truth.empty() && std::size_t(ti) < labels.size()) {
-        if (unit(h) < accuracy_) top = std::size_t(ti);
-        else if (top == std::size_t(ti)) top = (top + 1) % labels.size();
+        if (unit(h) < accuracy_)
+          top = std::size_t(ti);
+        else if (top == std::size_t(ti))
+          top = (top + 1) % labels.size();
       }
       if (!v.empty()) v[top] += 0.6f;
       float sum = 0;
@@ -82,7 +85,7 @@ class NoisyOracle : public Node {
 };
 
 Registry& registry() {
-  static Registry& r = [] () -> Registry& {
+  static Registry& r = []() -> Registry& {
     Registry& reg = test::plugin_registry();
     reg.node<NoisyOracle>("test.noisy_oracle");
     return reg;
@@ -93,15 +96,21 @@ Registry& registry() {
 std::string pipeline(const std::string& scale) {
   return "pipeline: multiview_sim\n"
          "sources:\n"
-         "  test: {type: io.simulator, params: {preset: online, scale: " + scale + "}}\n"
+         "  test: {type: io.simulator, params: {preset: online, scale: " +
+         scale +
+         "}}\n"
          "settings: {fit_source: test}\n"
          "nodes:\n"
          "  floor: {type: segmentation.calibrate_floor, params: {mode: fit}, inputs: {frame: source.frame}}\n"
          "  geometric: {type: segmentation.geometric, inputs: {frame: source.frame, plane: floor.plane}}\n"
-         "  classifier: {type: test.noisy_oracle, params: {accuracy: 0.5}, inputs: {frame: source.frame, segments: geometric.segments}}\n"
-         "  position: {type: multiview.position, inputs: {frame: source.frame, segments: geometric.segments, scores: classifier.scores}}\n"
-         "  sectors: {type: multiview.sectors, inputs: {frame: source.frame, segments: geometric.segments, scores: classifier.scores}}\n"
-         "  map: {type: map.semantic, inputs: {frame: source.frame, map: sectors.map, decisions: sectors.decisions, segments: geometric.segments}}\n";
+         "  classifier: {type: test.noisy_oracle, params: {accuracy: 0.5}, inputs: {frame: source.frame, segments: "
+         "geometric.segments}}\n"
+         "  position: {type: multiview.position, inputs: {frame: source.frame, segments: geometric.segments, scores: "
+         "classifier.scores}}\n"
+         "  sectors: {type: multiview.sectors, inputs: {frame: source.frame, segments: geometric.segments, scores: "
+         "classifier.scores}}\n"
+         "  map: {type: map.semantic, inputs: {frame: source.frame, map: sectors.map, decisions: sectors.decisions, "
+         "segments: geometric.segments}}\n";
 }
 
 struct Run {
@@ -139,9 +148,12 @@ void check_map_files(const Run& r, const std::string& name) {
     if (o["snapshot"].is_string()) CHECK(fs::file_size(art + "/" + o["snapshot"].get<std::string>()) > 100);
   }
   if (const char* dir = std::getenv("HOMESIGHT_FUSION_PICTURES")) {
-    fs::copy_file(art + "/semantic_map.png", std::string(dir) + "/" + name + ".png", fs::copy_options::overwrite_existing);
-    fs::copy_file(art + "/semantic_map.json", std::string(dir) + "/" + name + ".json", fs::copy_options::overwrite_existing);
-    fs::copy_file(art + "/semantic_map.svg", std::string(dir) + "/" + name + ".svg", fs::copy_options::overwrite_existing);
+    fs::copy_file(art + "/semantic_map.png", std::string(dir) + "/" + name + ".png",
+                  fs::copy_options::overwrite_existing);
+    fs::copy_file(art + "/semantic_map.json", std::string(dir) + "/" + name + ".json",
+                  fs::copy_options::overwrite_existing);
+    fs::copy_file(art + "/semantic_map.svg", std::string(dir) + "/" + name + ".svg",
+                  fs::copy_options::overwrite_existing);
   }
 }
 
@@ -159,8 +171,10 @@ TEST_CASE("online home (small): same maps for 1 and 2 threads, multi-view beats 
   CHECK(n1["position"] == n2["position"]);
   CHECK(n1["sectors"] == n2["sectors"]);
   CHECK(n1["map"] == n2["map"]);
-  CHECK(test::read_file(one.dir + "/artifacts/map/semantic_map.json") == test::read_file(two.dir + "/artifacts/map/semantic_map.json"));
-  CHECK(test::read_file(one.dir + "/artifacts/map/semantic_map.svg") == test::read_file(two.dir + "/artifacts/map/semantic_map.svg"));
+  CHECK(test::read_file(one.dir + "/artifacts/map/semantic_map.json") ==
+        test::read_file(two.dir + "/artifacts/map/semantic_map.json"));
+  CHECK(test::read_file(one.dir + "/artifacts/map/semantic_map.svg") ==
+        test::read_file(two.dir + "/artifacts/map/semantic_map.svg"));
 
   for (const char* node : {"position", "sectors"}) {
     const Json& rc = n1[node]["recall"];
@@ -179,7 +193,8 @@ TEST_CASE("online home (small): same maps for 1 and 2 threads, multi-view beats 
   check_map_files(one, "online_small");
 }
 
-TEST_CASE("online home (full): the map of 23 objects" * doctest::skip(std::getenv("HOMESIGHT_FUSION_FULL") == nullptr)) {
+TEST_CASE("online home (full): the map of 23 objects" *
+          doctest::skip(std::getenv("HOMESIGHT_FUSION_FULL") == nullptr)) {
   test::TempDir tmp("homesight-fusion-online-full");
   const Run r = run_sim(tmp, "full", 2);
   CHECK(r.summary.failed == 0);
@@ -192,7 +207,8 @@ TEST_CASE("online home (full): the map of 23 objects" * doctest::skip(std::geten
 
 TEST_CASE("pipelines/multiview_online.yaml validates: the end-to-end chain with the real classifiers") {
   const Graph g = load_graph(test::source_dir() + "/pipelines/multiview_online.yaml", test::plugin_registry());
-  for (const char* node : {"majority", "hierarchical", "combined", "position", "sectors", "map"}) CHECK(g.find_node(node) != nullptr);
+  for (const char* node : {"majority", "hierarchical", "combined", "position", "sectors", "map"})
+    CHECK(g.find_node(node) != nullptr);
   CHECK(g.find_node("sectors")->node_type->contract.concurrency() == Concurrency::Ordered);
   CHECK(g.find_node("position")->node_type->contract.concurrency() == Concurrency::Ordered);
   CHECK(g.find_node("map")->node_type->contract.concurrency() == Concurrency::Ordered);

@@ -51,20 +51,24 @@ TEST_CASE("association: two views 0.25 m apart join, 0.35 m apart do not") {
 TEST_CASE("the radius is a parameter; 3d distances count height too") {
   Rig wide("multiview.position", "association_radius: 0.4");
   wide.frame(0, 0, {{Eigen::Vector3d(2.0, 1.0, 0.4), 1000, scores(kLabels, {1, 0})}});
-  CHECK(wide.frame(0, 0, {{Eigen::Vector3d(2.35, 1.0, 0.4), 10, scores(kLabels, {1, 0})}}).get<SemanticMap>("map").objects.size() == 1);
+  CHECK(wide.frame(0, 0, {{Eigen::Vector3d(2.35, 1.0, 0.4), 10, scores(kLabels, {1, 0})}})
+            .get<SemanticMap>("map")
+            .objects.size() == 1);
   // Floor distance 0.2 m, but 0.3 m apart in height: joins on the floor, not in 3-D.
   for (const auto& [space, objects] : std::vector<std::pair<std::string, std::size_t>>{{"floor", 1}, {"3d", 2}}) {
     Rig r("multiview.position", "association_space: " + space);
     r.frame(0, 0, {{Eigen::Vector3d(2.0, 1.0, 0.2), 1000, scores(kLabels, {1, 0})}});
-    CHECK(r.frame(0, 0, {{Eigen::Vector3d(2.2, 1.0, 0.5), 1000, scores(kLabels, {1, 0})}}).get<SemanticMap>("map").objects.size() ==
-          objects);
+    CHECK(r.frame(0, 0, {{Eigen::Vector3d(2.2, 1.0, 0.5), 1000, scores(kLabels, {1, 0})}})
+              .get<SemanticMap>("map")
+              .objects.size() == objects);
   }
 }
 
 TEST_CASE("nearest object wins; candidates of one frame may start and join objects") {
   Rig r;
-  r.frame(0, 0, {{Eigen::Vector3d(2.0, 0.0, 0.4), 100, scores(kLabels, {1, 0})},
-                 {Eigen::Vector3d(2.5, 0.0, 0.4), 100, scores(kLabels, {0, 1})}});
+  r.frame(0, 0,
+          {{Eigen::Vector3d(2.0, 0.0, 0.4), 100, scores(kLabels, {1, 0})},
+           {Eigen::Vector3d(2.5, 0.0, 0.4), 100, scores(kLabels, {0, 1})}});
   const PortValues out = r.frame(0, 0, {{Eigen::Vector3d(2.3, 0.0, 0.4), 100, scores(kLabels, {0, 1})}});
   CHECK(out.get<fusion::ViewDecisions>("decisions").views[0].object == 1);  // 0.2 m from #1, 0.3 m from #0
   CHECK(out.get<SemanticMap>("map").objects.size() == 2);
@@ -95,9 +99,10 @@ TEST_CASE("point-count weighting of scores and position") {
 
 TEST_CASE("labels: arg-max, undecided on a tie, unknown when all scores are zero; new labels join the axis") {
   Rig r;
-  r.frame(0, 0, {{Eigen::Vector3d(2, 0, 0.4), 100, scores(kLabels, {0.5f, 0.5f})},
-                 {Eigen::Vector3d(4, 0, 0.4), 100, scores(kLabels, {0, 0})},
-                 {Eigen::Vector3d(6, 0, 0.4), 100, scores({"lamp"}, {1})}});
+  r.frame(0, 0,
+          {{Eigen::Vector3d(2, 0, 0.4), 100, scores(kLabels, {0.5f, 0.5f})},
+           {Eigen::Vector3d(4, 0, 0.4), 100, scores(kLabels, {0, 0})},
+           {Eigen::Vector3d(6, 0, 0.4), 100, scores({"lamp"}, {1})}});
   const SemanticMap m = r.frame(0, 0, {}).get<SemanticMap>("map");
   REQUIRE(m.objects.size() == 3);
   CHECK(m.objects[0].label == "undecided");
@@ -115,7 +120,8 @@ TEST_CASE("labels: arg-max, undecided on a tie, unknown when all scores are zero
 TEST_CASE("each sequence has its own map") {
   Rig r;
   r.frame(0, 0, {{Eigen::Vector3d(2, 0, 0.4), 100, scores(kLabels, {1, 0})}}, "a");
-  const SemanticMap b = r.frame(0, 0, {{Eigen::Vector3d(2, 0, 0.4), 100, scores(kLabels, {0, 1})}}, "b").get<SemanticMap>("map");
+  const SemanticMap b =
+      r.frame(0, 0, {{Eigen::Vector3d(2, 0, 0.4), 100, scores(kLabels, {0, 1})}}, "b").get<SemanticMap>("map");
   CHECK(b.sequence == "b");
   REQUIRE(b.objects.size() == 1);
   CHECK(b.objects[0].label == "sofa");
@@ -128,7 +134,9 @@ TEST_CASE("bad input: no pose, scores not matching the segments") {
   NodeHarness h(test::plugin_registry(), "multiview.position");
   Frame f;  // no pose
   h.sample(sample("f0"));
-  h.input("frame", Value::make(f)).input("segments", Value::make(Segments{})).input("scores", Value::make(ScoresList{}));
+  h.input("frame", Value::make(f))
+      .input("segments", Value::make(Segments{}))
+      .input("scores", Value::make(ScoresList{}));
   try {
     h.process();
     FAIL("no error");

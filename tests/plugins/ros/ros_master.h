@@ -52,7 +52,8 @@ class Child {
     if (!running()) return exit_code_;
     kill(-pid_, SIGINT);
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(grace);
-    while (running() && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    while (running() && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (running()) {
       kill(-pid_, SIGKILL);
       int status = 0;
@@ -82,7 +83,8 @@ inline int free_port() {
   a.sin_port = 0;
   socklen_t len = sizeof a;
   int port = 0;
-  if (bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 && getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0)
+  if (bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
+      getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0)
     port = ntohs(a.sin_port);
   close(fd);
   return port;

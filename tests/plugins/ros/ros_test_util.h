@@ -53,7 +53,7 @@ inline sensor_msgs::Image image_msg(const cv::Mat& m, const std::string& encodin
 }
 
 struct BagOptions {
-  double depth_offset = 0.0;  // seconds between a colour image and its depth image
+  double depth_offset = 0.0;             // seconds between a colour image and its depth image
   std::string depth_encoding = "16UC1";  // "32FC1": metres; "bad" breaks view 3's depth message
   bool tf = true;
 };
@@ -95,7 +95,8 @@ inline void write_joinmap_bag(const std::string& path, const BagOptions& o = {})
       ts.header.frame_id = "world";
       ts.child_frame_id = kCameraFrame;
       ts.transform.translation.x = tx, ts.transform.translation.y = ty, ts.transform.translation.z = tz;
-      ts.transform.rotation.x = qx, ts.transform.rotation.y = qy, ts.transform.rotation.z = qz, ts.transform.rotation.w = qw;
+      ts.transform.rotation.x = qx, ts.transform.rotation.y = qy, ts.transform.rotation.z = qz,
+      ts.transform.rotation.w = qw;
       tf.transforms.push_back(ts);
       bag.write("/tf", t, tf);
     }
@@ -126,7 +127,9 @@ inline void write_livingroom_bag_pipeline(const std::string& bag, const std::str
   homesight::test::write_file(yaml_path, yaml);
 }
 
-inline std::vector<SampleInfo> enumerate(NodeHarness& h) { return dynamic_cast<homesight::SourceNode&>(h.node()).enumerate(); }
+inline std::vector<SampleInfo> enumerate(NodeHarness& h) {
+  return dynamic_cast<homesight::SourceNode&>(h.node()).enumerate();
+}
 
 inline Frame read_one(NodeHarness& h, const SampleInfo& s) {
   h.sample(s);

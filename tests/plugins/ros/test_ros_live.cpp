@@ -45,8 +45,8 @@ bool wait_until(double seconds, F&& ready) {
 }
 
 // The tap file's values by sample id, in order.
-std::map<std::string, std::vector<Json>> tap_values(const std::string& path) {
-  std::map<std::string, std::vector<Json>> out;
+std::map<std::string, std::vector<Json> > tap_values(const std::string& path) {
+  std::map<std::string, std::vector<Json> > out;
   std::istringstream in(test::read_file(path));
   for (std::string line; std::getline(in, line);)
     if (!line.empty()) {
@@ -76,7 +76,8 @@ TEST_CASE("homesight ros refuses a pipeline without a ros.bag run source, and sa
   write_joinmap_bag(tmp / "joinMap.bag");
   write_livingroom_bag_pipeline(tmp / "joinMap.bag", tmp / "p.yaml");
   // Nobody listens on this port: the node must say so, not hang.
-  const std::string env = "ROS_MASTER_URI=http://127.0.0.1:" + std::to_string(free_port()) + " ROS_LOG_DIR='" + (tmp / "log") + "'";
+  const std::string env =
+      "ROS_MASTER_URI=http://127.0.0.1:" + std::to_string(free_port()) + " ROS_LOG_DIR='" + (tmp / "log") + "'";
   const auto none = test::run_cli({"ros", tmp / "p.yaml", "--out", tmp / "out"}, env);
   CHECK(none.exit_code == 1);
   CHECK(contains(none.err, "no ROS master at http://127.0.0.1:"));
@@ -99,8 +100,8 @@ TEST_CASE("homesight ros publishes, per frame of a replayed bag, the offline run
   write_livingroom_bag_pipeline(bag, yaml);
 
   // The offline answer, frame by frame.
-  const auto offline = test::run_cli({"run", yaml, "--out", tmp / "offline", "--no-cache", "--on-error", "abort", "--tap",
-                                      "segment.segments", "--tap", "views.map"});
+  const auto offline = test::run_cli({"run", yaml, "--out", tmp / "offline", "--no-cache", "--on-error", "abort",
+                                      "--tap", "segment.segments", "--tap", "views.map"});
   REQUIRE_MESSAGE(offline.exit_code == 0, offline.err);
   const auto segments = tap_values(tmp / "offline/taps/segment.segments.jsonl");
   const auto maps = tap_values(tmp / "offline/taps/views.map.jsonl");
@@ -117,7 +118,8 @@ TEST_CASE("homesight ros publishes, per frame of a replayed bag, the offline run
   setenv("ROS_LOG_DIR", (tmp / "ros_log").c_str(), 1);
   Child master({"roscore", "-p", std::to_string(port)}, tmp / "roscore.log");
   ros::init(ros::M_string(), "homesight_test", ros::init_options::NoSigintHandler | ros::init_options::AnonymousName);
-  REQUIRE_MESSAGE(wait_until(30, [] { return ros::master::check(); }), "roscore did not come up: " << test::read_file(tmp / "roscore.log"));
+  REQUIRE_MESSAGE(wait_until(30, [] { return ros::master::check(); }),
+                  "roscore did not come up: " << test::read_file(tmp / "roscore.log"));
 
   Received got;
   ros::NodeHandle nh;
@@ -141,10 +143,12 @@ TEST_CASE("homesight ros publishes, per frame of a replayed bag, the offline run
   const bool connected = wait_until(30, [&] {
     return (markers_sub.getNumPublishers() > 0 && objects_sub.getNumPublishers() > 0) || !node.running();
   });
-  REQUIRE_MESSAGE((connected && node.running()), "homesight ros did not start: " << test::read_file(tmp / "homesight_ros.log"));
+  REQUIRE_MESSAGE((connected && node.running()),
+                  "homesight ros did not start: " << test::read_file(tmp / "homesight_ros.log"));
 
   // rosbag play waits until every topic it publishes (images, CameraInfo, /tf) has a subscriber.
-  const std::string play = "rosbag play --quiet --wait-for-subscribers '" + bag + "' >'" + (tmp / "play.log") + "' 2>&1";
+  const std::string play =
+      "rosbag play --quiet --wait-for-subscribers '" + bag + "' >'" + (tmp / "play.log") + "' 2>&1";
   REQUIRE_MESSAGE(std::system(play.c_str()) == 0, test::read_file(tmp / "play.log"));
   const bool all = wait_until(40, [&] { return got.size(true) >= 5 && got.size(false) >= 5; });
   node.signal(SIGINT);  // how a user stops it: the run directory must be written
@@ -196,7 +200,9 @@ TEST_CASE("homesight ros publishes, per frame of a replayed bag, the offline run
       CHECK(boxes[i]->header.frame_id == kCameraFrame);
       CHECK(texts[i]->text.rfind("unknown ", 0) == 0);
       for (int d = 0; d < 3; ++d) {
-        const double c = d == 0 ? texts[i]->pose.position.x : d == 1 ? texts[i]->pose.position.y : texts[i]->pose.position.z;
+        const double c = d == 0   ? texts[i]->pose.position.x
+                         : d == 1 ? texts[i]->pose.position.y
+                                  : texts[i]->pose.position.z;
         CHECK(c == doctest::Approx(cands[i]["centroid"][d].get<double>()).epsilon(1e-6));
       }
       CHECK(boxes[i]->scale.x > 0);

@@ -21,7 +21,7 @@ namespace {
 
 // A 4x1 cloud: two candidates of two points each, the second with a NaN point.
 Frame tiny_frame() {
-  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZRGBA>>();
+  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZRGBA> >();
   auto add = [&](float x, float y, float z) {
     pcl::PointXYZRGBA p;
     p.x = x, p.y = y, p.z = z;

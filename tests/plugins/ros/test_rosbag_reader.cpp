@@ -120,7 +120,8 @@ TEST_CASE("ros.bag gives io.rgbd's frames and poses on the same images") {
 
   SUBCASE("without world_frame there are no poses") {
     NodeHarness r(registry(), "ros.bag",
-                  std::string("{path: '") + bag + "', color_topic: " + kColor + ", depth_topic: " + kDepth + ", info_topic: " + kInfo + "}");
+                  std::string("{path: '") + bag + "', color_topic: " + kColor + ", depth_topic: " + kDepth +
+                      ", info_topic: " + kInfo + "}");
     const auto s = enumerate(r);
     CHECK_FALSE(read_one(r, s[0]).has_pose);
   }
@@ -137,7 +138,8 @@ TEST_CASE("ros.bag: unknown topics are config errors listing the bag's topics; b
 
   {
     NodeHarness r(registry(), "ros.bag",
-                  std::string("{path: '") + bag + "', color_topic: /camera/rgb/image_raw, depth_topic: " + kDepth + ", info_topic: " + kInfo + "}");
+                  std::string("{path: '") + bag + "', color_topic: /camera/rgb/image_raw, depth_topic: " + kDepth +
+                      ", info_topic: " + kInfo + "}");
     const Error e = error_of([&] { enumerate(r); });
     CHECK(e.category() == ErrorCategory::Config);
     CHECK(e.param() == "color_topic");
@@ -147,7 +149,8 @@ TEST_CASE("ros.bag: unknown topics are config errors listing the bag's topics; b
   }
   {
     NodeHarness r(registry(), "ros.bag",
-                  std::string("{path: '") + bag + "', color_topic: " + kInfo + ", depth_topic: " + kDepth + ", info_topic: " + kInfo + "}");
+                  std::string("{path: '") + bag + "', color_topic: " + kInfo + ", depth_topic: " + kDepth +
+                      ", info_topic: " + kInfo + "}");
     const Error e = error_of([&] { enumerate(r); });
     CHECK(e.category() == ErrorCategory::Config);
     CHECK(contains(e.what(), "is sensor_msgs/CameraInfo, not sensor_msgs/Image"));
@@ -286,7 +289,8 @@ TEST_CASE("ros.bag interpolates /tf and odometry at the image stamp; PointCloud2
   }
   {
     // The camera 0.3 m above the base, looking along the base's x axis.
-    NodeHarness r(registry(), "ros.bag", "{" + images + ", odom_topic: /odom, mounting: [0, 0, 0.3, -0.5, 0.5, -0.5, 0.5]}");
+    NodeHarness r(registry(), "ros.bag",
+                  "{" + images + ", odom_topic: /odom, mounting: [0, 0, 0.3, -0.5, 0.5, -0.5, 0.5]}");
     const auto s = enumerate(r);
     const Frame f = read_one(r, s[0]);
     REQUIRE(f.has_pose);
@@ -303,7 +307,8 @@ TEST_CASE("ros.bag interpolates /tf and odometry at the image stamp; PointCloud2
     CHECK(z.y() == doctest::Approx(std::sin(M_PI / 4)));
   }
   {
-    NodeHarness r(registry(), "ros.bag", std::string("{path: '") + bag + "', cloud_topic: /camera/points, info_topic: " + kInfo + "}");
+    NodeHarness r(registry(), "ros.bag",
+                  std::string("{path: '") + bag + "', cloud_topic: /camera/points, info_topic: " + kInfo + "}");
     const auto s = enumerate(r);
     REQUIRE(s.size() == 1);
     const Frame f = read_one(r, s[0]);

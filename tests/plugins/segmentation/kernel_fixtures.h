@@ -19,15 +19,32 @@ inline std::vector<pcl::PointXYZRGBA> kernel_points(std::size_t n, unsigned seed
   for (auto& p : out) {
     p.x = xy(rng), p.y = xy(rng), p.z = z(rng);
     switch (kind(rng)) {
-      case 0: p.x = p.y = p.z = nan; break;  // a Kinect hole
-      case 1: p.x = nan; break;
-      case 2: p.y = inf; break;
-      case 3: p.z = -inf; break;
-      case 4: p.z = inf; break;
-      case 5: p.z = zmax; break;  // on the limit: kept
-      case 6: p.z = 0.f; break;   // not in front of the camera
-      case 7: p.z = -0.f; break;
-      default: break;
+      case 0:
+        p.x = p.y = p.z = nan;
+        break;  // a Kinect hole
+      case 1:
+        p.x = nan;
+        break;
+      case 2:
+        p.y = inf;
+        break;
+      case 3:
+        p.z = -inf;
+        break;
+      case 4:
+        p.z = inf;
+        break;
+      case 5:
+        p.z = zmax;
+        break;  // on the limit: kept
+      case 6:
+        p.z = 0.f;
+        break;  // not in front of the camera
+      case 7:
+        p.z = -0.f;
+        break;
+      default:
+        break;
     }
   }
   return out;

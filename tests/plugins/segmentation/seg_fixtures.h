@@ -51,8 +51,8 @@ struct Scene {
   double camera_height = 1.0;
   double pitch = 15.0 * M_PI / 180.0;  // down
   bool floor = true;
-  std::optional<double> back_wall;   // plane Z = value
-  std::optional<double> side_wall;   // plane X = value
+  std::optional<double> back_wall;  // plane Z = value
+  std::optional<double> side_wall;  // plane X = value
   std::vector<Box> boxes;
   int width = 640, height = 480;
   double hole_fraction = 0.0;  // share of pixels in NaN holes (3x3 blocks)
@@ -70,7 +70,8 @@ inline Plane floor_plane(const Scene& s) {
 
 inline Frame render(const Scene& s) {
   const Intrinsics k;
-  const Eigen::Vector3d ex(1, 0, 0), ey(0, -std::cos(s.pitch), -std::sin(s.pitch)), ez(0, -std::sin(s.pitch), std::cos(s.pitch));
+  const Eigen::Vector3d ex(1, 0, 0), ey(0, -std::cos(s.pitch), -std::sin(s.pitch)),
+      ez(0, -std::sin(s.pitch), std::cos(s.pitch));
   const Eigen::Vector3d origin(0, s.camera_height, 0);
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGBA>>(s.width, s.height);
   cloud->is_dense = false;
@@ -182,7 +183,8 @@ struct ChainStages {
   Segments voxels, projected, clusters;
   Outcome out;
 };
-inline ChainStages run_chain(const Frame& frame, const Plane& calibrated, std::map<std::string, std::string> params = {}) {
+inline ChainStages run_chain(const Frame& frame, const Plane& calibrated,
+                             std::map<std::string, std::string> params = {}) {
   ChainStages st;
   const Value fv = Value::make(frame);
   auto timing = [&](const PortValues& pv) { st.out.timings.push_back(pv.get<Timing>("timing")); };
@@ -192,15 +194,17 @@ inline ChainStages run_chain(const Frame& frame, const Plane& calibrated, std::m
   auto n = run_node("segmentation.normals", {{"frame", fv}, {"indices", d.get("indices")}}, params["normals"]);
   timing(n);
   st.normals = n.get<Normals>("normals");
-  auto fl = run_node("segmentation.floor_removal",
-                     {{"frame", fv}, {"plane", Value::make(calibrated)}, {"normals", n.get("normals")}, {"indices", d.get("indices")}},
-                     params["floor_removal"]);
+  auto fl = run_node(
+      "segmentation.floor_removal",
+      {{"frame", fv}, {"plane", Value::make(calibrated)}, {"normals", n.get("normals")}, {"indices", d.get("indices")}},
+      params["floor_removal"]);
   timing(fl);
   st.floor = fl.get<Indices>("floor");
   st.after_floor = fl.get<Indices>("indices");
   st.out.plane = fl.get<Plane>("plane");
-  auto w = run_node("segmentation.wall_removal", {{"frame", fv}, {"indices", fl.get("indices")}, {"plane", fl.get("plane")}},
-                    params["wall_removal"]);
+  auto w =
+      run_node("segmentation.wall_removal", {{"frame", fv}, {"indices", fl.get("indices")}, {"plane", fl.get("plane")}},
+               params["wall_removal"]);
   timing(w);
   st.walls = w.get<Indices>("walls");
   st.after_walls = w.get<Indices>("indices");
@@ -210,7 +214,8 @@ inline ChainStages run_chain(const Frame& frame, const Plane& calibrated, std::m
   auto pr = run_node("segmentation.project_to_floor", {{"voxels", vg.get("voxels")}, {"plane", fl.get("plane")}});
   timing(pr);
   st.projected = pr.get<Segments>("projected");
-  auto cl = run_node("segmentation.cluster", {{"projected", pr.get("projected")}, {"plane", fl.get("plane")}}, params["cluster"]);
+  auto cl = run_node("segmentation.cluster", {{"projected", pr.get("projected")}, {"plane", fl.get("plane")}},
+                     params["cluster"]);
   timing(cl);
   st.clusters = cl.get<Segments>("clusters");
   auto rj = run_node("segmentation.reject",
@@ -229,7 +234,8 @@ inline ChainStages run_chain(const Frame& frame, const Plane& calibrated, std::m
 }
 
 // A composite segmenter (segmentation.geometric, .pcl_stock, .pcl_organized).
-inline Outcome run_segmenter(const std::string& type, const Frame& frame, const Plane& calibrated, const std::string& params = "") {
+inline Outcome run_segmenter(const std::string& type, const Frame& frame, const Plane& calibrated,
+                             const std::string& params = "") {
   auto pv = run_node(type, {{"frame", Value::make(frame)}, {"plane", Value::make(calibrated)}}, params);
   Outcome o;
   o.kept = pv.get<Segments>("segments");
@@ -256,7 +262,8 @@ inline std::size_t count_label(const LabelImage& img, std::uint8_t code) {
 inline double recall_of(const Frame& f, const LabelImage& img, PixelClass cls, std::uint8_t code) {
   std::size_t gt = 0, hit = 0;
   for (std::size_t i = 0; i < img.labels.size(); ++i)
-    if (f.class_labels[i] == std::uint8_t(cls) && std::isfinite(f.cloud->points[i].z)) gt++, hit += img.labels[i] == code;
+    if (f.class_labels[i] == std::uint8_t(cls) && std::isfinite(f.cloud->points[i].z))
+      gt++, hit += img.labels[i] == code;
   return gt ? double(hit) / double(gt) : 0.0;
 }
 

@@ -80,10 +80,12 @@ TEST_CASE("given: the coefficients are used, normalised and turned towards the c
   CHECK((p.coefficients - Eigen::Vector4f(0, -1, 0, 1)).norm() < 1e-6f);
   CHECK_THROWS_WITH_AS(NodeHarness(registry(), "segmentation.calibrate_floor", "mode: given"),
                        doctest::Contains("coefficients"), Error);
-  CHECK_THROWS_WITH_AS(NodeHarness(registry(), "segmentation.calibrate_floor", "mode: given\ncoefficients: [0, 0, 0, 1]"),
-                       doctest::Contains("non-zero normal"), Error);
-  CHECK_THROWS_WITH_AS(NodeHarness(registry(), "segmentation.calibrate_floor", "mode: auto\ncoefficients: [0, 1, 0, 1]"),
-                       doctest::Contains("only read in mode 'given'"), Error);
+  CHECK_THROWS_WITH_AS(
+      NodeHarness(registry(), "segmentation.calibrate_floor", "mode: given\ncoefficients: [0, 0, 0, 1]"),
+      doctest::Contains("non-zero normal"), Error);
+  CHECK_THROWS_WITH_AS(
+      NodeHarness(registry(), "segmentation.calibrate_floor", "mode: auto\ncoefficients: [0, 1, 0, 1]"),
+      doctest::Contains("only read in mode 'given'"), Error);
   CHECK_THROWS_AS(NodeHarness(registry(), "segmentation.calibrate_floor", "mode: guess"), ConfigErrors);
 }
 
@@ -123,7 +125,8 @@ TEST_CASE("auto on the real scans: the carpet, lowest of the horizontal planes")
     const char* name;
     float height;  // camera above the floor, from a RANSAC over the whole scan
   };
-  for (const Expect e : {Expect{"milk_cartoon_all_small_clorox.pcd", 0.47f}, Expect{"region_growing_rgb_tutorial.pcd", 0.80f}}) {
+  for (const Expect e :
+       {Expect{"milk_cartoon_all_small_clorox.pcd", 0.47f}, Expect{"region_growing_rgb_tutorial.pcd", 0.80f}}) {
     INFO(std::string(e.name));
     auto f = load_real(e.name);
     if (!f) continue;

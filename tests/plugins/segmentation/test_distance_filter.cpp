@@ -17,7 +17,8 @@ Indices filter(const Frame& f, const std::string& params = "") {
 
 TEST_CASE("keeps measured points up to max_distance along z, in index order") {
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  const Frame f = cloud_frame({at(0, 0, 1), at(0, 0, 3.0f), at(0, 0, 3.01f), at(nan, nan, nan), at(5, 0, 2.9f), at(0, 0, 0.5f)}, 3, 2);
+  const Frame f = cloud_frame(
+      {at(0, 0, 1), at(0, 0, 3.0f), at(0, 0, 3.01f), at(nan, nan, nan), at(5, 0, 2.9f), at(0, 0, 0.5f)}, 3, 2);
   CHECK(filter(f).indices == std::vector<int>{0, 1, 4, 5});
   CHECK(filter(f, "max_distance: 1.0").indices == std::vector<int>{0, 5});
 }
@@ -39,8 +40,9 @@ TEST_CASE("empty and all-NaN clouds give no points; a frame without a cloud is r
 }
 
 TEST_CASE("a negative range is refused at configuration") {
-  CHECK_THROWS_AS(run_node("segmentation.distance_filter", {{"frame", Value::make(cloud_frame({}, 0, 0))}}, "max_distance: -1"),
-                  ConfigErrors);
+  CHECK_THROWS_AS(
+      run_node("segmentation.distance_filter", {{"frame", Value::make(cloud_frame({}, 0, 0))}}, "max_distance: -1"),
+      ConfigErrors);
 }
 
 TEST_CASE("the simulator-like room: the far part of the floor is out of range") {

@@ -17,7 +17,10 @@ FloorOut remove_floor(const Frame& f, const Plane& calibrated, const std::string
   auto d = run_node("segmentation.distance_filter", {{"frame", fv}});
   auto n = run_node("segmentation.normals", {{"frame", fv}, {"indices", d.get("indices")}});
   NodeHarness h(registry(), "segmentation.floor_removal", params);
-  h.input("frame", fv).input("plane", Value::make(calibrated)).input("normals", n.get("normals")).input("indices", d.get("indices"));
+  h.input("frame", fv)
+      .input("plane", Value::make(calibrated))
+      .input("normals", n.get("normals"))
+      .input("indices", d.get("indices"));
   auto out = h.process();
   return {out.get<Indices>("indices"), out.get<Indices>("floor"), out.get<Plane>("plane"), h.node().report()};
 }
@@ -42,7 +45,8 @@ TEST_CASE("a slightly wrong calibration is corrected by PCA over the visible flo
   CHECK(out.report["warnings"].empty());
   // Every floor pixel is floor; nothing of the boxes (their bottom 3.5 cm aside) or the wall is.
   std::size_t floor_truth = 0, wrong = 0;
-  for (std::size_t i = 0; i < f.class_labels.size(); ++i) floor_truth += f.class_labels[i] == std::uint8_t(PixelClass::Floor) && (*f.cloud)[i].z <= 3.0f;
+  for (std::size_t i = 0; i < f.class_labels.size(); ++i)
+    floor_truth += f.class_labels[i] == std::uint8_t(PixelClass::Floor) && (*f.cloud)[i].z <= 3.0f;
   for (int i : out.floor.indices) wrong += f.class_labels[std::size_t(i)] == std::uint8_t(PixelClass::Wall);
   CHECK(out.floor.indices.size() >= floor_truth);
   CHECK(wrong < 6000);  // the wall's bottom 3.5 cm: ~7 rows at 2.5 m
@@ -79,7 +83,8 @@ TEST_CASE("points below the floor are floor, points above max_height are removed
   std::size_t high_truth = 0;
   for (std::size_t i = 0; i < f.cloud->size(); ++i) {
     const auto& p = (*f.cloud)[i];
-    if (std::isfinite(p.z) && p.z <= 3.0f && floor_plane(s).coefficients.dot(p.getVector4fMap()) > 2.0f + 0.01f) ++high_truth;
+    if (std::isfinite(p.z) && p.z <= 3.0f && floor_plane(s).coefficients.dot(p.getVector4fMap()) > 2.0f + 0.01f)
+      ++high_truth;
   }
   REQUIRE(high_truth > 500);
   std::size_t high_left = 0;
@@ -111,7 +116,8 @@ TEST_CASE("normals of another frame are refused") {
   const Frame f = render(Scene{});
   const Frame small = cloud_frame(std::vector<pcl::PointXYZRGBA>(4), 2, 2);
   auto n = run_node("segmentation.normals", {{"frame", Value::make(small)}});
-  CHECK_THROWS_WITH_AS(run_node("segmentation.floor_removal",
-                                {{"frame", Value::make(f)}, {"plane", Value::make(floor_plane(Scene{}))}, {"normals", n.get("normals")}}),
+  CHECK_THROWS_WITH_AS(run_node("segmentation.floor_removal", {{"frame", Value::make(f)},
+                                                               {"plane", Value::make(floor_plane(Scene{}))},
+                                                               {"normals", n.get("normals")}}),
                        doctest::Contains("do not match"), Error);
 }

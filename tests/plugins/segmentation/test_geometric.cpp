@@ -78,9 +78,13 @@ TEST_CASE("the composite node and the chain of nodes agree") {
   SUBCASE("non-default parameters reach both alike") {
     const Scene scene = room_scene();
     const Frame f = render(scene);
-    const Outcome c = run_segmenter("segmentation.geometric", f, floor_plane(scene), "max_distance: 2.0\nmin_voxels: 300\nvoxel_size: 0.03");
-    const Outcome ch =
-        run_chain(f, floor_plane(scene), {{"distance_filter", "max_distance: 2.0"}, {"reject", "min_voxels: 300"}, {"voxel_grid", "voxel_size: 0.03"}}).out;
+    const Outcome c = run_segmenter("segmentation.geometric", f, floor_plane(scene),
+                                    "max_distance: 2.0\nmin_voxels: 300\nvoxel_size: 0.03");
+    const Outcome ch = run_chain(f, floor_plane(scene),
+                                 {{"distance_filter", "max_distance: 2.0"},
+                                  {"reject", "min_voxels: 300"},
+                                  {"voxel_grid", "voxel_size: 0.03"}})
+                           .out;
     check_same(c, ch);
     CHECK(count_label(c.labels, 5) > 0);
   }
@@ -126,7 +130,7 @@ Json geometric_report(const Frame& f, const Plane& p) {
 TEST_CASE("no floor visible: the calibrated plane is used, and the report says so") {
   Scene s;
   s.pitch = -5.0 * M_PI / 180.0;  // looking up a little at a wall 1.5 m away: no floor in view,
-  s.back_wall = 1.5;               // and the wall's top stays below the 2 m limit
+  s.back_wall = 1.5;              // and the wall's top stays below the 2 m limit
   const Frame f = render(s);
   REQUIRE(count_label(LabelImage{640, 480, f.class_labels}, std::uint8_t(PixelClass::Floor)) == 0);
   const Outcome o = run_segmenter("segmentation.geometric", f, floor_plane(s));
@@ -190,7 +194,8 @@ TEST_CASE("an unorganized cloud: candidates without the border rule, and warning
   CHECK(warned(r, "unorganized cloud: no integral-image normals"));
   check_same(o, run_chain(g, floor_plane(s)).out);
   CHECK(run_segmenter("segmentation.pcl_stock", g, floor_plane(s)).kept.size() == 3);
-  CHECK_THROWS_WITH_AS(run_segmenter("segmentation.pcl_organized", g, floor_plane(s)), doctest::Contains("organized cloud"), Error);
+  CHECK_THROWS_WITH_AS(run_segmenter("segmentation.pcl_organized", g, floor_plane(s)),
+                       doctest::Contains("organized cloud"), Error);
 }
 
 TEST_CASE("a frame that is one huge object") {
@@ -227,10 +232,10 @@ TEST_CASE("no floor known at all (auto found none): floor removal skipped, said 
 TEST_CASE("every parameter default is Table 4.1's, cited in its doc") {
   const auto& c = registry().find_node("segmentation.geometric")->contract;
   const std::map<std::string, double> table = {
-      {"max_distance", 3.0},     {"depth_change_factor", 0.02}, {"normal_smoothing", 10},  {"floor_band", 0.05},
-      {"floor_normal_dot", 0.98}, {"floor_min_points", 25000},   {"floor_margin", 0.035},   {"max_height", 2.0},
-      {"wall_threshold", 0.05},   {"wall_min_points", 50000},    {"wall_max_dot", 0.05},    {"voxel_size", 0.02},
-      {"cluster_tolerance", 0.05}, {"min_voxels", 100},          {"max_voxels", 10000},     {"border_margin", 0.10}};
+      {"max_distance", 3.0},       {"depth_change_factor", 0.02}, {"normal_smoothing", 10}, {"floor_band", 0.05},
+      {"floor_normal_dot", 0.98},  {"floor_min_points", 25000},   {"floor_margin", 0.035},  {"max_height", 2.0},
+      {"wall_threshold", 0.05},    {"wall_min_points", 50000},    {"wall_max_dot", 0.05},   {"voxel_size", 0.02},
+      {"cluster_tolerance", 0.05}, {"min_voxels", 100},           {"max_voxels", 10000},    {"border_margin", 0.10}};
   for (const auto& [name, value] : table) {
     INFO(std::string(name));
     const ParamSpec* p = c.find_param(name);
@@ -239,7 +244,8 @@ TEST_CASE("every parameter default is Table 4.1's, cited in its doc") {
     CHECK(p->doc.find("Table 4.1") != std::string::npos);
   }
   // The chain nodes declare the same parameters.
-  for (const char* node : {"distance_filter", "normals", "floor_removal", "wall_removal", "voxel_grid", "cluster", "reject"})
+  for (const char* node :
+       {"distance_filter", "normals", "floor_removal", "wall_removal", "voxel_grid", "cluster", "reject"})
     for (const auto& p : registry().find_node(std::string("segmentation.") + node)->contract.params()) {
       CAPTURE(p.name);
       const ParamSpec* q = c.find_param(p.name);

@@ -14,7 +14,8 @@ TEST_CASE("floor_split_marks equals its scalar reference") {
   const auto points = segtest::kernel_points(4096 + 21, 12, 3.f);
   std::mt19937 rng(13);
   std::vector<std::uint8_t> mark(points.size()), labels(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) mark[i] = std::uint8_t(rng() % 3), labels[i] = std::uint8_t(rng() % 6);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    mark[i] = std::uint8_t(rng() % 3), labels[i] = std::uint8_t(rng() % 6);
   const float inf = std::numeric_limits<float>::infinity();
   struct Limits {
     PlaneF plane;

@@ -33,10 +33,10 @@ TEST_CASE("range_band_marks equals its scalar reference") {
 TEST_CASE("range_band_marks: the codes of each kind of point") {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   std::vector<pcl::PointXYZRGBA> p(4);
-  p[0].x = p[0].y = p[0].z = nan;               // invalid
-  p[1].x = 0, p[1].y = 0, p[1].z = 5;           // too far
-  p[2].x = 0, p[2].y = 1, p[2].z = 2;           // in range, on the floor y = 1
-  p[3].x = 0, p[3].y = 0, p[3].z = 2;           // in range, 1 m above it
+  p[0].x = p[0].y = p[0].z = nan;      // invalid
+  p[1].x = 0, p[1].y = 0, p[1].z = 5;  // too far
+  p[2].x = 0, p[2].y = 1, p[2].z = 2;  // in range, on the floor y = 1
+  p[3].x = 0, p[3].y = 0, p[3].z = 2;  // in range, 1 m above it
   std::uint8_t m[4], l[4];
   const RangeCounts c = range_band_marks(p.data(), 4, 3.f, PlaneF{0, -1, 0, 1}, 0.1f, m, l);
   CHECK(c.in_range == 2);

@@ -20,7 +20,7 @@ TEST_CASE("row_normals equals normal_of") {
     w.h = Float4{d(rng), d(rng), d(rng), float(rng() % 5)};
     w.v = Float4{d(rng), d(rng), d(rng), float(rng() % 5)};
     if (kind(rng) == 0) w.h = Float4{0.f, 0.f, 0.f, 0.f};  // no difference in a window
-    if (kind(rng) == 0) w.v = w.h;                          // parallel: no normal
+    if (kind(rng) == 0) w.v = w.h;                         // parallel: no normal
     return w;
   };
   std::vector<NormalWindow> prefix(W + k + 1), carry(W + k);
@@ -39,7 +39,8 @@ TEST_CASE("row_normals equals normal_of") {
     for (int j = 0; j < n; ++j) {
       float rx, ry, rz;
       bool rok;
-      IntegralNormals::normal_of(row.at(cols[std::size_t(j)]), points[std::size_t(cols[std::size_t(j)])], rx, ry, rz, rok);
+      IntegralNormals::normal_of(row.at(cols[std::size_t(j)]), points[std::size_t(cols[std::size_t(j)])], rx, ry, rz,
+                                 rok);
       CHECK(bool(ok[std::size_t(j)]) == rok);
       CHECK(segtest::same_bits(nx[std::size_t(j)], rx));
       CHECK(segtest::same_bits(ny[std::size_t(j)], ry));

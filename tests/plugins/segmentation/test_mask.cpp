@@ -130,7 +130,8 @@ TEST_CASE("segmentation.mask: no instance image for source labels, a mismatched 
 }
 
 TEST_CASE("segmentation.mask on io.washington_rgbd crops: the object mask's measured points") {
-  NodeHarness reader(registry(), "io.washington_rgbd", "path: '" + test::source_dir() + "/tests/fixtures/io/washington'");
+  NodeHarness reader(registry(), "io.washington_rgbd",
+                     "path: '" + test::source_dir() + "/tests/fixtures/io/washington'");
   auto& source = dynamic_cast<SourceNode&>(reader.node());
   std::size_t frames = 0;
   for (const SampleInfo& s : source.enumerate()) {
@@ -170,8 +171,8 @@ TEST_CASE("segmentation.mask + segmentation.normals on the real Washington crops
     // The object stands ~0.7 m from the camera.
     CHECK(seg[0].centroid.norm() > 0.5f);
     CHECK(seg[0].centroid.norm() < 1.0f);
-    const Normals n =
-        run_node("segmentation.normals", {{"frame", Value::make(f)}, {"segments", m.get("segments")}}).get<Normals>("normals");
+    const Normals n = run_node("segmentation.normals", {{"frame", Value::make(f)}, {"segments", m.get("segments")}})
+                          .get<Normals>("normals");
     for (int i : seg[0].indices) {
       ++points;
       with_normal += std::isfinite((*n.normals)[std::size_t(i)].normal_x);

@@ -124,8 +124,8 @@ TEST_CASE("points outside the given indices take no part and get no normal") {
   Indices keep;
   for (int i = 0; i < int(f.cloud->size()); ++i)
     if (std::isfinite((*f.cloud)[std::size_t(i)].z) && (*f.cloud)[std::size_t(i)].z < 2.0f) keep.indices.push_back(i);
-  const Normals n =
-      run_node("segmentation.normals", {{"frame", Value::make(f)}, {"indices", Value::make(keep)}}).get<Normals>("normals");
+  const Normals n = run_node("segmentation.normals", {{"frame", Value::make(f)}, {"indices", Value::make(keep)}})
+                        .get<Normals>("normals");
   std::size_t outside_with = 0, inside_with = 0;
   std::vector<char> in(f.cloud->size(), 0);
   for (int i : keep.indices) in[std::size_t(i)] = 1;
@@ -197,7 +197,8 @@ Segments test_segments(const Frame& f) {
 
 }  // namespace
 
-TEST_CASE("normals of segments only: the segments' points get the whole-frame normals bit for bit, no other point any") {
+TEST_CASE(
+    "normals of segments only: the segments' points get the whole-frame normals bit for bit, no other point any") {
   std::vector<Frame> frames{render(Scene{})};
   for (const char* name : {"milk_cartoon_all_small_clorox.pcd", "region_growing_rgb_tutorial.pcd"})
     if (auto f = load_real(name)) frames.push_back(*f);
@@ -226,7 +227,9 @@ TEST_CASE("normals of segments only: the segments' points get the whole-frame no
   }
 }
 
-TEST_CASE("normals of small segments anywhere (image edges, block edges, any smoothing) are the whole-frame ones bit for bit") {
+TEST_CASE(
+    "normals of small segments anywhere (image edges, block edges, any smoothing) are the whole-frame ones bit for "
+    "bit") {
   // A scan of a segment computes only the columns its windows reach, its prefix sums restarting
   // on fixed column blocks: boxes at the image's sides and across block boundaries, with
   // windows smaller and larger than a block.
@@ -234,7 +237,8 @@ TEST_CASE("normals of small segments anywhere (image edges, block edges, any smo
   if (auto f = load_real("milk_cartoon_all_small_clorox.pcd")) frames.push_back(*f);
   std::mt19937 rng(7);
   for (const Frame& f : frames)
-    for (const char* smoothing : {"normal_smoothing: 10", "normal_smoothing: 3", "normal_smoothing: 33", "normal_smoothing: 70"}) {
+    for (const char* smoothing :
+         {"normal_smoothing: 10", "normal_smoothing: 3", "normal_smoothing: 33", "normal_smoothing: 70"}) {
       CAPTURE(smoothing);
       const int W = int(f.cloud->width), H = int(f.cloud->height);
       Segments segs;
@@ -250,7 +254,8 @@ TEST_CASE("normals of small segments anywhere (image edges, block edges, any smo
         const int u0 = int(rng() % unsigned(W - 1)), v0 = int(rng() % unsigned(H - 1));
         box(u0, std::min(W, u0 + 1 + int(rng() % 40)), v0, std::min(H, v0 + 1 + int(rng() % 20)));
       }
-      const Normals all = run_node("segmentation.normals", {{"frame", Value::make(f)}}, smoothing).get<Normals>("normals");
+      const Normals all =
+          run_node("segmentation.normals", {{"frame", Value::make(f)}}, smoothing).get<Normals>("normals");
       const Normals some =
           run_node("segmentation.normals", {{"frame", Value::make(f)}, {"segments", Value::make(segs)}}, smoothing)
               .get<Normals>("normals");
@@ -282,22 +287,25 @@ TEST_CASE("recycled output clouds hold nothing of earlier frames: NaN outside th
         if (std::isfinite((*f.cloud)[std::size_t(v * W + u)].z)) out[0].indices.push_back(v * W + u);
     return out;
   };
-  const std::vector<Segments> frames{test_segments(f), box(10, 200, 300, 420), Segments{}, box(500, 630, 20, 200),
-                                     test_segments(f), box(10, 200, 300, 420)};
+  const std::vector<Segments> frames{test_segments(f),       box(10, 200, 300, 420), Segments{},
+                                     box(500, 630, 20, 200), test_segments(f),       box(10, 200, 300, 420)};
   for (int round = 0; round < 3; ++round)
     for (const Segments& segs : frames) {
       const bool whole = segs.empty() && round == 1;  // once, the whole frame (no segments input)
-      const Normals got = whole ? normals_of(f)
-                                : run_node("segmentation.normals", {{"frame", Value::make(f)}, {"segments", Value::make(segs)}})
-                                      .get<Normals>("normals");
+      const Normals got =
+          whole ? normals_of(f)
+                : run_node("segmentation.normals", {{"frame", Value::make(f)}, {"segments", Value::make(segs)}})
+                      .get<Normals>("normals");
       std::vector<char> in(f.cloud->size(), whole ? 1 : 0);
       for (const Segment& s : segs)
         for (int i : s.indices) in[std::size_t(i)] = 1;
       std::size_t stray = 0, differ = 0;
       for (std::size_t i = 0; i < f.cloud->size(); ++i) {
         const auto &a = (*all.normals)[i], &b = (*got.normals)[i];
-        if (!in[i]) stray += std::isfinite(b.normal_x) || std::isfinite(b.curvature);
-        else differ += std::memcmp(a.normal, b.normal, 3 * sizeof(float)) != 0 && std::isfinite(a.normal_x);
+        if (!in[i])
+          stray += std::isfinite(b.normal_x) || std::isfinite(b.curvature);
+        else
+          differ += std::memcmp(a.normal, b.normal, 3 * sizeof(float)) != 0 && std::isfinite(a.normal_x);
       }
       CHECK(stray == 0);
       CHECK(differ == 0);
@@ -310,8 +318,9 @@ TEST_CASE("segments from another frame are refused with a clear message; no segm
   bad[0].indices = {10, int(f.cloud->size()) + 5};
   CHECK_THROWS_WITH_AS(run_node("segmentation.normals", {{"frame", Value::make(f)}, {"segments", Value::make(bad)}}),
                        doctest::Contains("outside the frame"), Error);
-  const Normals none = run_node("segmentation.normals", {{"frame", Value::make(f)}, {"segments", Value::make(Segments{})}})
-                           .get<Normals>("normals");
+  const Normals none =
+      run_node("segmentation.normals", {{"frame", Value::make(f)}, {"segments", Value::make(Segments{})}})
+          .get<Normals>("normals");
   REQUIRE(none.normals->size() == f.cloud->size());
   std::size_t with = 0;
   for (const auto& n : none.normals->points) with += std::isfinite(n.normal_x);

@@ -51,7 +51,8 @@ TEST_CASE("washington.yaml: mask candidates, knn per feature fused and the MLP; 
     const Json& r = nodes[rec];
     CHECK(r["views"] == s.samples);
     CHECK(r["background"] == 0);
-    for (const char* key : {"recall", "strict_recall", "ties", "unknown", "per_object", "confusion"}) CHECK(r.contains(key));
+    for (const char* key : {"recall", "strict_recall", "ties", "unknown", "per_object", "confusion"})
+      CHECK(r.contains(key));
     const double strict = r["strict_recall"].get<double>();
     MESSAGE(std::string(rec) << ": strict recall " << strict << ", recall " << r["recall"].get<double>());
     best = std::max(best, strict);

@@ -106,8 +106,8 @@ TEST_CASE("the CLI runs segment_scan.yaml") {
   const std::string real = test::real_data_dir();
   if (real.empty()) return;
   test::TempDir tmp("homesight-segment-scan-cli");
-  const auto r = test::run_cli({"run", pipeline("segment_scan.yaml"), "--var", "input=" + real + "/pcl/region_growing_rgb_tutorial.pcd",
-                                "--out", tmp / "run"});
+  const auto r = test::run_cli({"run", pipeline("segment_scan.yaml"), "--var",
+                                "input=" + real + "/pcl/region_growing_rgb_tutorial.pcd", "--out", tmp / "run"});
   CHECK_MESSAGE(r.exit_code == 0, r.err);
   CHECK(fs::exists(tmp / "run/labels/region_growing_rgb_tutorial.png"));
   CHECK(fs::exists(tmp / "run/results.json"));

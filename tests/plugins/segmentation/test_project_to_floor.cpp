@@ -11,8 +11,9 @@ TEST_CASE("centroids land on the floor plane along its normal; indices are untou
   voxels[1].centroid = Eigen::Vector3f(-0.4f, 0.9f, 2.0f);
   voxels[2].centroid = Eigen::Vector3f(0.0f, -0.3f, 1.0f);
   voxels[1].indices = {4, 7};
-  const Segments out = run_node("segmentation.project_to_floor", {{"voxels", Value::make(voxels)}, {"plane", Value::make(floor)}})
-                           .get<Segments>("projected");
+  const Segments out =
+      run_node("segmentation.project_to_floor", {{"voxels", Value::make(voxels)}, {"plane", Value::make(floor)}})
+          .get<Segments>("projected");
   REQUIRE(out.size() == 3);
   const Eigen::Vector3f n = floor.coefficients.head<3>();
   for (std::size_t k = 0; k < 3; ++k) {
@@ -29,7 +30,8 @@ TEST_CASE("an invalid plane projects onto the camera's horizontal plane") {
   voxels[0].centroid = Eigen::Vector3f(0.1f, 0.5f, 1.5f);
   Plane bad;
   bad.coefficients = Eigen::Vector4f(0, 0, 0, 0);
-  const Segments out = run_node("segmentation.project_to_floor", {{"voxels", Value::make(voxels)}, {"plane", Value::make(bad)}})
-                           .get<Segments>("projected");
+  const Segments out =
+      run_node("segmentation.project_to_floor", {{"voxels", Value::make(voxels)}, {"plane", Value::make(bad)}})
+          .get<Segments>("projected");
   CHECK(out[0].centroid.y() == doctest::Approx(0.0));
 }

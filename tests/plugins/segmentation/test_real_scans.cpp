@@ -57,13 +57,14 @@ TEST_CASE("milk_cartoon_all_small_clorox: the carton and the bottles are separat
     // carton's top is 55 pixels from the image's top edge, and the detergent bottle shows 92
     // voxels (< 100). So Table 4.1's rules reject all three here; they are separate candidates
     // all the same, and all kept with a 5 cm margin and 50 voxels.
-    const std::vector<Region> objects = {
-        {"milk carton", 250, 110, 310, 200}, {"detergent bottle", 110, 190, 170, 260}, {"Clorox bottle", 420, 110, 480, 220}};
+    const std::vector<Region> objects = {{"milk carton", 250, 110, 310, 200},
+                                         {"detergent bottle", 110, 190, 170, 260},
+                                         {"Clorox bottle", 420, 110, 480, 220}};
     if (ours) {
       check_separate(o, 640, objects, false);
       check_separate(run_segmenter(type, *f, floor, "border_margin: 0.05\nmin_voxels: 50"), 640, objects, true);
     }
-    CHECK(floor_share(o, 640, 20, 320, 620, 460) > 0.9);  // the carpet in front
+    CHECK(floor_share(o, 640, 20, 320, 620, 460) > 0.9);   // the carpet in front
     CHECK(floor_share(o, 640, 200, 250, 600, 300) > 0.9);  // between the bottles
   }
 }
@@ -77,7 +78,8 @@ TEST_CASE("region_growing_rgb_tutorial: the bottle pack, the chair and the cabin
   MESSAGE(o.kept.size() << " kept, " << o.rejected.size() << " rejected");
   // The chair and the cabinet reach past the top of the image: the border rule rejects them,
   // but they are candidates of their own. The bottle pack is kept.
-  check_separate(o, 640, {{"bottle pack", 330, 170, 420, 280}, {"chair", 220, 60, 260, 190}, {"cabinet", 20, 40, 90, 200}}, false);
+  check_separate(
+      o, 640, {{"bottle pack", 330, 170, 420, 280}, {"chair", 220, 60, 260, 190}, {"cabinet", 20, 40, 90, 200}}, false);
   const auto [pack, n] = candidate_in(o.kept, 640, 330, 170, 420, 280);
   CHECK(pack >= 0);
   CHECK(n > 1000);

@@ -23,7 +23,8 @@ Rejected reject(const Frame& f, const Plane& floor, const std::string& params = 
       .input("floor", Value::make(st.floor))
       .input("walls", Value::make(st.walls));
   auto out = h.process();
-  return {out.get<Segments>("segments"), out.get<Segments>("rejected"), out.get<LabelImage>("labels"), h.node().report()};
+  return {out.get<Segments>("segments"), out.get<Segments>("rejected"), out.get<LabelImage>("labels"),
+          h.node().report()};
 }
 
 }  // namespace
@@ -52,7 +53,8 @@ TEST_CASE("the voxel-count rule, and full resolution through the voxel index") {
   CHECK(few.rejected.size() == all.kept.size() + all.rejected.size());
   // Candidates are full resolution: every object pixel of a box is in its candidate.
   std::size_t object_pixels = 0, covered = 0;
-  for (std::size_t i = 0; i < f.class_labels.size(); ++i) object_pixels += f.class_labels[i] == std::uint8_t(PixelClass::Object);
+  for (std::size_t i = 0; i < f.class_labels.size(); ++i)
+    object_pixels += f.class_labels[i] == std::uint8_t(PixelClass::Object);
   for (const auto& seg : all.kept) {
     CHECK(std::is_sorted(seg.indices.begin(), seg.indices.end()));
     for (int i : seg.indices) covered += f.class_labels[std::size_t(i)] == std::uint8_t(PixelClass::Object);
@@ -84,7 +86,8 @@ TEST_CASE("unorganized clouds skip the border rule, with a warning in the report
   const Rejected r = reject(g, floor_plane(s));
   CHECK(r.kept.size() >= 3);
   bool warned = false;
-  for (const auto& w : r.report["warnings"]) warned |= w["message"].get<std::string>().find("border rule") != std::string::npos;
+  for (const auto& w : r.report["warnings"])
+    warned |= w["message"].get<std::string>().find("border rule") != std::string::npos;
   CHECK(warned);
   for (const auto& seg : r.kept) CHECK(seg.bbox.empty());
 }
@@ -93,7 +96,8 @@ TEST_CASE("clusters naming voxels that do not exist are refused") {
   const Frame f = render(Scene{});
   Segments clusters(1);
   clusters[0].indices = {3};
-  CHECK_THROWS_WITH_AS(run_node("segmentation.reject",
-                                {{"frame", Value::make(f)}, {"voxels", Value::make(Segments{})}, {"clusters", Value::make(clusters)}}),
-                       doctest::Contains("names voxel 3"), Error);
+  CHECK_THROWS_WITH_AS(
+      run_node("segmentation.reject",
+               {{"frame", Value::make(f)}, {"voxels", Value::make(Segments{})}, {"clusters", Value::make(clusters)}}),
+      doctest::Contains("names voxel 3"), Error);
 }

@@ -15,9 +15,11 @@ TEST_CASE("the same voxels and centroids as pcl::VoxelGrid, with every point in 
     if (f.class_labels[std::size_t(i)] == std::uint8_t(PixelClass::Object)) idx.indices.push_back(i);
   REQUIRE(idx.indices.size() > 10000);
   const Segments voxels =
-      run_node("segmentation.voxel_grid", {{"frame", Value::make(f)}, {"indices", Value::make(idx)}}).get<Segments>("voxels");
+      run_node("segmentation.voxel_grid", {{"frame", Value::make(f)}, {"indices", Value::make(idx)}})
+          .get<Segments>("voxels");
 
-  pcl::PointCloud<pcl::PointXYZRGBA>::Ptr objects(new pcl::PointCloud<pcl::PointXYZRGBA>), grid(new pcl::PointCloud<pcl::PointXYZRGBA>);
+  pcl::PointCloud<pcl::PointXYZRGBA>::Ptr objects(new pcl::PointCloud<pcl::PointXYZRGBA>),
+      grid(new pcl::PointCloud<pcl::PointXYZRGBA>);
   pcl::copyPointCloud(*f.cloud, idx.indices, *objects);
   pcl::VoxelGrid<pcl::PointXYZRGBA> vg;
   vg.setLeafSize(0.02f, 0.02f, 0.02f);
@@ -51,7 +53,8 @@ TEST_CASE("points of one voxel share a cube of voxel_size") {
   Indices idx;
   for (int i = 0; i < int(f.cloud->size()); i += 3)
     if (std::isfinite((*f.cloud)[std::size_t(i)].z)) idx.indices.push_back(i);
-  const Segments voxels = run_node("segmentation.voxel_grid", {{"frame", Value::make(f)}, {"indices", Value::make(idx)}}, "voxel_size: 0.05")
+  const Segments voxels = run_node("segmentation.voxel_grid",
+                                   {{"frame", Value::make(f)}, {"indices", Value::make(idx)}}, "voxel_size: 0.05")
                               .get<Segments>("voxels");
   for (const auto& v : voxels) {
     const auto& p0 = (*f.cloud)[std::size_t(v.indices.front())];

@@ -15,9 +15,11 @@ WallOut remove_walls(const Frame& f, const Plane& floor, const std::string& para
   const Value fv = Value::make(f);
   auto d = run_node("segmentation.distance_filter", {{"frame", fv}});
   auto n = run_node("segmentation.normals", {{"frame", fv}, {"indices", d.get("indices")}});
-  auto fl = run_node("segmentation.floor_removal",
-                     {{"frame", fv}, {"plane", Value::make(floor)}, {"normals", n.get("normals")}, {"indices", d.get("indices")}});
-  auto w = run_node("segmentation.wall_removal", {{"frame", fv}, {"indices", fl.get("indices")}, {"plane", fl.get("plane")}}, params);
+  auto fl = run_node(
+      "segmentation.floor_removal",
+      {{"frame", fv}, {"plane", Value::make(floor)}, {"normals", n.get("normals")}, {"indices", d.get("indices")}});
+  auto w = run_node("segmentation.wall_removal",
+                    {{"frame", fv}, {"indices", fl.get("indices")}, {"plane", fl.get("plane")}}, params);
   return {w.get<Indices>("indices"), w.get<Indices>("walls")};
 }
 
@@ -106,8 +108,9 @@ TEST_CASE("the same seed gives the same walls") {
 
 TEST_CASE("empty input") {
   const Frame f = cloud_frame({}, 0, 0);
-  auto w = run_node("segmentation.wall_removal",
-                    {{"frame", Value::make(f)}, {"indices", Value::make(Indices{})}, {"plane", Value::make(floor_plane(Scene{}))}});
+  auto w = run_node(
+      "segmentation.wall_removal",
+      {{"frame", Value::make(f)}, {"indices", Value::make(Indices{})}, {"plane", Value::make(floor_plane(Scene{}))}});
   CHECK(w.get<Indices>("indices").indices.empty());
   CHECK(w.get<Indices>("walls").indices.empty());
 }

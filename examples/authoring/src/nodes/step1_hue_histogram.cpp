@@ -49,8 +49,10 @@ class HueHistogram : public Node {
         if (hue >= 0) h.bins[std::min(bins_ - 1, static_cast<int>(hue / 360.0f * float(bins_)))] += 1.0f;
       }
       const float sum = h.bins.sum();
-      if (sum > 0) h.bins /= sum;
-      else h.bins.setConstant(1.0f / float(bins_));
+      if (sum > 0)
+        h.bins /= sum;
+      else
+        h.bins.setConstant(1.0f / float(bins_));
       out.push_back(std::move(h));
     }
     ctx.out("histograms", std::move(out));

@@ -11,7 +11,8 @@ class CanberraMetric : public homesight::DistanceMetric {
  public:
   // Σ |a_i − b_i| / (a_i + b_i), over the bins where a_i + b_i > 0. Each bin counts in [0, 1], so
   // a difference in a sparse bin weighs as much as one in a full bin.
-  float distance(const Eigen::Ref<const Eigen::VectorXf>& a, const Eigen::Ref<const Eigen::VectorXf>& b) const override {
+  float distance(const Eigen::Ref<const Eigen::VectorXf>& a,
+                 const Eigen::Ref<const Eigen::VectorXf>& b) const override {
     const Eigen::ArrayXf sum = a.array() + b.array();
     const Eigen::ArrayXf diff = (a.array() - b.array()).abs();
     return (sum > 0.0f).select(diff / sum.max(1e-30f), 0.0f).sum();

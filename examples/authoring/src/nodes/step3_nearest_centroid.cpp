@@ -25,8 +25,9 @@ constexpr char kStateTag[] = "ladder.nearest_centroid/1";
 class NearestCentroid : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Nearest-centroid classifier: fit averages each object's training histograms; a candidate gets the "
-          "label of the nearest average (score 1, the rest 0), or none when it is farther than max_distance");
+    c.doc(
+        "Nearest-centroid classifier: fit averages each object's training histograms; a candidate gets the "
+        "label of the nearest average (score 1, the rest 0), or none when it is farther than max_distance");
     c.input<Histograms>("histograms", "one histogram per segment");
     c.input<Frame>("frame", "training views: the object_label of the object they show");
     c.output<ScoresList>("scores", "per segment: 1 for the nearest label, 0 for the others; confidence 1 - d1/d2");
@@ -120,8 +121,10 @@ class NearestCentroid : public Node {
       Eigen::Index best = -1;
       float d1 = std::numeric_limits<float>::infinity(), d2 = d1;
       for (Eigen::Index k = 0; k < d.size(); ++k) {
-        if (d[k] < d1) d2 = d1, d1 = d[k], best = k;
-        else if (d[k] < d2) d2 = d[k];
+        if (d[k] < d1)
+          d2 = d1, d1 = d[k], best = k;
+        else if (d[k] < d2)
+          d2 = d[k];
       }
       if (best >= 0 && (max_distance_ <= 0 || d1 <= max_distance_)) {
         s.values[best] = 1.0f;

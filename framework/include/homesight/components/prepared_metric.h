@@ -19,8 +19,9 @@ class PreparedMetric {
   virtual Matrix prepare(const Eigen::Ref<const Matrix>& models) const = 0;
   // The same values as DistanceMetric::distances(query, models, out), faster: `prepared` is
   // prepare(models) for these very models.
-  virtual void prepared_distances(const Eigen::Ref<const Eigen::VectorXf>& query, const Eigen::Ref<const Matrix>& models,
-                                  const Eigen::Ref<const Matrix>& prepared, Eigen::Ref<Eigen::VectorXf> out) const = 0;
+  virtual void prepared_distances(const Eigen::Ref<const Eigen::VectorXf>& query,
+                                  const Eigen::Ref<const Matrix>& models, const Eigen::Ref<const Matrix>& prepared,
+                                  Eigen::Ref<Eigen::VectorXf> out) const = 0;
 };
 
 }  // namespace homesight

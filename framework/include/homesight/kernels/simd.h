@@ -37,8 +37,8 @@ typedef double Double2 __attribute__((vector_size(16)));
 inline Float4 select(Int4 mask, Float4 yes, Float4 no) { return Float4((Int4(yes) & mask) | (Int4(no) & ~mask)); }
 
 // Lane i of x, y, z, w is element i of a, b, c, d (a 4 × 4 transpose).
-inline void transpose(const Float4& a, const Float4& b, const Float4& c, const Float4& d, Float4& x, Float4& y, Float4& z,
-                      Float4& w) {
+inline void transpose(const Float4& a, const Float4& b, const Float4& c, const Float4& d, Float4& x, Float4& y,
+                      Float4& z, Float4& w) {
   x = Float4{a[0], b[0], c[0], d[0]}, y = Float4{a[1], b[1], c[1], d[1]};
   z = Float4{a[2], b[2], c[2], d[2]}, w = Float4{a[3], b[3], c[3], d[3]};
 }

@@ -12,18 +12,18 @@ namespace homesight {
 struct Isolation;  // framework/src/executor/isolation.h
 
 struct RunOptions {
-  std::string out_dir;    // run directory; created
-  int threads = 1;        // samples in parallel
+  std::string out_dir;  // run directory; created
+  int threads = 1;      // samples in parallel
   std::string cache_dir = ".homesight-cache";
   bool use_cache = true;
   std::vector<std::string> taps;  // "node.port"
-  int on_error = -1;      // -1: the pipeline's setting; else OnError
-  bool progress = false;  // draw a progress bar on stderr
+  int on_error = -1;              // -1: the pipeline's setting; else OnError
+  bool progress = false;          // draw a progress bar on stderr
   // > 0: instead of the bar, a progress line every so many seconds (logs, batch jobs).
   double progress_log_seconds = 0;
-  std::string progress_context;  // heads every progress line, e.g. a sweep's "batch 1/2"
-  bool timing_table = true;  // print the per-node timing table to stderr after the run
-  std::vector<PluginRecord> plugins;  // written to plugins.json
+  std::string progress_context;             // heads every progress line, e.g. a sweep's "batch 1/2"
+  bool timing_table = true;                 // print the per-node timing table to stderr after the run
+  std::vector<PluginRecord> plugins;        // written to plugins.json
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop taking new samples
   // Set in a worker of `run --isolate`: samples its supervisor took out, and the board where the
   // worker's threads say what they run.
@@ -54,8 +54,8 @@ struct NodeProfile {
 };
 
 struct RunSummary {
-  std::size_t samples = 0;     // samples the run phase streamed
-  std::size_t failed = 0;      // samples that failed (skipped)
+  std::size_t samples = 0;  // samples the run phase streamed
+  std::size_t failed = 0;   // samples that failed (skipped)
   bool interrupted = false;
   std::string out_dir;
   std::vector<NodeProfile> profile;  // in graph order; sources first

@@ -34,7 +34,7 @@ struct NodeConfig {
   std::string name;
   std::string type;
   const NodeType* node_type = nullptr;
-  Json params = Json::object();      // resolved: every contract parameter, defaults filled in
+  Json params = Json::object();              // resolved: every contract parameter, defaults filled in
   std::vector<std::string> explicit_params;  // those set in YAML or by --set (for `graph`)
   std::map<std::string, SourceLocation> param_locations;
   std::vector<InputBinding> inputs;  // in contract order, connected ports only
@@ -59,7 +59,7 @@ inline constexpr int kMaxThreads = 256;
 struct Settings {
   OnError on_error = OnError::Skip;
   int threads = 1;
-  std::string run_source = "test";  // the source the run phase streams
+  std::string run_source = "test";   // the source the run phase streams
   std::string fit_source = "train";  // the source fit phases stream
 };
 
@@ -101,9 +101,9 @@ namespace homesight {
 // contract: unknown names (with did-you-mean), types, ranges, choices, component names.
 // Findings go to `diagnostics`, located by `locations` (param name → where it was written;
 // "" → where the params block is). Used by load_graph and by NodeHarness.
-Json resolve_params(const Contract& contract, const Json& given, const Registry& registry,
-                    const std::string& node_name, const std::map<std::string, SourceLocation>& locations,
-                    const SourceLocation& block_location, std::vector<Diagnostic>& diagnostics);
+Json resolve_params(const Contract& contract, const Json& given, const Registry& registry, const std::string& node_name,
+                    const std::map<std::string, SourceLocation>& locations, const SourceLocation& block_location,
+                    std::vector<Diagnostic>& diagnostics);
 
 // Parse YAML text to JSON (scalars typed as YAML 1.2 core: ints, floats, bools, null, strings).
 // Throws ConfigErrors (with the location) on a syntax error.

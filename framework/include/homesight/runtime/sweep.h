@@ -23,7 +23,7 @@ struct SweepAxis {
 };
 
 struct SweepPoint {
-  std::size_t index = 0;  // 0-based, in sweep order
+  std::size_t index = 0;                                         // 0-based, in sweep order
   std::vector<std::pair<std::string, std::string>> assignments;  // target -> YAML value, axis order
   std::string id;  // "p0003-1a2b3c4d": index and a hash of the assignments (the point's directory)
   std::vector<std::string> sets() const;  // as --set options: "a.x=1"
@@ -31,7 +31,7 @@ struct SweepPoint {
 };
 
 struct SweepSpec {
-  std::vector<SweepAxis> axes;  // grid axes in option order, then the zip axes
+  std::vector<SweepAxis> axes;               // grid axes in option order, then the zip axes
   std::vector<std::string> targets() const;  // every axis's target, in axis order (table columns)
 };
 

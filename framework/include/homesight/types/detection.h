@@ -9,7 +9,7 @@ namespace homesight {
 
 // A recognised candidate: what it is, how sure, and where it stands in the map.
 struct Detection {
-  int segment = -1;  // index into the frame's Segments
+  int segment = -1;   // index into the frame's Segments
   std::string label;  // "" = unknown
   float confidence = 0.0f;
   Scores scores;

@@ -38,8 +38,8 @@ struct Frame {
   int object_id = -1;
   double viewing_angle = std::numeric_limits<double>::quiet_NaN();  // radians
   double distance = std::numeric_limits<double>::quiet_NaN();       // metres, camera to object
-  std::vector<std::uint16_t> instance_labels;  // per pixel: 0 = background, k = object id + 1
-  std::vector<std::uint8_t> class_labels;      // per pixel: PixelClass
+  std::vector<std::uint16_t> instance_labels;                       // per pixel: 0 = background, k = object id + 1
+  std::vector<std::uint8_t> class_labels;                           // per pixel: PixelClass
 
   bool organized() const { return cloud && cloud->height > 1; }
 };

@@ -16,9 +16,9 @@ struct BoundingBox {
 };
 
 struct Segment {
-  std::vector<int> indices;  // into Frame::cloud, full resolution
+  std::vector<int> indices;                            // into Frame::cloud, full resolution
   Eigen::Vector3f centroid = Eigen::Vector3f::Zero();  // camera frame, metres
-  BoundingBox bbox;          // image rectangle (organized frames)
+  BoundingBox bbox;                                    // image rectangle (organized frames)
   // -1, or: this segment is a part of segment `part_of` of the same list, made to teach a
   // classifier how the object looks when cut (segmentation.partial_views); it is not a candidate.
   int part_of = -1;

@@ -10,7 +10,7 @@ namespace homesight {
 // The robot's map of recognised objects (thesis figure 1-2), as multi-view fusion maintains it.
 struct MapObject {
   int id = -1;
-  std::string label;  // "" = unknown, "undecided" on a tie
+  std::string label;                                   // "" = unknown, "undecided" on a tie
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // map frame, metres
   std::size_t views = 0;
   Scores scores;

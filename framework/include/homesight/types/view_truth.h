@@ -21,8 +21,8 @@ struct SegmentTruth {
 };
 
 struct ViewTruth {
-  std::string object_label;  // empty: unknown
-  int object_id = -1;        // instance id in the instance image (pixel value id + 1), -1: none
+  std::string object_label;    // empty: unknown
+  int object_id = -1;          // instance id in the instance image (pixel value id + 1), -1: none
   bool has_instances = false;  // object_id >= 0 and the frame had an instance image
   double viewing_angle = std::numeric_limits<double>::quiet_NaN();  // radians
   double distance = std::numeric_limits<double>::quiet_NaN();       // camera to object, metres

@@ -25,16 +25,20 @@ BoundedSearch::BoundedSearch(RowMatrix models, std::vector<float> thresholds,
 float BoundedSearch::distance_to(const Eigen::Ref<const Eigen::VectorXf>& query, Eigen::Index m) const {
   // The same call the scan makes, on a one-row view of the same memory: the same bits.
   Eigen::VectorXf out(1);
-  if (prepared_metric_) prepared_metric_->prepared_distances(query, models_.middleRows(m, 1), prepared_.middleRows(m, 1), out);
-  else metric_->distances(query, models_.middleRows(m, 1), out);
+  if (prepared_metric_)
+    prepared_metric_->prepared_distances(query, models_.middleRows(m, 1), prepared_.middleRows(m, 1), out);
+  else
+    metric_->distances(query, models_.middleRows(m, 1), out);
   return out[0];
 }
 
 void BoundedSearch::distances(const Eigen::Ref<const Eigen::VectorXf>& query, Eigen::VectorXf& out) const {
   out.resize(models_.rows());
   if (models_.rows() == 0) return;
-  if (prepared_metric_) prepared_metric_->prepared_distances(query, models_, prepared_, out);
-  else metric_->distances(query, models_, out);
+  if (prepared_metric_)
+    prepared_metric_->prepared_distances(query, models_, prepared_, out);
+  else
+    metric_->distances(query, models_, out);
 }
 
 std::vector<int> BoundedSearch::admitted_by_scan(const Eigen::Ref<const Eigen::VectorXf>& query) const {

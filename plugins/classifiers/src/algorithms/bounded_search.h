@@ -45,7 +45,6 @@ class BoundedSearch {
   float radius() const { return radius_; }
 
  private:
-
   RowMatrix models_, prepared_;
   std::vector<float> thresholds_;
   std::shared_ptr<const DistanceMetric> metric_;

@@ -62,7 +62,8 @@ class FlannRadiusIndex : public RadiusIndex {
     index_.buildIndex();
   }
 
-  void candidates(const float* query_in, float radius, std::vector<int>& out, std::vector<float>& distances) const override {
+  void candidates(const float* query_in, float radius, std::vector<int>& out,
+                  std::vector<float>& distances) const override {
     const float* query = query_in;
     std::vector<float> q;
     if (transform_ == Transform::Sqrt) {
@@ -88,7 +89,9 @@ class FlannRadiusIndex : public RadiusIndex {
     for (size_t k = 0; k < n; ++k) {
       out.push_back(static_cast<int>(idx[k]));
       const float d = dist[k];
-      distances.push_back(scale_ == Scale::Squared ? std::sqrt(std::max(0.0f, d)) : scale_ == Scale::Doubled ? 0.5f * d : d);
+      distances.push_back(scale_ == Scale::Squared   ? std::sqrt(std::max(0.0f, d))
+                          : scale_ == Scale::Doubled ? 0.5f * d
+                                                     : d);
     }
   }
 
@@ -110,7 +113,8 @@ std::unique_ptr<RadiusIndex> make_flann_index(const std::string& metric, const R
   // (the same as its Hellinger functor, which would take two square roots per bin and pair).
   if (metric == "l2") return std::make_unique<FlannRadiusIndex<flann::L2<float>>>(models, Scale::Squared);
   if (metric == "l1") return std::make_unique<FlannRadiusIndex<flann::L1<float>>>(models, Scale::Same);
-  if (metric == "chi2") return std::make_unique<FlannRadiusIndex<flann::ChiSquareDistance<float>>>(models, Scale::Doubled);
+  if (metric == "chi2")
+    return std::make_unique<FlannRadiusIndex<flann::ChiSquareDistance<float>>>(models, Scale::Doubled);
   if (metric == "squared_chord")
     return std::make_unique<FlannRadiusIndex<flann::L2<float>>>(models, Scale::Same, Transform::Sqrt);
   if (metric == "jeffreys") return std::make_unique<FlannRadiusIndex<JeffreysFunctor>>(models, Scale::Same);

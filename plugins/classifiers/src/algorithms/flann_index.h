@@ -18,7 +18,8 @@ class RadiusIndex {
   // (the radius is widened slightly so float rounding never loses one), with FLANN's distance to
   // each in the metric's units (its own summation order: within rounding of the metric's value);
   // the caller decides with the metric itself.
-  virtual void candidates(const float* query, float radius, std::vector<int>& out, std::vector<float>& distances) const = 0;
+  virtual void candidates(const float* query, float radius, std::vector<int>& out,
+                          std::vector<float>& distances) const = 0;
 };
 
 // A kd-tree over the rows of `models` for the metric registered as `metric`, or null when

@@ -52,7 +52,8 @@ int read_layout(std::istream& is, const std::string& what, std::vector<std::stri
 
 std::string MlpModel::layout_text() const {
   std::string s;
-  for (const auto& b : blocks) s += (s.empty() ? "" : " + ") + (b.feature.empty() ? "?" : b.feature) + " " + std::to_string(b.bins);
+  for (const auto& b : blocks)
+    s += (s.empty() ? "" : " + ") + (b.feature.empty() ? "?" : b.feature) + " " + std::to_string(b.bins);
   return s;
 }
 
@@ -76,7 +77,8 @@ void MlpModel::standardise_rows(RowMatrix& x) const {
     x.row(r) = ((x.row(r) - mean.transpose()).array() * inv_std.transpose().array()).max(-kClip).min(kClip).matrix();
 }
 
-Eigen::VectorXf MlpModel::predict(const Eigen::Ref<const Eigen::VectorXf>& x, std::vector<Eigen::VectorXf>* each) const {
+Eigen::VectorXf MlpModel::predict(const Eigen::Ref<const Eigen::VectorXf>& x,
+                                  std::vector<Eigen::VectorXf>* each) const {
   Eigen::VectorXf sum = Eigen::VectorXf::Zero(static_cast<Eigen::Index>(labels.size()));
   if (each) each->clear();
   for (const auto& n : networks) {
@@ -139,8 +141,8 @@ MlpModel MlpModel::read_unchecked(std::istream& is, int hidden, const std::strin
                        " hidden units, this node is configured for " + std::to_string(hidden));
     const auto p = bin::read_vector<float>(is);
     if (static_cast<Eigen::Index>(p.size()) != s.parameters())
-      throw data_error(what + ": network " + std::to_string(i) + " has " + std::to_string(p.size()) + " weights, its shape needs " +
-                       std::to_string(s.parameters()));
+      throw data_error(what + ": network " + std::to_string(i) + " has " + std::to_string(p.size()) +
+                       " weights, its shape needs " + std::to_string(s.parameters()));
     t.net = Mlp(s);
     t.net.parameters() = Eigen::Map<const Eigen::VectorXf>(p.data(), static_cast<Eigen::Index>(p.size()));
     try {
@@ -171,9 +173,11 @@ MlpTrainingSet MlpTrainingSet::read(std::istream& is, const std::string& what) {
     const auto rows = bin::read<std::uint64_t>(is), cols = bin::read<std::uint64_t>(is);
     if (cols != total || rows > bin::kMaxElements) throw data_error(what + ": corrupt matrix shape");
     s.y = bin::read_vector<int>(is);
-    if (s.y.size() != rows) throw data_error(what + ": " + std::to_string(s.y.size()) + " labels for " + std::to_string(rows) + " rows");
+    if (s.y.size() != rows)
+      throw data_error(what + ": " + std::to_string(s.y.size()) + " labels for " + std::to_string(rows) + " rows");
     for (int l : s.y)
-      if (l < 0 || static_cast<std::uint64_t>(l) >= s.labels.size()) throw data_error(what + ": label index out of range");
+      if (l < 0 || static_cast<std::uint64_t>(l) >= s.labels.size())
+        throw data_error(what + ": label index out of range");
     s.x.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
     if (!is.read(reinterpret_cast<char*>(s.x.data()), static_cast<std::streamsize>(s.x.size() * sizeof(float))))
       throw data_error(what + ": truncated binary data");
@@ -181,7 +185,8 @@ MlpTrainingSet MlpTrainingSet::read(std::istream& is, const std::string& what) {
   });
 }
 
-MlpModel train_mlp_model(MlpTrainingSet set, int folds, int inits, std::uint64_t seed, const MlpTrainSettings& settings) {
+MlpModel train_mlp_model(MlpTrainingSet set, int folds, int inits, std::uint64_t seed,
+                         const MlpTrainSettings& settings) {
   MlpModel m;
   m.labels = std::move(set.labels);
   m.blocks = std::move(set.blocks);
@@ -192,7 +197,8 @@ MlpModel train_mlp_model(MlpTrainingSet set, int folds, int inits, std::uint64_t
   const int classes = static_cast<int>(m.labels.size());
   std::vector<Split> splits;
   for (int f = 0; f < folds; ++f)
-    splits.push_back(split_fold(y, classes, settings.validation_fraction, mix_seed(seed, 1, static_cast<std::uint64_t>(f))));
+    splits.push_back(
+        split_fold(y, classes, settings.validation_fraction, mix_seed(seed, 1, static_cast<std::uint64_t>(f))));
   // One network per thread, side by side: no synchronisation per epoch, so two threads train
   // two networks in about the time of one. Leftover threads split each network's batch.
   const int count = folds * inits;
@@ -202,7 +208,8 @@ MlpModel train_mlp_model(MlpTrainingSet set, int folds, int inits, std::uint64_t
   std::vector<MlpTrainResult> results(static_cast<std::size_t>(count));
   parallel_for(results.size(), side_by_side, [&](std::size_t k) {
     const int f = static_cast<int>(k) / inits, i = static_cast<int>(k) % inits;
-    results[k] = train_mlp(x, y, classes, splits[static_cast<std::size_t>(f)], mix_seed(seed, 2, static_cast<std::uint64_t>(i)), each);
+    results[k] = train_mlp(x, y, classes, splits[static_cast<std::size_t>(f)],
+                           mix_seed(seed, 2, static_cast<std::uint64_t>(i)), each);
   });
   for (int k = 0; k < count; ++k) {
     MlpTrainResult& r = results[static_cast<std::size_t>(k)];

@@ -44,7 +44,8 @@ struct MlpModel {
 
   // Averaged softmax of every network for one standardised input; per-network outputs in `each`
   // (optional).
-  Eigen::VectorXf predict(const Eigen::Ref<const Eigen::VectorXf>& x, std::vector<Eigen::VectorXf>* each = nullptr) const;
+  Eigen::VectorXf predict(const Eigen::Ref<const Eigen::VectorXf>& x,
+                          std::vector<Eigen::VectorXf>* each = nullptr) const;
 
   // Versioned binary form. `hidden` (> 0) must match the stored networks' hidden units.
   void write(std::ostream& os) const;
@@ -72,6 +73,7 @@ struct MlpTrainingSet {
 // 90/10 splits × `inits` initialisations, one network each (fold-major order). The networks are
 // independent, so they train side by side on `settings.threads` threads; each is the same
 // whatever the thread count.
-MlpModel train_mlp_model(MlpTrainingSet set, int folds, int inits, std::uint64_t seed, const MlpTrainSettings& settings);
+MlpModel train_mlp_model(MlpTrainingSet set, int folds, int inits, std::uint64_t seed,
+                         const MlpTrainSettings& settings);
 
 }  // namespace homesight::classifiers

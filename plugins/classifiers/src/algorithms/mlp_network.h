@@ -57,7 +57,9 @@ class Mlp {
   // Views of the layers inside a parameter vector of this shape.
   ConstMap w1(const Eigen::VectorXf& p) const { return ConstMap(p.data(), shape_.inputs, shape_.hidden); }
   ConstRowMap b1(const Eigen::VectorXf& p) const { return ConstRowMap(p.data() + offset_b1(), shape_.hidden); }
-  ConstMap w2(const Eigen::VectorXf& p) const { return ConstMap(p.data() + offset_w2(), shape_.hidden, shape_.outputs); }
+  ConstMap w2(const Eigen::VectorXf& p) const {
+    return ConstMap(p.data() + offset_w2(), shape_.hidden, shape_.outputs);
+  }
   ConstRowMap b2(const Eigen::VectorXf& p) const { return ConstRowMap(p.data() + offset_b2(), shape_.outputs); }
 
  private:

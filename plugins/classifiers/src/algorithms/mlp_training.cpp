@@ -35,7 +35,10 @@ std::vector<int> gather_labels(const std::vector<int>& labels, const std::vector
 class BatchGradient {
  public:
   BatchGradient(const Mlp& net, const RowMatrix& x, const std::vector<int>& labels, int threads)
-      : net_(net), x_(x), labels_(labels), threads_(threads),
+      : net_(net),
+        x_(x),
+        labels_(labels),
+        threads_(threads),
         chunks_(static_cast<std::size_t>((x.rows() + kChunkRows - 1) / kChunkRows)) {
     const Eigen::Index p = net.shape().parameters();
     parts_.assign(threads_ > 1 ? chunks_ : 1, Eigen::VectorXf(p));
@@ -95,7 +98,8 @@ std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t purpose, std::uint64_t 
 // The 90/10 split of thesis §5.4.1 (one fold of the §5.6 protocol), stratified by label.
 Split split_fold(const std::vector<int>& labels, int classes, double validation_fraction, std::uint64_t seed) {
   std::vector<std::vector<int>> by_label(static_cast<std::size_t>(std::max(classes, 0)));
-  for (std::size_t i = 0; i < labels.size(); ++i) by_label[static_cast<std::size_t>(labels[i])].push_back(static_cast<int>(i));
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    by_label[static_cast<std::size_t>(labels[i])].push_back(static_cast<int>(i));
   std::mt19937_64 rng(seed);
   Split s;
   for (auto& rows : by_label) {

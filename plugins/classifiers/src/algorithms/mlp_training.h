@@ -31,7 +31,7 @@ Split split_fold(const std::vector<int>& labels, int classes, double validation_
 struct MlpTrainResult {
   Mlp network;  // the best weights seen
   int epochs = 0, best_epoch = 0;
-  std::string stop;  // "validation" (early stop), "max_epochs", "converged" (no error left)
+  std::string stop;                          // "validation" (early stop), "max_epochs", "converged" (no error left)
   double validation_mse = 0, train_mse = 0;  // of the kept weights
   double validation_accuracy = 0, train_accuracy = 0;
   std::vector<double> validation_curve;  // validation MSE after each epoch

@@ -15,8 +15,10 @@ RowMatrix pairwise_distances(const RowMatrix& h, const DistanceMetric& metric) {
   Eigen::VectorXf out(n), q(h.cols());
   for (Eigen::Index j = 0; j < n; ++j) {
     q = h.row(j).transpose();
-    if (prepared) prepared->prepared_distances(q, h, prep, out);
-    else metric.distances(q, h, out);
+    if (prepared)
+      prepared->prepared_distances(q, h, prep, out);
+    else
+      metric.distances(q, h, out);
     d.row(j) = out.transpose();
   }
   return d;
@@ -67,7 +69,8 @@ std::vector<int> greedy_cover(const Neighbourhoods& nb) {
     for (std::size_t i = 0; i < n; ++i) {
       if (redundant[i] || kept[i]) continue;
       std::size_t gain = 0;
-      for (int j : nb.neighbours[i]) gain += !redundant[static_cast<std::size_t>(j)] && !kept[static_cast<std::size_t>(j)];
+      for (int j : nb.neighbours[i])
+        gain += !redundant[static_cast<std::size_t>(j)] && !kept[static_cast<std::size_t>(j)];
       if (best < 0 || gain > best_gain ||
           (gain == best_gain && nb.variance[i] < nb.variance[static_cast<std::size_t>(best)])) {
         best = static_cast<int>(i);

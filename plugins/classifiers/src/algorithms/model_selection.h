@@ -45,9 +45,9 @@ std::vector<int> greedy_cover(const Neighbourhoods& n);
 
 // Algorithms 3 and 4 for one object.
 struct ObjectSelection {
-  std::vector<int> models;         // example indices, in pick order
-  std::vector<float> thresholds;   // each model's threshold
-  std::vector<int> covered;        // how many examples each model made redundant
+  std::vector<int> models;        // example indices, in pick order
+  std::vector<float> thresholds;  // each model's threshold
+  std::vector<int> covered;       // how many examples each model made redundant
   std::size_t examples = 0;
 };
 ObjectSelection select_models(const RowMatrix& histograms, const std::vector<ExampleFacts>& facts,

@@ -32,8 +32,8 @@ void write_matrix(std::ostream& os, const RowMatrix& m) {
 RowMatrix read_matrix(std::istream& is, Eigen::Index rows, Eigen::Index cols, const std::string& what) {
   const auto r = bin::read<std::uint64_t>(is), c = bin::read<std::uint64_t>(is);
   if (r != static_cast<std::uint64_t>(rows) || c != static_cast<std::uint64_t>(cols))
-    throw data_error(what + ": holds " + std::to_string(r) + " × " + std::to_string(c) + " histograms, the manifest says " +
-                     std::to_string(rows) + " × " + std::to_string(cols));
+    throw data_error(what + ": holds " + std::to_string(r) + " × " + std::to_string(c) +
+                     " histograms, the manifest says " + std::to_string(rows) + " × " + std::to_string(cols));
   // Read before allocating the matrix: a short file must not cost rows × cols floats.
   std::vector<float> v;
   try {
@@ -191,7 +191,8 @@ ModelStore ModelStore::read_state_unchecked(std::istream& is, const std::string&
   }
   ModelStore s = from_manifest(m, what);
   for (auto& o : s.objects)
-    o.histograms = read_matrix(is, static_cast<Eigen::Index>(o.models.size()), s.bins(), what + " (object '" + o.label + "')");
+    o.histograms =
+        read_matrix(is, static_cast<Eigen::Index>(o.models.size()), s.bins(), what + " (object '" + o.label + "')");
   if (is.peek() != std::char_traits<char>::eof()) throw data_error(what + ": unexpected bytes after the last object");
   return s;
 }
@@ -232,7 +233,8 @@ ModelStore ModelStore::read_directory(const std::string& dir) {
     reading(what, [&] {
       read_header(in, kObjectMagic, kStoreVersion, what);
       const std::string label = bin::read_string(in);
-      if (label != o.label) throw data_error(what + ": holds object '" + label + "', the manifest says '" + o.label + "'");
+      if (label != o.label)
+        throw data_error(what + ": holds object '" + label + "', the manifest says '" + o.label + "'");
       o.histograms = read_matrix(in, static_cast<Eigen::Index>(o.models.size()), s.bins(), what);
       if (in.peek() != std::char_traits<char>::eof()) throw data_error(what + ": unexpected bytes at the end");
       return 0;

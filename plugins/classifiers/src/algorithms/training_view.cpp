@@ -80,8 +80,9 @@ ViewTruth view_truth(const Frame& frame, const Segments* segments) {
 const ViewTruth* sample_truth(const ViewTruth* truth, const Frame* frame, const Segments* segments,
                               std::optional<ViewTruth>& made, const std::string& node) {
   if (truth && frame)
-    throw config_error("both `truth` and `frame` are connected: connect only `truth` (the frame would be rendered "
-                       "for nothing)")
+    throw config_error(
+        "both `truth` and `frame` are connected: connect only `truth` (the frame would be rendered "
+        "for nothing)")
         .node(node)
         .port("frame");
   if (truth) return truth;
@@ -93,14 +94,16 @@ const ViewTruth* sample_truth(const ViewTruth* truth, const Frame* frame, const 
 void check_truth_fits(const ViewTruth* truth, const Segments* segments, const std::string& node,
                       const std::string& sample) {
   if (truth && segments && truth->segments.size() != segments->size())
-    throw data_error("the ground truth describes " + std::to_string(truth->segments.size()) + " segments, `segments` has " +
-                     std::to_string(segments->size()) + ": make the truth from the segments this node reads")
+    throw data_error("the ground truth describes " + std::to_string(truth->segments.size()) +
+                     " segments, `segments` has " + std::to_string(segments->size()) +
+                     ": make the truth from the segments this node reads")
         .node(node)
         .port("truth")
         .sample(sample);
 }
 
-std::optional<std::size_t> object_segment(const ViewTruth* truth, const Segments* segments, std::size_t histogram_count) {
+std::optional<std::size_t> object_segment(const ViewTruth* truth, const Segments* segments,
+                                          std::size_t histogram_count) {
   if (histogram_count == 0) return std::nullopt;
   if (!segments) {
     if (histogram_count == 1) return std::size_t(0);
@@ -122,7 +125,8 @@ std::optional<std::size_t> object_segment(const ViewTruth* truth, const Segments
   // Rule 2: the largest segment (the first of equals).
   std::optional<std::size_t> best;
   for (std::size_t k = 0; k < segments->size(); ++k)
-    if ((*segments)[k].part_of < 0 && (!best || (*segments)[k].point_count() > (*segments)[*best].point_count())) best = k;
+    if ((*segments)[k].part_of < 0 && (!best || (*segments)[k].point_count() > (*segments)[*best].point_count()))
+      best = k;
   return best;
 }
 
@@ -153,15 +157,19 @@ std::optional<TrainingView> training_view(const SampleInfo& sample, const ViewTr
 
   TrainingView v;
   v.segment = *seg;
-  if (!label_override.empty()) v.label = label_override;
-  else if (truth && !truth->object_label.empty()) v.label = truth->object_label;
+  if (!label_override.empty())
+    v.label = label_override;
+  else if (truth && !truth->object_label.empty())
+    v.label = truth->object_label;
   else if (sample.meta.is_object() && sample.meta.contains("object_label") && sample.meta["object_label"].is_string())
     v.label = sample.meta["object_label"].get<std::string>();
   if (v.label.empty()) return std::nullopt;
 
   v.viewing_angle = truth ? truth->viewing_angle : meta_number(sample, "viewing_angle");
-  if (segments) v.distance = static_cast<double>((*segments)[v.segment].centroid.norm());
-  else v.distance = truth ? truth->distance : meta_number(sample, "distance");
+  if (segments)
+    v.distance = static_cast<double>((*segments)[v.segment].centroid.norm());
+  else
+    v.distance = truth ? truth->distance : meta_number(sample, "distance");
   return v;
 }
 
@@ -184,8 +192,10 @@ int cut_code(const Segment& whole, const Segment& part) {
   const double kept_x = double(p.x1 - p.x0 + 1) / width, kept_y = double(p.y1 - p.y0 + 1) / height;
   int side = 0;
   double kept = 1.0;
-  if (kept_x <= kept_y) side = p.x0 > w.x0 ? 1 : 2, kept = kept_x;  // left border cut / right
-  else side = p.y0 > w.y0 ? 3 : 4, kept = kept_y;                    // top / bottom
+  if (kept_x <= kept_y)
+    side = p.x0 > w.x0 ? 1 : 2, kept = kept_x;  // left border cut / right
+  else
+    side = p.y0 > w.y0 ? 3 : 4, kept = kept_y;  // top / bottom
   return side * 100 + int(std::lround(kept * 20.0));
 }
 

@@ -83,7 +83,8 @@ double object_coverage(const Frame& frame, const Segment& segment);
 
 // The segment a sample's ground truth points at (rules 1–3 above), for measuring a classifier on
 // labelled run samples; nullopt when there is none.
-std::optional<std::size_t> object_segment(const ViewTruth* truth, const Segments* segments, std::size_t histogram_count);
+std::optional<std::size_t> object_segment(const ViewTruth* truth, const Segments* segments,
+                                          std::size_t histogram_count);
 std::optional<std::size_t> object_segment(const Frame* frame, const Segments* segments, std::size_t histogram_count);
 
 // The index of `angle` among `count` equally spaced viewing angles 0, 2π/count, ... (nearest).

@@ -43,25 +43,30 @@ struct ObjectExamples {
 class KnnNode : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Nearest-neighbour classifier, one per feature (thesis §6.2–6.3). Fit: Algorithm 3 gives every training "
-          "view a feature-space threshold — its largest distance to a physical neighbour (same object and viewing "
-          "angle, camera-to-object distance within physical_threshold, eq. 6.2) — and a neighbourhood spanning all "
-          "angles of the object (eq. 6.3); Algorithm 4 greedily keeps the views that cover the most others (§6.3.2). "
-          "Run: bounded search (§6.3.3) — every label with a model whose threshold admits the histogram scores 1 "
-          "(ties allowed), the rest 0; all zeros = unknown (scoring: margin grades the admitted labels instead). "
-          "With start_from, the training views are added to an "
-          "existing model store, each new object selected on its own examples (§7.6.2).");
+    c.doc(
+        "Nearest-neighbour classifier, one per feature (thesis §6.2–6.3). Fit: Algorithm 3 gives every training "
+        "view a feature-space threshold — its largest distance to a physical neighbour (same object and viewing "
+        "angle, camera-to-object distance within physical_threshold, eq. 6.2) — and a neighbourhood spanning all "
+        "angles of the object (eq. 6.3); Algorithm 4 greedily keeps the views that cover the most others (§6.3.2). "
+        "Run: bounded search (§6.3.3) — every label with a model whose threshold admits the histogram scores 1 "
+        "(ties allowed), the rest 0; all zeros = unknown (scoring: margin grades the admitted labels instead). "
+        "With start_from, the training views are added to an "
+        "existing model store, each new object selected on its own examples (§7.6.2).");
     c.input<Histograms>("histograms", "one histogram per segment, of one feature");
-    c.input<ViewTruth>("truth", "ground truth of training views (classifiers.ground_truth over the same segments): "
-                                "label, viewing angle, the object's segment; cached, so a refit renders no frame")
+    c.input<ViewTruth>("truth",
+                       "ground truth of training views (classifiers.ground_truth over the same segments): "
+                       "label, viewing angle, the object's segment; cached, so a refit renders no frame")
         .optional();
-    c.input<Frame>("frame", "instead of `truth` (not both): the frame, whose ground truth is read the same way; "
-                            "with neither, the sample metadata is used")
+    c.input<Frame>("frame",
+                   "instead of `truth` (not both): the frame, whose ground truth is read the same way; "
+                   "with neither, the sample metadata is used")
         .optional();
     c.input<Segments>("segments", "the segments: their centroids give the camera-to-object distance").optional();
-    c.output<ScoresList>("scores", "per segment: > 0 for every label with an admitting model (1, or its margin), else 0");
-    c.output<ScoresList>("nearest", "scoring ratio or nearest_labels only, from the same scan: per segment the "
-                                    "`nearest_labels` labels nearest by their nearest model, scored (k - rank) / k");
+    c.output<ScoresList>("scores",
+                         "per segment: > 0 for every label with an admitting model (1, or its margin), else 0");
+    c.output<ScoresList>("nearest",
+                         "scoring ratio or nearest_labels only, from the same scan: per segment the "
+                         "`nearest_labels` labels nearest by their nearest model, scored (k - rank) / k");
     c.param_component("metric", "metric", "squared_chord",
                       "histogram distance; squared chord and Jeffreys did best in the thesis (§6.4)");
     c.param_float("min_coverage", 0.0,
@@ -69,39 +74,49 @@ class KnnNode : public Node {
                   "of the object's measured pixels (split or range-cut objects make outlier physical neighbours); "
                   "0 = every view (the thesis)")
         .range(0.0, 1.0);
-    c.param_float("physical_threshold", 0.10, "views of the same object and angle this close in camera-to-object "
-                                              "distance are physical neighbours (§6.3.2)")
+    c.param_float("physical_threshold", 0.10,
+                  "views of the same object and angle this close in camera-to-object "
+                  "distance are physical neighbours (§6.3.2)")
         .min(0.0)
         .unit("m");
-    c.param_int("viewing_angles", 6, "the training set's viewing angles, equally spaced (§3.4: 0°, 60°, …, 300°); "
-                                     "each view's angle is rounded to the nearest")
+    c.param_int("viewing_angles", 6,
+                "the training set's viewing angles, equally spaced (§3.4: 0°, 60°, …, 300°); "
+                "each view's angle is rounded to the nearest")
         .range(1, 360);
-    c.param_enum("search", "auto", {"auto", "kdtree", "scan"},
-                 "auto: kdtree for histograms of up to 64 bins, scan above (where the tree stops pruning, BENCHMARKS.md); "
-                 "kdtree: FLANN kd-tree candidates where FLANN supports the metric (l2, l1, chi2, squared_chord, "
-                 "jeffreys), else the scan; scan: exact comparison with every model. Same answers (§6.3.3)");
+    c.param_enum(
+        "search", "auto", {"auto", "kdtree", "scan"},
+        "auto: kdtree for histograms of up to 64 bins, scan above (where the tree stops pruning, BENCHMARKS.md); "
+        "kdtree: FLANN kd-tree candidates where FLANN supports the metric (l2, l1, chi2, squared_chord, "
+        "jeffreys), else the scan; scan: exact comparison with every model. Same answers (§6.3.3)");
     c.param_string("models_dir", "", "if set, the model store directory is written here once the models are known");
     c.param_string("start_from", "", "a model store directory to start from: training views are added to it (§7.6.2)");
     c.param_string("label", "", "if set, every training view is labelled this (learning a new object)");
-    c.param_string("feature_source", "",
-                   "how the histograms were made, as JSON {\"type\": ..., \"params\": {...}}: recorded in the model store's "
-                   "manifest, and a store made from other feature parameters is refused (`homesight learn` fills it in from "
-                   "the node feeding `histograms`); empty = not recorded, not checked");
-    c.param_string("store_digest", "", "identity of start_from's contents (ignored by the node; `homesight learn` sets "
-                                       "it, so the state cache never reuses a state made from an older store)");
+    c.param_string(
+        "feature_source", "",
+        "how the histograms were made, as JSON {\"type\": ..., \"params\": {...}}: recorded in the model store's "
+        "manifest, and a store made from other feature parameters is refused (`homesight learn` fills it in from "
+        "the node feeding `histograms`); empty = not recorded, not checked");
+    c.param_string("store_digest", "",
+                   "identity of start_from's contents (ignored by the node; `homesight learn` sets "
+                   "it, so the state cache never reuses a state made from an older store)");
     c.param_int("threads", 2, "threads for model selection (the result is the same for any number)").range(1, 256);
-    c.param_enum("scoring", "admitted", {"admitted", "margin", "ratio", "nearest_labels"},
-                 "admitted (§6.3.3): 1 for every label with a model admitting the histogram (several = a tie); "
-                 "margin: those labels graded by 1 - d/threshold; ratio: the nearest model's label only, graded "
-                 "by the distance ratio to the nearest model of another label; nearest_labels: the `nearest_labels` labels whose "
-                 "nearest models are nearest, graded 1, (k-1)/k, ... (for fusion.veto) (docs/classifiers.md, \"Scoring\")");
-    c.param_float("nearest_gap", 0.0, "nearest output and scoring: nearest_labels — if > 0, the labels score only "
+    c.param_enum(
+        "scoring", "admitted", {"admitted", "margin", "ratio", "nearest_labels"},
+        "admitted (§6.3.3): 1 for every label with a model admitting the histogram (several = a tie); "
+        "margin: those labels graded by 1 - d/threshold; ratio: the nearest model's label only, graded "
+        "by the distance ratio to the nearest model of another label; nearest_labels: the `nearest_labels` labels "
+        "whose "
+        "nearest models are nearest, graded 1, (k-1)/k, ... (for fusion.veto) (docs/classifiers.md, \"Scoring\")");
+    c.param_float("nearest_gap", 0.0,
+                  "nearest output and scoring: nearest_labels — if > 0, the labels score only "
                   "when the n ≤ nearest_labels nearest are set apart: the next label's nearest model is 1/nearest_gap "
                   "times farther than the nearest label's; else none (unknown)")
         .range(0.0, 1.0);
-    c.param_int("nearest_labels", 3, "scoring: nearest_labels — how many labels, by their nearest model, score").range(1, 100000);
-    c.param_float("ratio", 0.8, "scoring: ratio — the nearest label's score is 1 - (d1/d2)/ratio, unknown when "
-                                "d1/d2 ≥ ratio (d1, d2: the nearest models of the best and the next label)")
+    c.param_int("nearest_labels", 3, "scoring: nearest_labels — how many labels, by their nearest model, score")
+        .range(1, 100000);
+    c.param_float("ratio", 0.8,
+                  "scoring: ratio — the nearest label's score is 1 - (d1/d2)/ratio, unknown when "
+                  "d1/d2 ≥ ratio (d1, d2: the nearest models of the best and the next label)")
         .range(1e-3, 1.0);
     c.param_enum("selection", "greedy", {"greedy", "all"},
                  "greedy: Algorithm 4 keeps the views that cover the most others (§6.3.2); all: every training view "
@@ -132,7 +147,9 @@ class KnnNode : public Node {
       try {
         feature_source_ = Json::parse(source);
       } catch (const Json::exception& e) {
-        throw config_error("feature_source is not JSON (" + std::string(e.what()) + ")").node(name_).param("feature_source");
+        throw config_error("feature_source is not JSON (" + std::string(e.what()) + ")")
+            .node(name_)
+            .param("feature_source");
       }
     }
     threads_ = static_cast<int>(p.integer("threads"));
@@ -232,7 +249,8 @@ class KnnNode : public Node {
     if (exclusive_ > 0.0) cap_thresholds(learnt, work, store);
     // New objects are appended; new views of a known object add to its models (§7.6.2).
     for (auto& o : learnt) {
-      auto it = std::find_if(store.objects.begin(), store.objects.end(), [&](const StoredObject& x) { return x.label == o.label; });
+      auto it = std::find_if(store.objects.begin(), store.objects.end(),
+                             [&](const StoredObject& x) { return x.label == o.label; });
       if (it == store.objects.end()) {
         store.objects.push_back(std::move(o));
         continue;
@@ -250,8 +268,8 @@ class KnnNode : public Node {
 
   // Caps each new model's threshold by its distance to every other object's views: this fit's
   // training views and the store's models of other labels.
-  void cap_thresholds(std::vector<StoredObject>& learnt, const std::vector<std::pair<std::string, ObjectExamples*>>& work,
-                      const ModelStore& store) const {
+  void cap_thresholds(std::vector<StoredObject>& learnt,
+                      const std::vector<std::pair<std::string, ObjectExamples*>>& work, const ModelStore& store) const {
     parallel_for(learnt.size(), threads_, [&](std::size_t k) {
       StoredObject& o = learnt[k];
       Eigen::Index rows = 0;
@@ -288,7 +306,8 @@ class KnnNode : public Node {
 
   void process(ProcessContext& ctx) override {
     if (!trained_)
-      throw config_error("classifiers.knn has no models: fit it on a training source (or load its state)").node(ctx.node());
+      throw config_error("classifiers.knn has no models: fit it on a training source (or load its state)")
+          .node(ctx.node());
     const auto& hists = ctx.in<Histograms>("histograms");
     const std::vector<std::string> labels = store_.labels();
     const bool scans = scoring_ == Scoring::Ratio || scoring_ == Scoring::NearestLabels;
@@ -305,8 +324,10 @@ class KnnNode : public Node {
         Scores ranked = s;
         nearest_labels_score(nearest, ranked.values);
         ranked.confidence = ranked.values.size() ? ranked.values.maxCoeff() : 0.0f;
-        if (scoring_ == Scoring::Ratio) ratio_score(nearest, s.values);
-        else s.values = ranked.values;
+        if (scoring_ == Scoring::Ratio)
+          ratio_score(nearest, s.values);
+        else
+          s.values = ranked.values;
         nearest_out.push_back(std::move(ranked));
       } else {
         for (int m : search_.admitted(h.bins)) {
@@ -357,7 +378,8 @@ class KnnNode : public Node {
   void nearest_labels_score(const Eigen::VectorXf& nearest, Eigen::VectorXf& values) const {
     std::vector<Eigen::Index> order(static_cast<std::size_t>(nearest.size()));
     for (Eigen::Index l = 0; l < nearest.size(); ++l) order[static_cast<std::size_t>(l)] = l;
-    std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return nearest[a] < nearest[b]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](Eigen::Index a, Eigen::Index b) { return nearest[a] < nearest[b]; });
     int k = std::min<int>(nearest_k_, static_cast<int>(order.size()));
     if (nearest_gap_ > 0.0 && k > 0) {
       const float d1 = nearest[order[0]];
@@ -413,7 +435,8 @@ class KnnNode : public Node {
         thresholds.push_back(m.threshold);
         zero += !(m.threshold > 0.0f);
       }
-      objects.push_back({{"label", o.label}, {"examples", o.examples}, {"models", o.models.size()}, {"thresholds", thresholds}});
+      objects.push_back(
+          {{"label", o.label}, {"examples", o.examples}, {"models", o.models.size()}, {"thresholds", thresholds}});
       examples += o.examples;
     }
     Json r = {{"feature", store_.feature},
@@ -430,9 +453,11 @@ class KnnNode : public Node {
     // thesis' figure 6-2 toy treats views A and B) and admits only its own histogram. When every
     // model is such, the node answers unknown for every view: say why.
     if (store_.model_count() && zero == store_.model_count())
-      r["warning"] = "every model has threshold 0: no training view has a physical neighbour (same object and angle, "
-                     "camera distance within physical_threshold " + std::to_string(store_.physical_threshold) +
-                     " m), so every query is unknown; the training set needs denser distances (docs/classifiers.md)";
+      r["warning"] =
+          "every model has threshold 0: no training view has a physical neighbour (same object and angle, "
+          "camera distance within physical_threshold " +
+          std::to_string(store_.physical_threshold) +
+          " m), so every query is unknown; the training set needs denser distances (docs/classifiers.md)";
     if (selection_ms_ >= 0) r["timing"] = {{"selection_ms", selection_ms_}};
     if (!models_dir_.empty()) r["models_dir"] = models_dir_;
     const std::size_t q = queries_;
@@ -454,8 +479,9 @@ class KnnNode : public Node {
           .node(name_)
           .param("metric");
     if (std::abs(s.physical_threshold - physical_threshold_) > 1e-12)
-      throw config_error(what + ": the models were selected with physical_threshold " + std::to_string(s.physical_threshold) +
-                         ", this node uses " + std::to_string(physical_threshold_))
+      throw config_error(what + ": the models were selected with physical_threshold " +
+                         std::to_string(s.physical_threshold) + ", this node uses " +
+                         std::to_string(physical_threshold_))
           .node(name_)
           .param("physical_threshold");
     if (!s.feature_source.is_null() && !feature_source_.is_null() && s.feature_source != feature_source_)
@@ -507,8 +533,8 @@ class KnnNode : public Node {
   Json feature_source_;
   int threads_ = 2;
   enum class Scoring { Admitted, Margin, Ratio, NearestLabels } scoring_ = Scoring::Admitted;
-  double ratio_ = 0.8;     // scoring: ratio
-  int nearest_k_ = 3;      // scoring: nearest_labels
+  double ratio_ = 0.8;        // scoring: ratio
+  int nearest_k_ = 3;         // scoring: nearest_labels
   double nearest_gap_ = 0.0;  // nearest labels end at the first d1/d(k+1) < gap; 0: always nearest_k_
   double exclusive_ = 0.0;
   bool keep_all_ = false;  // selection: all

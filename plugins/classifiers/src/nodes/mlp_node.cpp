@@ -65,15 +65,17 @@ void concatenate(const std::vector<const Histograms*>& lists, std::size_t segmen
 class MlpNode : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Feed-forward neural network (thesis §5.4): the connected histograms of a segment, concatenated in the "
-          "order given, feed `hidden` sigmoid units and a softmax output per training label (with bias units). "
-          "Trained (§5.4.1) with iRprop− on a seeded random 90/10 split, one epoch at a time, stopping when the "
-          "validation MSE rose `patience` epochs in a row and keeping the best weights. `folds` × `inits` networks "
-          "(the §5.6 protocol is 2 × 2) are trained and their outputs averaged; report() gives each network's "
-          "measures and their mean. Training views: docs/classifiers.md (the segment that shows the object).");
+    c.doc(
+        "Feed-forward neural network (thesis §5.4): the connected histograms of a segment, concatenated in the "
+        "order given, feed `hidden` sigmoid units and a softmax output per training label (with bias units). "
+        "Trained (§5.4.1) with iRprop− on a seeded random 90/10 split, one epoch at a time, stopping when the "
+        "validation MSE rose `patience` epochs in a row and keeping the best weights. `folds` × `inits` networks "
+        "(the §5.6 protocol is 2 × 2) are trained and their outputs averaged; report() gives each network's "
+        "measures and their mean. Training views: docs/classifiers.md (the segment that shows the object).");
     c.input<Histograms>("histograms", "one histogram per segment for each connected feature").multiple();
-    c.input<ViewTruth>("truth", "ground truth (classifiers.ground_truth over the same segments): label and the "
-                                "object's segment; cached, so a refit renders no frame")
+    c.input<ViewTruth>("truth",
+                       "ground truth (classifiers.ground_truth over the same segments): label and the "
+                       "object's segment; cached, so a refit renders no frame")
         .optional();
     c.input<Frame>("frame", "instead of `truth` (not both): the frame, whose ground truth is read the same way")
         .optional();
@@ -150,9 +152,11 @@ class MlpNode : public Node {
     }
     for (const TrainingView& view : views) {
       const auto b = blocks_of(lists, view.segment);
-      if (fit_blocks_.empty()) fit_blocks_ = b;
+      if (fit_blocks_.empty())
+        fit_blocks_ = b;
       else if (!same_layout(b, fit_blocks_))
-        throw data_error("this sample's histograms are " + blocks_text(b) + ", earlier samples' " + blocks_text(fit_blocks_))
+        throw data_error("this sample's histograms are " + blocks_text(b) + ", earlier samples' " +
+                         blocks_text(fit_blocks_))
             .node(name_)
             .sample(s.info.id);
       int total = 0;
@@ -213,8 +217,9 @@ class MlpNode : public Node {
   void load_state(std::istream& is) override {
     MlpModel m = MlpModel::read(is, settings_.hidden, "classifiers.mlp state");
     if (static_cast<int>(m.networks.size()) != folds_ * inits_)
-      throw data_error("classifiers.mlp state: " + std::to_string(m.networks.size()) + " networks, this node is configured for " +
-                       std::to_string(folds_) + " folds × " + std::to_string(inits_) + " inits")
+      throw data_error("classifiers.mlp state: " + std::to_string(m.networks.size()) +
+                       " networks, this node is configured for " + std::to_string(folds_) + " folds × " +
+                       std::to_string(inits_) + " inits")
           .node(name_);
     model_ = std::move(m);
     trained_ = true;
@@ -323,7 +328,8 @@ class MlpNode : public Node {
     const Eigen::Index want = it - model_.labels.begin();
     Eigen::VectorXf mean = Eigen::VectorXf::Zero(static_cast<Eigen::Index>(model_.labels.size()));
     Json& share = ctx.report();
-    if (share.is_null()) share = {{"seen", 0}, {"right", std::vector<std::size_t>(each.size(), 0)}, {"ensemble_right", 0}};
+    if (share.is_null())
+      share = {{"seen", 0}, {"right", std::vector<std::size_t>(each.size(), 0)}, {"ensemble_right", 0}};
     share["seen"] = share["seen"].get<std::size_t>() + 1;
     for (std::size_t n = 0; n < each.size(); ++n) {
       Eigen::Index best;
@@ -340,7 +346,8 @@ class MlpNode : public Node {
     std::lock_guard<std::mutex> lock(mutex_);
     run_seen_ += share.value("seen", std::size_t(0));
     const Json& right = share.value("right", Json::array());
-    for (std::size_t n = 0; n < right.size() && n < run_right_.size(); ++n) run_right_[n] += right[n].get<std::size_t>();
+    for (std::size_t n = 0; n < right.size() && n < run_right_.size(); ++n)
+      run_right_[n] += right[n].get<std::size_t>();
     run_ensemble_right_ += share.value("ensemble_right", std::size_t(0));
   }
 

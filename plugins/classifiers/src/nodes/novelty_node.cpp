@@ -16,9 +16,10 @@ constexpr const char* kType = "classifiers.novelty";
 class NoveltyNode : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Novelty for incremental learning (thesis §7.6.2): per segment, 1 when the view lies farther than every "
-          "known model's threshold of the connected classifiers.knn outputs (all-zero scores), i.e. worth learning "
-          "as a new object or view; else 0. Output label: 'novel'.");
+    c.doc(
+        "Novelty for incremental learning (thesis §7.6.2): per segment, 1 when the view lies farther than every "
+        "known model's threshold of the connected classifiers.knn outputs (all-zero scores), i.e. worth learning "
+        "as a new object or view; else 0. Output label: 'novel'.");
     c.input<ScoresList>("scores", "classifiers.knn answers, one list per feature").multiple();
     c.output<ScoresList>("novelty", "per segment: {novel: 1} when worth learning, {novel: 0} otherwise");
     c.param_enum("rule", "all", {"all", "any"},

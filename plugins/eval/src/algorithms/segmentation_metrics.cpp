@@ -12,10 +12,12 @@ FrameCounts count_frame(const Frame& frame, const LabelImage& labels, double max
   if (!frame.cloud) throw data_error("the frame has no point cloud");
   const std::size_t n = frame.cloud->points.size();
   if (frame.class_labels.size() != n)
-    throw data_error("the frame has no per-pixel ground truth (class labels: " + std::to_string(frame.class_labels.size()) +
-                     " for " + std::to_string(n) + " points); eval.segmentation needs a source that knows it (the simulator)");
+    throw data_error(
+        "the frame has no per-pixel ground truth (class labels: " + std::to_string(frame.class_labels.size()) +
+        " for " + std::to_string(n) + " points); eval.segmentation needs a source that knows it (the simulator)");
   if (labels.labels.size() != n)
-    throw data_error("the label image has " + std::to_string(labels.labels.size()) + " pixels, the frame " + std::to_string(n));
+    throw data_error("the label image has " + std::to_string(labels.labels.size()) + " pixels, the frame " +
+                     std::to_string(n));
   const float zmax = float(max_distance);
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t pred = labels.labels[i];

@@ -12,7 +12,14 @@
 namespace homesight::eval {
 
 // The label codes the segmentation nodes paint (plugins/segmentation/src/algorithms/labels.h).
-enum SegLabel : std::uint8_t { kSegInvalid = 0, kSegFloor = 1, kSegWall = 2, kSegObject = 3, kSegRejected = 4, kSegTooFar = 5 };
+enum SegLabel : std::uint8_t {
+  kSegInvalid = 0,
+  kSegFloor = 1,
+  kSegWall = 2,
+  kSegObject = 3,
+  kSegRejected = 4,
+  kSegTooFar = 5
+};
 
 struct ClassCounts {
   std::uint64_t truth = 0, predicted = 0, hit = 0;

@@ -13,8 +13,8 @@ namespace homesight::eval {
 namespace {
 cv::Vec3b green_shade(std::size_t k) {
   // Distinct greens: the green channel stays high, red and blue vary a little.
-  static const cv::Vec3b shades[] = {{40, 200, 40},  {90, 255, 60}, {30, 150, 20},  {120, 230, 0},
-                                     {0, 180, 100},  {60, 120, 30}, {150, 255, 150}, {0, 220, 160}};
+  static const cv::Vec3b shades[] = {{40, 200, 40}, {90, 255, 60}, {30, 150, 20},   {120, 230, 0},
+                                     {0, 180, 100}, {60, 120, 30}, {150, 255, 150}, {0, 220, 160}};
   return shades[k % (sizeof shades / sizeof shades[0])];
 }
 }  // namespace
@@ -25,12 +25,23 @@ cv::Mat scene_picture(const LabelImage& labels, const Segments* kept) {
   for (std::size_t i = 0; i < n && i < labels.labels.size(); ++i) {
     cv::Vec3b& px = img.at<cv::Vec3b>(int(i / std::size_t(labels.width)), int(i % std::size_t(labels.width)));
     switch (labels.labels[i]) {
-      case kSegFloor: px = {0, 0, 255}; break;
-      case kSegWall: px = {255, 0, 0}; break;
-      case kSegObject: px = green_shade(0); break;
-      case kSegRejected: px = {0, 0, 0}; break;
-      case kSegTooFar: px = {255, 255, 255}; break;
-      default: break;
+      case kSegFloor:
+        px = {0, 0, 255};
+        break;
+      case kSegWall:
+        px = {255, 0, 0};
+        break;
+      case kSegObject:
+        px = green_shade(0);
+        break;
+      case kSegRejected:
+        px = {0, 0, 0};
+        break;
+      case kSegTooFar:
+        px = {255, 255, 255};
+        break;
+      default:
+        break;
     }
   }
   if (kept)

@@ -18,18 +18,21 @@ namespace {
 class RecognitionEval : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Recognition measures over the run's candidates (thesis §3.5, §6.4.2; keys in docs/eval.md): a candidate's "
-          "true object is the majority instance of its pixels (background when that is 0), its answer the labels of "
-          "its best score (several = a tie, none = unknown). results.json: candidates, views, background, recall, "
-          "strict_recall, ties, avg_labels, unknown, micro.{precision,recall}, macro.{precision,recall}, objects, "
-          "object_recall, pr_area, counts, per_label, per_object, confusion, pr_curve, label_set; with a map wired also "
-          "correct_objects, map_objects, map_precision, true_objects, map_recall and map (per map object).");
+    c.doc(
+        "Recognition measures over the run's candidates (thesis §3.5, §6.4.2; keys in docs/eval.md): a candidate's "
+        "true object is the majority instance of its pixels (background when that is 0), its answer the labels of "
+        "its best score (several = a tie, none = unknown). results.json: candidates, views, background, recall, "
+        "strict_recall, ties, avg_labels, unknown, micro.{precision,recall}, macro.{precision,recall}, objects, "
+        "object_recall, pr_area, counts, per_label, per_object, confusion, pr_curve, label_set; with a map wired also "
+        "correct_objects, map_objects, map_precision, true_objects, map_recall and map (per map object).");
     c.input<Frame>("frame", "the frame, with its instance image (ground truth)");
     c.input<Segments>("segments", "the candidates (full-resolution indices into the frame)");
     c.input<ScoresList>("scores", "one score vector per candidate, from a classifier or a fusion node");
     c.input<SemanticMap>("map", "multi-view runs: the map after this frame (multiview.position / .sectors)").optional();
-    c.input<Detections>("detections", "multi-view runs: the same node's detections, which link candidates to map "
-                                      "objects").optional();
+    c.input<Detections>("detections",
+                        "multi-view runs: the same node's detections, which link candidates to map "
+                        "objects")
+        .optional();
     c.param_bool("count_background", false,
                  "answers given to background candidates count as false positives (precision, confusion, PR curve); "
                  "off: only candidates that show an object are evaluated");
@@ -77,8 +80,9 @@ class RecognitionEval : public Node {
     const bool has_map = ctx.has("map");
     if (has_map) {
       if (!ctx.has("detections"))
-        throw config_error("input 'map' needs 'detections' from the same multiview node (they link candidates to map "
-                           "objects)")
+        throw config_error(
+            "input 'map' needs 'detections' from the same multiview node (they link candidates to map "
+            "objects)")
             .port("detections");
       const SemanticMap& map = ctx.in<SemanticMap>("map");
       const Detections& dets = ctx.in<Detections>("detections");
@@ -141,7 +145,7 @@ class RecognitionEval : public Node {
   std::vector<std::pair<std::pair<std::size_t, std::size_t>, RecognitionView>> views_;  // (sample, segment)
   std::vector<std::string> label_set_;
   std::map<std::string, std::pair<std::size_t, std::shared_ptr<SemanticMap>>> maps_;  // sequence → latest map
-  std::map<std::pair<std::string, int>, std::map<std::string, std::size_t>> votes_;  // (sequence, object) → truths
+  std::map<std::pair<std::string, int>, std::map<std::string, std::size_t>> votes_;   // (sequence, object) → truths
 };
 
 }  // namespace

@@ -14,10 +14,11 @@ namespace {
 class ScenePicture : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Writes one PNG per sample, <dir>/<sample id>.png: the scene interpretation picture of thesis figure 4-5 "
-          "(style 'interpretation': red floor, blue walls, green objects in one shade per kept candidate, black "
-          "rejected candidates, white too far, grey unmeasured) or the label codes themselves (style 'codes': an "
-          "8-bit image of 0 invalid, 1 floor, 2 wall, 3 object, 4 rejected, 5 too far).");
+    c.doc(
+        "Writes one PNG per sample, <dir>/<sample id>.png: the scene interpretation picture of thesis figure 4-5 "
+        "(style 'interpretation': red floor, blue walls, green objects in one shade per kept candidate, black "
+        "rejected candidates, white too far, grey unmeasured) or the label codes themselves (style 'codes': an "
+        "8-bit image of 0 invalid, 1 floor, 2 wall, 3 object, 4 rejected, 5 too far).");
     c.input<LabelImage>("labels", "a segmentation's label image");
     c.input<Segments>("segments", "the kept candidates, for one shade each (optional)").optional();
     c.param_enum("style", "interpretation", {"interpretation", "codes"}, "what the PNG shows");
@@ -31,7 +32,8 @@ class ScenePicture : public Node {
   }
   void process(ProcessContext& ctx) override {
     const LabelImage& labels = ctx.in<LabelImage>("labels");
-    if (labels.width <= 0 || labels.height <= 0 || labels.labels.size() != std::size_t(labels.width) * std::size_t(labels.height)) {
+    if (labels.width <= 0 || labels.height <= 0 ||
+        labels.labels.size() != std::size_t(labels.width) * std::size_t(labels.height)) {
       if (labels.labels.empty()) return;  // an empty frame: nothing to draw
       throw data_error("label image of " + std::to_string(labels.labels.size()) + " pixels is not " +
                        std::to_string(labels.width) + "x" + std::to_string(labels.height))

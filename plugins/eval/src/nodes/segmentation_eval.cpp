@@ -34,17 +34,24 @@ Json mean_p95(std::vector<double> ms) {
 class SegmentationEval : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Pixel-wise micro precision and recall of floor, wall and object over the dataset (thesis §4.4, Table 4.2's "
-          "layout), from a segmentation node's label image against the frame's ground truth, plus the milliseconds "
-          "per frame of the segmentation nodes whose timing is wired in. Two measures: strict (every measured pixel; "
-          "only kept candidates count as object) and in_range (pixels beyond max_distance left out; kept and "
-          "rejected candidates count as object). results.json: precision.{floor,wall,object}, "
-          "recall.{floor,wall,object}, the same under in_range, ms_per_frame.{mean,p95} (the wired nodes together) "
-          "and ms_per_frame.nodes.<node>.{mean,p95}, confusion.<true class>.<painted code> (measured pixels). Artifact: segmentation.csv (Table 4.2).");
+    c.doc(
+        "Pixel-wise micro precision and recall of floor, wall and object over the dataset (thesis §4.4, Table 4.2's "
+        "layout), from a segmentation node's label image against the frame's ground truth, plus the milliseconds "
+        "per frame of the segmentation nodes whose timing is wired in. Two measures: strict (every measured pixel; "
+        "only kept candidates count as object) and in_range (pixels beyond max_distance left out; kept and "
+        "rejected candidates count as object). results.json: precision.{floor,wall,object}, "
+        "recall.{floor,wall,object}, the same under in_range, ms_per_frame.{mean,p95} (the wired nodes together) "
+        "and ms_per_frame.nodes.<node>.{mean,p95}, confusion.<true class>.<painted code> (measured pixels). Artifact: "
+        "segmentation.csv (Table 4.2).");
     c.input<Frame>("frame", "the frame with ground truth (class_labels)");
-    c.input<LabelImage>("labels", "the segmentation's label image (codes 0 invalid, 1 floor, 2 wall, 3 object, 4 rejected, 5 too far)");
-    c.input<Timing>("timing", "the timing outputs of the segmentation node(s) that made the labels").optional().multiple();
-    c.param_float("max_distance", 3.0, "the distance filter's range, for the in_range measure (Table 4.1, §4.3.2)").unit("m").min(0.0);
+    c.input<LabelImage>(
+        "labels", "the segmentation's label image (codes 0 invalid, 1 floor, 2 wall, 3 object, 4 rejected, 5 too far)");
+    c.input<Timing>("timing", "the timing outputs of the segmentation node(s) that made the labels")
+        .optional()
+        .multiple();
+    c.param_float("max_distance", 3.0, "the distance filter's range, for the in_range measure (Table 4.1, §4.3.2)")
+        .unit("m")
+        .min(0.0);
     c.param_string("method", "", "a name for the table (default: the first timed node's name)");
   }
   void configure(const Params& p) override {
@@ -68,7 +75,8 @@ class SegmentationEval : public Node {
       sum += t.ms;
     }
     // The wiring fixes the order of the timing inputs, so the first one names the method.
-    if (first_node_.empty() && !ctx.inputs("timing").empty()) first_node_ = ctx.inputs("timing").front().get<Timing>().node;
+    if (first_node_.empty() && !ctx.inputs("timing").empty())
+      first_node_ = ctx.inputs("timing").front().get<Timing>().node;
     if (!ctx.inputs("timing").empty()) per_frame_.push_back(sum);
   }
   void reset() override {
@@ -84,14 +92,15 @@ class SegmentationEval : public Node {
     Json nodes = Json::object();
     for (const auto& [n, v] : by_node_) nodes[n] = mean_p95(v);
     ms["nodes"] = std::move(nodes);
-    return Json{{"method", name()},
-                {"frames", frames_},
-                {"precision", precision_json(total_.strict)},
-                {"recall", recall_json(total_.strict)},
-                {"in_range", {{"precision", precision_json(total_.in_range)}, {"recall", recall_json(total_.in_range)}}},
-                {"ms_per_frame", std::move(ms)},
-                {"confusion", confusion_json(total_)},
-                {"pixels", {{"strict", total_.strict.pixels}, {"in_range", total_.in_range.pixels}}}};
+    return Json{
+        {"method", name()},
+        {"frames", frames_},
+        {"precision", precision_json(total_.strict)},
+        {"recall", recall_json(total_.strict)},
+        {"in_range", {{"precision", precision_json(total_.in_range)}, {"recall", recall_json(total_.in_range)}}},
+        {"ms_per_frame", std::move(ms)},
+        {"confusion", confusion_json(total_)},
+        {"pixels", {{"strict", total_.strict.pixels}, {"in_range", total_.in_range.pixels}}}};
   }
   void write_artifacts(const std::string& dir) override {
     const Json r = report();
@@ -122,8 +131,6 @@ class SegmentationEval : public Node {
 
 }  // namespace
 
-void register_segmentation_eval(Registry& r) {
-  r.node<SegmentationEval>("eval.segmentation");
-}
+void register_segmentation_eval(Registry& r) { r.node<SegmentationEval>("eval.segmentation"); }
 
 }  // namespace homesight::eval

@@ -14,9 +14,10 @@ namespace {
 class TruthNode : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Ground truth as scores: per candidate, 1 for its true object (the majority instance of its pixels, as "
-          "eval.recognition counts it), or 1 for `background_label` when the majority is background; confidence = "
-          "the fraction of the candidate's pixels that belong to that object.");
+    c.doc(
+        "Ground truth as scores: per candidate, 1 for its true object (the majority instance of its pixels, as "
+        "eval.recognition counts it), or 1 for `background_label` when the majority is background; confidence = "
+        "the fraction of the candidate's pixels that belong to that object.");
     c.input<Frame>("frame", "the frame, with its instance image");
     c.input<Segments>("segments", "the candidates");
     c.output<ScoresList>("scores", "one Scores per candidate with a single label scoring 1");

@@ -40,8 +40,8 @@ void relate(std::size_t count, const float* __restrict p1x, const float* __restr
 }  // namespace
 
 void relate_surflet_pairs(const SurfletPairBatch& in, std::size_t count, const SurfletRelations& out) {
-  relate(count, in.p1x, in.p1y, in.p1z, in.n1x, in.n1y, in.n1z, in.p2x, in.p2y, in.p2z, in.n2x, in.n2y, in.n2z, out.alpha,
-         out.cos_phi, out.cos_theta, out.distance, out.ok);
+  relate(count, in.p1x, in.p1y, in.p1z, in.n1x, in.n1y, in.n1z, in.p2x, in.p2y, in.p2z, in.n2x, in.n2y, in.n2z,
+         out.alpha, out.cos_phi, out.cos_theta, out.distance, out.ok);
 }
 
 }  // namespace homesight::features

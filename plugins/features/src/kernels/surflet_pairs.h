@@ -25,9 +25,7 @@ struct SurfletRelations {
   float *alpha, *cos_phi, *cos_theta, *distance;
   std::int32_t* ok;  // 1: the pair has a relation (as wide as a float, so the loop vectorises)
   // The same arrays from pair k on.
-  SurfletRelations at(std::size_t k) const {
-    return {alpha + k, cos_phi + k, cos_theta + k, distance + k, ok + k};
-  }
+  SurfletRelations at(std::size_t k) const { return {alpha + k, cos_phi + k, cos_theta + k, distance + k, ok + k}; }
 };
 
 // Thesis §3.3.7: the reference surflet is the one whose normal makes the smaller angle with the

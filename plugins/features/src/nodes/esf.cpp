@@ -74,9 +74,12 @@ LineTrace trace(const VoxelGrid& grid, const Eigen::Vector3f& a, const Eigen::Ve
   }
   ++r.voxels;
   r.occupied += grid.occupied(v[0], v[1], v[2]);
-  if (r.occupied >= r.voxels - 1) r.kind = 0;
-  else if (r.occupied <= 7) r.kind = 1;
-  else r.kind = 2, r.ratio = static_cast<float>(r.occupied) / static_cast<float>(r.voxels);
+  if (r.occupied >= r.voxels - 1)
+    r.kind = 0;
+  else if (r.occupied <= 7)
+    r.kind = 1;
+  else
+    r.kind = 2, r.ratio = static_cast<float>(r.occupied) / static_cast<float>(r.voxels);
   return r;
 }
 
@@ -94,9 +97,10 @@ class Esf : public FeatureNode {
   Esf() : FeatureNode(false) {}
 
   static void declare(Contract& c) {
-    c.doc("Ensemble of shape functions (Wohlkinger & Vincze 2011, after PCL's pcl::ESFEstimation but seeded): a "
-          "global shape descriptor PCL users reach for, for comparison with SPRH (thesis §3.3.7). Layout {10, 64}: "
-          "A3 in/out/mixed, D3 in/out/mixed, D2 in/out/mixed, D2 mixed ratio. No spreading.");
+    c.doc(
+        "Ensemble of shape functions (Wohlkinger & Vincze 2011, after PCL's pcl::ESFEstimation but seeded): a "
+        "global shape descriptor PCL users reach for, for comparison with SPRH (thesis §3.3.7). Layout {10, 64}: "
+        "A3 in/out/mixed, D3 in/out/mixed, D2 in/out/mixed, D2 mixed ratio. No spreading.");
     declare_ports(c, false);
     c.cacheable();  // costly enough that sweeps should not recompute it
     c.param_int("samples", 20000, "random point triples per segment (PCL's value)").min(1);
@@ -154,9 +158,7 @@ class Esf : public FeatureNode {
       const float area2 = hs * (hs - a) * (hs - b) * (hs - c);  // Heron: area²
       if (area2 <= 0.001f) continue;
       v21 /= a, v31 /= b, v23 /= c;
-      auto angle_bin = [](float cosine) {
-        return bin_round(std::acos(std::min(1.0f, std::abs(cosine))) / kHalfPi);
-      };
+      auto angle_bin = [](float cosine) { return bin_round(std::acos(std::min(1.0f, std::abs(cosine))) / kHalfPi); };
       const int th1 = angle_bin(v21.dot(v31)), th2 = angle_bin(v23.dot(v31)), th3 = angle_bin(v23.dot(v21));
       const LineTrace l12 = trace(grid, p1, p2), l13 = trace(grid, p1, p3), l23 = trace(grid, p2, p3);
       for (const LineTrace* l : {&l12, &l13, &l23}) {
@@ -190,7 +192,8 @@ class Esf : public FeatureNode {
     const float max_d3 = *std::max_element(d3.begin(), d3.end());
     for (std::size_t k = 0; k < d3.size(); ++k) {
       const int which = d3_weight[k] >= 0.999f ? D3_IN : (d3_weight[k] <= 0.001f ? D3_OUT : D3_MIX);
-      if (max_d3 > 0) hist[static_cast<std::size_t>(which)][static_cast<std::size_t>(bin_round(d3[k] / max_d3))] += 1.0f;
+      if (max_d3 > 0)
+        hist[static_cast<std::size_t>(which)][static_cast<std::size_t>(bin_round(d3[k] / max_d3))] += 1.0f;
     }
     for (std::size_t k = 0; k < d2.size(); ++k)
       if (max_d2 > 0)
@@ -198,8 +201,7 @@ class Esf : public FeatureNode {
     // PCL's weights per histogram (D2 in and the ratio are halved once more).
     const std::array<float, 10> weight{0.5f, 0.5f, 0.5f, 0.5f, 0.5f, 1.0f, 0.5f, 2.0f, 2.0f, 1.0f};
     for (std::size_t k = 0; k < 10; ++k)
-      for (std::size_t b = 0; b < kBins; ++b)
-        out[static_cast<Eigen::Index>(k * kBins + b)] = hist[k][b] * weight[k];
+      for (std::size_t b = 0; b < kBins; ++b) out[static_cast<Eigen::Index>(k * kBins + b)] = hist[k][b] * weight[k];
   }
 
   long long samples_ = 20000;

@@ -13,8 +13,9 @@ void FeatureNode::declare_ports(Contract& c, bool normals) {
   c.input<Frame>("frame", "the frame whose cloud the segments index");
   c.input<Segments>("segments", "object candidates: one histogram is computed per segment");
   if (normals)
-    c.input<Normals>("normals", "per-point normals of the frame's cloud; when unconnected, normals are estimated "
-                                "on each segment (parameter normal_radius)")
+    c.input<Normals>("normals",
+                     "per-point normals of the frame's cloud; when unconnected, normals are estimated "
+                     "on each segment (parameter normal_radius)")
         .optional();
   c.output<Histograms>("histograms", "one L1-normalised histogram per segment, in segment order");
 }

@@ -31,8 +31,9 @@ class HueSaturation : public FeatureNode {
   HueSaturation() : FeatureNode(false) {}
 
   static void declare(Contract& c) {
-    c.doc("Hue histogram weighted by saturation (thesis §2.3 eq. 2.2, §5.3.2): HSV hue in [0, 6) quantised into "
-          "`bins`, each point weighted by its saturation. Layout {hue}; hue is circular.");
+    c.doc(
+        "Hue histogram weighted by saturation (thesis §2.3 eq. 2.2, §5.3.2): HSV hue in [0, 6) quantised into "
+        "`bins`, each point weighted by its saturation. Layout {hue}; hue is circular.");
     declare_ports(c, false);
     c.param_int("bins", 16, "hue bins (thesis §5.3.2)").range(1, 1024);
     declare_spreading(c);

@@ -15,8 +15,9 @@ class OpponentColor : public FeatureNode {
   OpponentColor() : FeatureNode(false) {}
 
   static void declare(Contract& c) {
-    c.doc("Opponent-colour histogram (thesis §2.3, eq. 2.5–2.6, §6.3.1): RG = R − G and YB = R + G − 2B per point, "
-          "clipped to [−256, 255], in a bins × bins histogram. Layout {RG, YB}.");
+    c.doc(
+        "Opponent-colour histogram (thesis §2.3, eq. 2.5–2.6, §6.3.1): RG = R − G and YB = R + G − 2B per point, "
+        "clipped to [−256, 255], in a bins × bins histogram. Layout {RG, YB}.");
     declare_ports(c, false);
     c.param_int("bins", 16, "bins for each of RG and YB (thesis §6.3.1 uses 8 and 16)").range(1, 512);
     declare_spreading(c);

@@ -26,7 +26,7 @@
 namespace homesight::features {
 namespace {
 
-constexpr int kDims = 128;                     // SIFT descriptor length
+constexpr int kDims = 128;                         // SIFT descriptor length
 constexpr std::uint32_t kStateMagic = 0x57425348;  // "HSBW"
 constexpr std::uint32_t kStateVersion = 1;
 using Descriptors = Eigen::Matrix<float, Eigen::Dynamic, kDims, Eigen::RowMajor>;
@@ -110,9 +110,10 @@ class SiftBow : public FeatureNode {
   SiftBow() : FeatureNode(false) {}
 
   static void declare(Contract& c) {
-    c.doc("Bag of SIFT words (thesis §5.3.1): OpenCV SIFT on the segment's masked colour image; each descriptor counts "
-          "for the nearest of `words` vocabulary words (L2). Trainable: the vocabulary is k-means (k-means++ "
-          "initialisation) over the training set's descriptors. Layout {words}. No spreading: words have no order.");
+    c.doc(
+        "Bag of SIFT words (thesis §5.3.1): OpenCV SIFT on the segment's masked colour image; each descriptor counts "
+        "for the nearest of `words` vocabulary words (L2). Trainable: the vocabulary is k-means (k-means++ "
+        "initialisation) over the training set's descriptors. Layout {words}. No spreading: words have no order.");
     declare_ports(c, false);
     c.trainable();
     c.param_int("words", 100, "vocabulary size (thesis §5.3.1)").range(1, 100000);
@@ -135,7 +136,8 @@ class SiftBow : public FeatureNode {
   void fit_start() override { fit_parts_.clear(); }
   bool fit_sample(const TrainingSample& sample) override {
     const FeatureInputs in = read_inputs(sample.inputs, "features.sift_bow", sample.info.id);
-    for (std::size_t s = 0; s < in.segments->size(); ++s) fit_parts_.push_back(sift_descriptors(view(in, s, sample.info.index)));
+    for (std::size_t s = 0; s < in.segments->size(); ++s)
+      fit_parts_.push_back(sift_descriptors(view(in, s, sample.info.index)));
     return true;
   }
   void fit_finish() override {
@@ -163,7 +165,8 @@ class SiftBow : public FeatureNode {
       Eigen::Index part = 0, base = 0;
       for (Eigen::Index r = 0; r < keep; ++r) {
         const Eigen::Index g = pick[static_cast<std::size_t>(r)];
-        while (g >= base + parts[static_cast<std::size_t>(part)].rows()) base += parts[static_cast<std::size_t>(part++)].rows();
+        while (g >= base + parts[static_cast<std::size_t>(part)].rows())
+          base += parts[static_cast<std::size_t>(part++)].rows();
         const auto& src = parts[static_cast<std::size_t>(part)];
         for (int c = 0; c < kDims; ++c) data.at<float>(static_cast<int>(r), c) = src(g - base, c);
       }
@@ -172,8 +175,9 @@ class SiftBow : public FeatureNode {
     // cv::kmeans draws from the calling thread's cv::theRNG(): seed it, and restore it after.
     const std::uint64_t saved = cv::theRNG().state;
     cv::theRNG().state = seed_ * 0x9e3779b97f4a7c15ull + 1;
-    cv::kmeans(data, words_, labels, cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, iterations_, 1e-4),
-               1, cv::KMEANS_PP_CENTERS, centres);
+    cv::kmeans(data, words_, labels,
+               cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, iterations_, 1e-4), 1,
+               cv::KMEANS_PP_CENTERS, centres);
     cv::theRNG().state = saved;
     vocabulary_.resize(words_, kDims);
     for (int r = 0; r < words_; ++r)
@@ -205,7 +209,8 @@ class SiftBow : public FeatureNode {
           .node("features.sift_bow")
           .param("words");
     Descriptors v(rows, kDims);
-    if (!is.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(sizeof(float) * static_cast<std::size_t>(v.size()))))
+    if (!is.read(reinterpret_cast<char*>(v.data()),
+                 static_cast<std::streamsize>(sizeof(float) * static_cast<std::size_t>(v.size()))))
       throw data_error("truncated features.sift_bow vocabulary").node("features.sift_bow");
     vocabulary_ = std::move(v);
     word_norms_ = vocabulary_.rowwise().squaredNorm();
@@ -223,8 +228,9 @@ class SiftBow : public FeatureNode {
 
   Histogram compute(const SegmentView& s) const override {
     if (vocabulary_.rows() == 0)
-      throw config_error("features.sift_bow has no vocabulary: it must be fitted on a training source (or its state "
-                         "loaded) before it runs");
+      throw config_error(
+          "features.sift_bow has no vocabulary: it must be fitted on a training source (or its state "
+          "loaded) before it runs");
     Histogram h;
     h.feature = "sift_bow";
     h.layout = {static_cast<int>(vocabulary_.rows())};

@@ -51,15 +51,20 @@ inline int bin_of(float x, int n) {
 // loop of their own, without a branch per coordinate.
 class NoSpreading : public HistogramSpreading {
  public:
-  void accumulate(const BinGrid& grid, const Eigen::Ref<const Positions>& pos, const Eigen::Ref<const Eigen::VectorXf>& w,
-                  Eigen::Ref<Eigen::VectorXf> bins) const override {
+  void accumulate(const BinGrid& grid, const Eigen::Ref<const Positions>& pos,
+                  const Eigen::Ref<const Eigen::VectorXf>& w, Eigen::Ref<Eigen::VectorXf> bins) const override {
     const auto stride = strides_of(grid, pos.cols(), pos.rows(), w.size(), bins.size());
     switch (grid.layout.size()) {
-      case 1: return accumulate_fixed<1>(grid, stride, pos, w, bins);
-      case 2: return accumulate_fixed<2>(grid, stride, pos, w, bins);
-      case 3: return accumulate_fixed<3>(grid, stride, pos, w, bins);
-      case 4: return accumulate_fixed<4>(grid, stride, pos, w, bins);
-      default: break;
+      case 1:
+        return accumulate_fixed<1>(grid, stride, pos, w, bins);
+      case 2:
+        return accumulate_fixed<2>(grid, stride, pos, w, bins);
+      case 3:
+        return accumulate_fixed<3>(grid, stride, pos, w, bins);
+      case 4:
+        return accumulate_fixed<4>(grid, stride, pos, w, bins);
+      default:
+        break;
     }
     const std::size_t dims = grid.layout.size();
     for (Eigen::Index i = 0; i < pos.rows(); ++i) {
@@ -80,7 +85,8 @@ class NoSpreading : public HistogramSpreading {
                                const Eigen::Ref<const Positions>& pos, const Eigen::Ref<const Eigen::VectorXf>& w,
                                Eigen::Ref<Eigen::VectorXf> bins) {
     int n[Dims], step[Dims];
-    for (int d = 0; d < Dims; ++d) n[d] = grid.layout[static_cast<std::size_t>(d)], step[d] = int(stride[std::size_t(d)]);
+    for (int d = 0; d < Dims; ++d)
+      n[d] = grid.layout[static_cast<std::size_t>(d)], step[d] = int(stride[std::size_t(d)]);
     const float* row = pos.data();
     const Eigen::Index row_step = pos.outerStride(), rows = pos.rows();
     const float* weight = w.size() ? w.data() : nullptr;
@@ -105,8 +111,8 @@ class NoSpreading : public HistogramSpreading {
 // to the edge bin, so every sample still adds 2^dim.
 class LinearSpreading : public HistogramSpreading {
  public:
-  void accumulate(const BinGrid& grid, const Eigen::Ref<const Positions>& pos, const Eigen::Ref<const Eigen::VectorXf>& w,
-                  Eigen::Ref<Eigen::VectorXf> bins) const override {
+  void accumulate(const BinGrid& grid, const Eigen::Ref<const Positions>& pos,
+                  const Eigen::Ref<const Eigen::VectorXf>& w, Eigen::Ref<Eigen::VectorXf> bins) const override {
     const auto stride = strides_of(grid, pos.cols(), pos.rows(), w.size(), bins.size());
     const std::size_t dims = grid.layout.size();
     std::array<std::array<std::size_t, 3>, kMaxDims> offset{};  // per dimension: bin − 1, bin, bin + 1

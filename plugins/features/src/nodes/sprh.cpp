@@ -34,15 +34,17 @@ class Sprh : public FeatureNode {
   Sprh() : FeatureNode(true) {}
 
   static void declare(Contract& c) {
-    c.doc("Surflet-pair-relation histogram (thesis §3.3.7, §5.3.4; Wahl et al. 2003): for random pairs of oriented "
-          "points of the segment, the angles α, φ, θ and the distance d between the points (divided by the object's "
-          "size) are quantised into angle_bins³ × distance_bins bins. Layout {α, φ, θ, d}; α is circular.");
+    c.doc(
+        "Surflet-pair-relation histogram (thesis §3.3.7, §5.3.4; Wahl et al. 2003): for random pairs of oriented "
+        "points of the segment, the angles α, φ, θ and the distance d between the points (divided by the object's "
+        "size) are quantised into angle_bins³ × distance_bins bins. Layout {α, φ, θ, d}; α is circular.");
     declare_ports(c, true);
     c.cacheable();  // costly enough that sweeps should not recompute it
     c.param_int("pairs", 10000, "random point pairs per segment (thesis §5.3.4)").min(1);
     c.param_int("angle_bins", 5, "bins for each of α, φ and θ (thesis §5.3.4: 5; the experiments use 3, 4, 5)")
         .range(1, 64);
-    c.param_int("distance_bins", 5, "bins for the normalised distance d (thesis §5.3.4: 5; the experiments use 3, 4, 5)")
+    c.param_int("distance_bins", 5,
+                "bins for the normalised distance d (thesis §5.3.4: 5; the experiments use 3, 4, 5)")
         .range(1, 64);
     c.param_int("seed", 0, "seed of the pair sampling; each (sample, segment) derives its own stream from it").min(0);
     declare_normal_radius(c);

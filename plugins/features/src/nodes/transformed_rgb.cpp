@@ -20,9 +20,10 @@ class TransformedRgb : public FeatureNode {
   TransformedRgb() : FeatureNode(false) {}
 
   static void declare(Contract& c) {
-    c.doc("Transformed-RGB histogram (thesis §5.3.3): per channel (x − mean)/std over the segment, clipped to ±3, "
-          "one histogram of `bins` per channel, concatenated R, G, B. Layout {3, bins} (three 1-D blocks: spreading "
-          "acts within each channel).");
+    c.doc(
+        "Transformed-RGB histogram (thesis §5.3.3): per channel (x − mean)/std over the segment, clipped to ±3, "
+        "one histogram of `bins` per channel, concatenated R, G, B. Layout {3, bins} (three 1-D blocks: spreading "
+        "acts within each channel).");
     declare_ports(c, false);
     c.param_int("bins", 16, "bins per channel (thesis §5.3.3 compares 8, 16 and 32)").range(1, 1024);
     declare_spreading(c);

@@ -18,8 +18,9 @@ class Vfh : public FeatureNode {
   Vfh() : FeatureNode(true) {}
 
   static void declare(Contract& c) {
-    c.doc("Viewpoint feature histogram (PCL's pcl::VFHEstimation, Rusu et al. 2010): a global shape descriptor PCL "
-          "users reach for, for comparison with SPRH (thesis §3.3.7). Layout {308}. No spreading (PCL bins itself).");
+    c.doc(
+        "Viewpoint feature histogram (PCL's pcl::VFHEstimation, Rusu et al. 2010): a global shape descriptor PCL "
+        "users reach for, for comparison with SPRH (thesis §3.3.7). Layout {308}. No spreading (PCL bins itself).");
     declare_ports(c, true);
     c.cacheable();  // costly enough that sweeps should not recompute it
     declare_normal_radius(c);

@@ -23,8 +23,10 @@ Scores majority_vote(const std::vector<const Scores*>& inputs, float vote_thresh
   for (const Scores* s : inputs) {
     const Eigen::VectorXf v = axis.align_const(*s);
     const float top = v.size() ? v.maxCoeff() : 0.0f;
-    if (vote_best) votes += ((v.array() == top) && (v.array() > 0.0f)).cast<float>().matrix();
-    else votes += (v.array() >= vote_threshold).cast<float>().matrix();
+    if (vote_best)
+      votes += ((v.array() == top) && (v.array() > 0.0f)).cast<float>().matrix();
+    else
+      votes += (v.array() >= vote_threshold).cast<float>().matrix();
   }
   Eigen::VectorXf kept = Eigen::VectorXf::Zero(n);
   float best = 0;
@@ -122,7 +124,8 @@ FusionTree::Item parse_item(const Json& j, const std::vector<std::string>& featu
     throw tree_error(node, where + ": rule must be majority or confirm, got " + j["rule"].dump() +
                                did_you_mean(it.rule, {"majority", "confirm"}));
   if (!j.contains("children")) throw tree_error(node, where + ": a branch needs 'children'");
-  it.children = parse_children(j["children"], features, used, node, where + (it.name.empty() ? "" : " (" + it.name + ")") + ".children");
+  it.children = parse_children(j["children"], features, used, node,
+                               where + (it.name.empty() ? "" : " (" + it.name + ")") + ".children");
   if (it.rule == "confirm" && it.children.size() < 2)
     throw tree_error(node, where + ": a confirm branch needs the answering child and at least one confirming child");
   return it;
@@ -171,7 +174,9 @@ FusionTree FusionTree::parse(const Json& tree, const std::vector<std::string>& f
     if (!names.insert(f).second)
       throw config_error("parameter 'features': '" + f + "' is named twice").node(node).param("features");
   if (features.empty())
-    throw config_error("parameter 'features' must name each wired scores input, in wiring order").node(node).param("features");
+    throw config_error("parameter 'features' must name each wired scores input, in wiring order")
+        .node(node)
+        .param("features");
   FusionTree t;
   std::set<int> used;
   t.root_.name = "root";
@@ -187,7 +192,8 @@ FusionTree FusionTree::parse(const Json& tree, const std::vector<std::string>& f
 Scores FusionTree::fuse(const std::vector<const Scores*>& inputs, float vote_threshold) const {
   LabelAxis axis = union_axis(inputs);
   std::vector<Eigen::VectorXf> votes;
-  for (const Scores* s : inputs) votes.push_back((axis.align_const(*s).array() >= vote_threshold).cast<float>().matrix());
+  for (const Scores* s : inputs)
+    votes.push_back((axis.align_const(*s).array() >= vote_threshold).cast<float>().matrix());
   return make_scores(axis.labels(), evaluate(root_, votes));
 }
 

@@ -74,8 +74,7 @@ std::size_t common_size(const std::vector<const ScoresList*>& inputs, const std:
   for (const ScoresList* in : inputs)
     if (in->size() != n) {
       std::string sizes;
-      for (std::size_t i = 0; i < inputs.size(); ++i)
-        sizes += (i ? ", " : "") + std::to_string(inputs[i]->size());
+      for (std::size_t i = 0; i < inputs.size(); ++i) sizes += (i ? ", " : "") + std::to_string(inputs[i]->size());
       throw data_error("the inputs of '" + port + "' describe different numbers of segments (" + sizes +
                        "): wire classifiers of the same segmentation")
           .node(node)

@@ -41,8 +41,8 @@ Eigen::VectorXf padded(const Eigen::VectorXf& v, std::size_t n);
 enum class DecisionKind { Decided, Undecided, Unknown };
 struct Decision {
   DecisionKind kind = DecisionKind::Unknown;
-  std::string label;       // the winner; kUndecided on a tie; "" when unknown
-  float confidence = 0.f;  // the winning score (0 when unknown)
+  std::string label;              // the winner; kUndecided on a tie; "" when unknown
+  float confidence = 0.f;         // the winning score (0 when unknown)
   std::vector<std::string> tied;  // every label at the maximum (one when decided)
 };
 // Arg-max of `values` over `labels`; labels within `tolerance` of the maximum tie; unknown

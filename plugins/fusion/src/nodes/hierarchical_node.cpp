@@ -10,19 +10,21 @@ namespace {
 class Hierarchical : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Hierarchical fusion of per-feature answers (thesis §7.5, proposed there): the features form a tree by "
-          "their invariances, e.g. a colour branch where opponent_color may only confirm what transformed_rgb "
-          "answers and a shape branch with sprh, and the branches vote by majority, so two colour features that "
-          "agree count as one colour opinion against shape. Leaves are the names in `features` (one per wired "
-          "input, in wiring order); a leaf supports every label it scores >= vote_threshold. Branch rules: "
-          "majority (kept when strictly more than half of the children support it; support = the children's "
-          "mean) and confirm (the first child answers; the others only scale its support by (1 + confirming) / "
-          "(1 + others) and can never add a label). The output per segment is each label's support at the "
-          "root: the maximum is the answer, equal maxima a tie, all zero unknown. results.json: the tree, the "
-          "features it ignores, samples, segments, decided, ties, unknown.");
+    c.doc(
+        "Hierarchical fusion of per-feature answers (thesis §7.5, proposed there): the features form a tree by "
+        "their invariances, e.g. a colour branch where opponent_color may only confirm what transformed_rgb "
+        "answers and a shape branch with sprh, and the branches vote by majority, so two colour features that "
+        "agree count as one colour opinion against shape. Leaves are the names in `features` (one per wired "
+        "input, in wiring order); a leaf supports every label it scores >= vote_threshold. Branch rules: "
+        "majority (kept when strictly more than half of the children support it; support = the children's "
+        "mean) and confirm (the first child answers; the others only scale its support by (1 + confirming) / "
+        "(1 + others) and can never add a label). The output per segment is each label's support at the "
+        "root: the maximum is the answer, equal maxima a tie, all zero unknown. results.json: the tree, the "
+        "features it ignores, samples, segments, decided, ties, unknown.");
     c.input<ScoresList>("scores", "one ScoresList per feature, in the order of `features`").multiple();
     c.output<ScoresList>("scores", "each label's support at the root, per segment");
-    c.param_list("features", Json::array(), "the name of each wired scores input, in wiring order (e.g. "
+    c.param_list("features", Json::array(),
+                 "the name of each wired scores input, in wiring order (e.g. "
                  "[transformed_rgb, opponent_color, sprh]); the tree refers to these names");
     c.param_list("tree", Json::array(),
                  "the branches under the root: each a feature name or {name: colour, rule: majority|confirm, "
@@ -49,7 +51,8 @@ class Hierarchical : public Node {
           .node(ctx.node())
           .param("features");
     const std::size_t n = common_size(in, ctx.node(), "scores", ctx.sample().id);
-    ScoresList out = fuse_segments(in, n, [&](const std::vector<const Scores*>& s) { return tree_.fuse(s, threshold_); });
+    ScoresList out =
+        fuse_segments(in, n, [&](const std::vector<const Scores*>& s) { return tree_.fuse(s, threshold_); });
     DecisionCounts::count(ctx, out);
     ctx.out("scores", std::move(out));
   }

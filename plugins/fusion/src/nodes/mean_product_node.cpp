@@ -45,10 +45,11 @@ class WeightedFusion : public Node {
 class Mean : public WeightedFusion {
  public:
   static void declare(Contract& c) {
-    c.doc("Weighted mean of real-valued scores: sum_i w_i s_i / sum_i w_i per label, on the union of the input "
-          "labels (a label an input lacks scores 0 there). For averaging softmax outputs, or a network's softmax "
-          "with a nearest-neighbour 0/1 vote. confidence = the largest fused score. results.json: weights, samples, "
-          "segments, decided, ties, unknown.");
+    c.doc(
+        "Weighted mean of real-valued scores: sum_i w_i s_i / sum_i w_i per label, on the union of the input "
+        "labels (a label an input lacks scores 0 there). For averaging softmax outputs, or a network's softmax "
+        "with a nearest-neighbour 0/1 vote. confidence = the largest fused score. results.json: weights, samples, "
+        "segments, decided, ties, unknown.");
     declare_common(c);
   }
 
@@ -59,11 +60,12 @@ class Mean : public WeightedFusion {
 class Product : public WeightedFusion {
  public:
   static void declare(Contract& c) {
-    c.doc("Weighted product of real-valued scores, prod_i max(s_i, epsilon)^w_i per label, renormalised to sum 1 "
-          "(naive-Bayes combination of independent classifiers). epsilon keeps a 0 of one classifier (a "
-          "nearest-neighbour vote against a label) from vetoing the others outright; when no input scores "
-          "anything above epsilon the result is all 0 (unknown). results.json: weights, samples, segments, "
-          "decided, ties, unknown.");
+    c.doc(
+        "Weighted product of real-valued scores, prod_i max(s_i, epsilon)^w_i per label, renormalised to sum 1 "
+        "(naive-Bayes combination of independent classifiers). epsilon keeps a 0 of one classifier (a "
+        "nearest-neighbour vote against a label) from vetoing the others outright; when no input scores "
+        "anything above epsilon the result is all 0 (unknown). results.json: weights, samples, segments, "
+        "decided, ties, unknown.");
     declare_common(c);
     c.param_float("epsilon", 1e-3, "scores below this count as this in the product").range(1e-12, 1.0);
   }

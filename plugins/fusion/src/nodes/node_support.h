@@ -18,9 +18,12 @@ struct DecisionCounts {
     std::size_t d = 0, t = 0, u = 0;
     for (const Scores& s : out) {
       const Decision dec = decide(s);
-      if (dec.kind == DecisionKind::Decided) ++d;
-      else if (dec.kind == DecisionKind::Undecided) ++t;
-      else ++u;
+      if (dec.kind == DecisionKind::Decided)
+        ++d;
+      else if (dec.kind == DecisionKind::Undecided)
+        ++t;
+      else
+        ++u;
     }
     Json& j = ctx.report();
     j["samples"] = 1;
@@ -38,8 +41,11 @@ struct DecisionCounts {
   }
   void reset() { segments = decided = ties = unknown = samples = 0; }
   Json json() const {
-    return Json{{"samples", samples.load()}, {"segments", segments.load()}, {"decided", decided.load()},
-                {"ties", ties.load()}, {"unknown", unknown.load()}};
+    return Json{{"samples", samples.load()},
+                {"segments", segments.load()},
+                {"decided", decided.load()},
+                {"ties", ties.load()},
+                {"unknown", unknown.load()}};
   }
 };
 

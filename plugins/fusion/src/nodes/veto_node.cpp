@@ -15,10 +15,11 @@ namespace {
 class Veto : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("The first `scores` input answers; each further input vetoes: the first input's score of a label "
-          "becomes 0 when a vetoing input has that label and scores it 0 (classifiers.knn with scoring: "
-          "nearest_labels scores only its nearest labels). A label a vetoing input does not know is not vetoed. "
-          "results.json: samples, segments, decided, ties, unknown, vetoed (answers removed).");
+    c.doc(
+        "The first `scores` input answers; each further input vetoes: the first input's score of a label "
+        "becomes 0 when a vetoing input has that label and scores it 0 (classifiers.knn with scoring: "
+        "nearest_labels scores only its nearest labels). A label a vetoing input does not know is not vetoed. "
+        "results.json: samples, segments, decided, ties, unknown, vetoed (answers removed).");
     c.input<ScoresList>("scores", "the answering classifier first, then the vetoing ones, all of the same segments")
         .multiple();
     c.output<ScoresList>("scores", "the first input's scores with the vetoed labels at 0");

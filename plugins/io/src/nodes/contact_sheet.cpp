@@ -19,8 +19,9 @@ namespace {
 class ContactSheet : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Tiles a snapshot of each sample's object (colour image cropped to its instance mask) into one "
-          "captioned PNG, in sample order.");
+    c.doc(
+        "Tiles a snapshot of each sample's object (colour image cropped to its instance mask) into one "
+        "captioned PNG, in sample order.");
     c.input<Frame>("frame", "a frame with object_id and instance labels");
     c.param_required("path", ParamType::String, "the PNG to write");
     c.param_int("columns", 8, "tiles per row").range(1, 64);
@@ -64,15 +65,18 @@ class ContactSheet : public Node {
     }
     cv::Mat tile(tile_, tile_, CV_8UC3, cv::Scalar(255, 255, 255));
     const int caption = 22;
-    const double s = std::min(static_cast<double>(tile_ - 4) / box.width, static_cast<double>(tile_ - caption - 4) / box.height);
+    const double s =
+        std::min(static_cast<double>(tile_ - 4) / box.width, static_cast<double>(tile_ - caption - 4) / box.height);
     cv::Mat scaled;
-    cv::resize(colour(box), scaled, cv::Size(std::max(1, static_cast<int>(box.width * s)), std::max(1, static_cast<int>(box.height * s))),
-               0, 0, cv::INTER_AREA);
+    cv::resize(colour(box), scaled,
+               cv::Size(std::max(1, static_cast<int>(box.width * s)), std::max(1, static_cast<int>(box.height * s))), 0,
+               0, cv::INTER_AREA);
     scaled.copyTo(tile(cv::Rect((tile_ - scaled.cols) / 2, 2, scaled.cols, scaled.rows)));
     std::string text = f.object_id >= 0 ? std::to_string(f.object_id) + " " + f.object_label : ctx.sample().id;
     double font = 0.36;
     int base = 0;
-    while (font > 0.22 && cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, font, 1, &base).width > tile_ - 4) font -= 0.02;
+    while (font > 0.22 && cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, font, 1, &base).width > tile_ - 4)
+      font -= 0.02;
     const int tw = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, font, 1, &base).width;
     cv::putText(tile, text, cv::Point(std::max(2, (tile_ - tw) / 2), tile_ - 7), cv::FONT_HERSHEY_SIMPLEX, font,
                 cv::Scalar(30, 30, 30), 1, cv::LINE_AA);

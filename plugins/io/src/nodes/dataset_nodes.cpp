@@ -21,14 +21,16 @@ using dataset::IndexEntry;
 class DatasetSource : public SourceNode {
  public:
   static void declare(Contract& c) {
-    c.doc("Reads a homesight dataset (docs/dataset-format.md) as written by `homesight simulate` or "
-          "io.dataset_writer, optionally filtered by object, viewing angle, distance and frame range.");
+    c.doc(
+        "Reads a homesight dataset (docs/dataset-format.md) as written by `homesight simulate` or "
+        "io.dataset_writer, optionally filtered by object, viewing angle, distance and frame range.");
     c.output<Frame>("frame", "organized cloud, intrinsics, pose and ground truth as recorded");
     c.param_required("path", ParamType::String, "the dataset directory (holding index.jsonl)");
     c.param_list("objects", Json::array(),
                  "keep samples of these objects (ids or names); frames without a single object keep the "
                  "ones in which a listed object is visible; [] = all");
-    c.param_list("angles", Json::array(), "keep these viewing-angle indices (0..5 = 0, 60, ..., 300 degrees); [] = all");
+    c.param_list("angles", Json::array(),
+                 "keep these viewing-angle indices (0..5 = 0, 60, ..., 300 degrees); [] = all");
     c.param_float("min_distance", 0.0, "keep samples at least this far from their object").min(0).unit("m");
     c.param_float("max_distance", -1.0, "keep samples at most this far from their object (-1 = no limit)").unit("m");
     c.param_int("first_frame", 0, "first frame (view number, or position in the index) to keep").min(0);
@@ -41,12 +43,16 @@ class DatasetSource : public SourceNode {
   void configure(const Params& p) override {
     dir_ = p.string("path");
     for (const Json& o : p.json("objects")) {
-      if (o.is_number_integer()) object_ids_.insert(o.get<int>());
-      else if (o.is_string()) object_names_.insert(o.get<std::string>());
-      else throw config_error("objects: each item must be an object id or name").node(p.node()).param("objects");
+      if (o.is_number_integer())
+        object_ids_.insert(o.get<int>());
+      else if (o.is_string())
+        object_names_.insert(o.get<std::string>());
+      else
+        throw config_error("objects: each item must be an object id or name").node(p.node()).param("objects");
     }
     for (const Json& a : p.json("angles")) {
-      if (!a.is_number_integer()) throw config_error("angles: each item must be an angle index").node(p.node()).param("angles");
+      if (!a.is_number_integer())
+        throw config_error("angles: each item must be an angle index").node(p.node()).param("angles");
       angles_.insert(a.get<int>());
     }
     min_distance_ = p.number("min_distance");
@@ -172,9 +178,10 @@ class DatasetSource : public SourceNode {
 class DatasetWriter : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Writes frames in the homesight dataset format (docs/dataset-format.md): per sample an organized "
-          "PCD, instance and class PNGs and one index.jsonl line (in sample order, whatever the thread "
-          "count); optionally colour and depth PNGs with intrinsics.yaml.");
+    c.doc(
+        "Writes frames in the homesight dataset format (docs/dataset-format.md): per sample an organized "
+        "PCD, instance and class PNGs and one index.jsonl line (in sample order, whatever the thread "
+        "count); optionally colour and depth PNGs with intrinsics.yaml.");
     c.input<Frame>("frame", "the frame to write");
     c.param_required("path", ParamType::String, "output directory (created)");
     c.param_bool("rgbd", false, "also write color/<id>.png, depth/<id>.png (16-bit millimetres) and intrinsics.yaml");

@@ -17,11 +17,13 @@ namespace {
 class ImageWriter : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Writes each organized Frame as PNG images in dir: <id>_color.png (8-bit RGB), and when the frame has them "
-          "<id>_instance.png (16-bit instance ids: 0 background, k = object id + 1) and <id>_class.png (8-bit class codes: "
-          "0 none, 1 floor, 2 wall, 3 object); optionally <id>_depth.png (16-bit, depth x depth_scale, 0 = no depth). "
-          "Unorganized clouds have no image: their colour/depth is skipped and counted in the report. "
-          "Files are written atomically.");
+    c.doc(
+        "Writes each organized Frame as PNG images in dir: <id>_color.png (8-bit RGB), and when the frame has them "
+        "<id>_instance.png (16-bit instance ids: 0 background, k = object id + 1) and <id>_class.png (8-bit class "
+        "codes: "
+        "0 none, 1 floor, 2 wall, 3 object); optionally <id>_depth.png (16-bit, depth x depth_scale, 0 = no depth). "
+        "Unorganized clouds have no image: their colour/depth is skipped and counted in the report. "
+        "Files are written atomically.");
     c.input<Frame>("frame", "the frame to write (organized for colour and depth)");
     c.param_string("dir", "", "output directory (created); empty = this node's directory in the run's artifacts");
     c.param_bool("color", true, "write the colour image");
@@ -88,8 +90,8 @@ class ImageWriter : public Node {
 
   static void check_size(const char* what, std::size_t have, std::size_t want, int w, int h) {
     if (have != want)
-      throw data_error(std::string("the frame's ") + what + " label image has " + std::to_string(have) + " pixels, not " +
-                       std::to_string(w) + "x" + std::to_string(h) + " = " + std::to_string(want));
+      throw data_error(std::string("the frame's ") + what + " label image has " + std::to_string(have) +
+                       " pixels, not " + std::to_string(w) + "x" + std::to_string(h) + " = " + std::to_string(want));
   }
 
   cv::Mat depth_image(const Frame::Cloud& cloud) const {

@@ -20,17 +20,22 @@ struct PcdItem {
 class PcdReader : public SourceNode {
  public:
   static void declare(Contract& c) {
-    c.doc("Reads PCD point clouds (organized or not) as Frames: a file, a directory (every *.pcd in it, sorted) "
-          "or a glob. Sample id = file stem. Colour comes from an rgb or rgba field (alpha 255 when the file has none).");
+    c.doc(
+        "Reads PCD point clouds (organized or not) as Frames: a file, a directory (every *.pcd in it, sorted) "
+        "or a glob. Sample id = file stem. Colour comes from an rgb or rgba field (alpha 255 when the file has none).");
     c.output<Frame>("frame", "the cloud as XYZRGBA, with the intrinsics below and the pose from pose_file");
-    c.param_required("path", ParamType::String, "a .pcd file, a directory of .pcd files, or a glob such as 'scans/*.pcd'");
-    c.param_float("fx", 525.0, "focal length in x of the camera that took the clouds (Kinect v1 default, thesis §3.2)").unit("px").min(1e-6);
+    c.param_required("path", ParamType::String,
+                     "a .pcd file, a directory of .pcd files, or a glob such as 'scans/*.pcd'");
+    c.param_float("fx", 525.0, "focal length in x of the camera that took the clouds (Kinect v1 default, thesis §3.2)")
+        .unit("px")
+        .min(1e-6);
     c.param_float("fy", 525.0, "focal length in y (Kinect v1 default, thesis §3.2)").unit("px").min(1e-6);
     c.param_float("cx", 319.5, "principal point x (Kinect v1 default, thesis §3.2)").unit("px");
     c.param_float("cy", 239.5, "principal point y (Kinect v1 default, thesis §3.2)").unit("px");
-    c.param_string("pose_file", "",
-                   "optional camera-to-world poses, one line per sample: 'id tx ty tz qx qy qz qw' (metres; quaternion); "
-                   "samples without a line have no pose");
+    c.param_string(
+        "pose_file", "",
+        "optional camera-to-world poses, one line per sample: 'id tx ty tz qx qy qz qw' (metres; quaternion); "
+        "samples without a line have no pose");
   }
 
   void configure(const Params& p) override {
@@ -97,7 +102,8 @@ class PcdReader : public SourceNode {
   std::map<std::string, std::pair<poses::Parsed, std::string>> read_pose_file() const {
     std::map<std::string, std::pair<poses::Parsed, std::string>> out;
     if (pose_file_.empty()) return out;
-    if (!files::exists(pose_file_)) throw config_error("pose file " + pose_file_ + " does not exist").param("pose_file");
+    if (!files::exists(pose_file_))
+      throw config_error("pose file " + pose_file_ + " does not exist").param("pose_file");
     const auto lines = files::read_lines(pose_file_);
     std::map<std::string, std::size_t> first_line;
     for (std::size_t ln = 0; ln < lines.size(); ++ln) {

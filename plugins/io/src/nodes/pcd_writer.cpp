@@ -14,9 +14,10 @@ namespace {
 class PcdWriter : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Writes each Frame's cloud to <dir>/<sample id>.pcd, or with segments connected only the segment points, one "
-          "file per segment: <dir>/<sample id>_seg<k>.pcd (k from 0; empty segments are skipped). Files are written "
-          "atomically (temp file + rename).");
+    c.doc(
+        "Writes each Frame's cloud to <dir>/<sample id>.pcd, or with segments connected only the segment points, one "
+        "file per segment: <dir>/<sample id>_seg<k>.pcd (k from 0; empty segments are skipped). Files are written "
+        "atomically (temp file + rename).");
     c.input<Frame>("frame", "the frame to write");
     c.input<Segments>("segments", "write only these segments' points, one file each").optional();
     c.param_string("dir", "", "output directory (created); empty = this node's directory in the run's artifacts");
@@ -44,8 +45,8 @@ class PcdWriter : public Node {
         if (segs[k].indices.empty()) continue;
         for (int i : segs[k].indices)
           if (i < 0 || std::size_t(i) >= f.cloud->size())
-            throw data_error("segment " + std::to_string(k) + " has point index " + std::to_string(i) + " outside the cloud (" +
-                             std::to_string(f.cloud->size()) + " points)");
+            throw data_error("segment " + std::to_string(k) + " has point index " + std::to_string(i) +
+                             " outside the cloud (" + std::to_string(f.cloud->size()) + " points)");
         Frame::Cloud part;
         pcl::copyPointCloud(*f.cloud, segs[k].indices, part);
         pcd::save(out_.path(ctx, name + "_seg" + std::to_string(k) + ".pcd"), part, format_);

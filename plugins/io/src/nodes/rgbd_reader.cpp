@@ -13,20 +13,25 @@ namespace {
 class RgbdReader : public SourceNode {
  public:
   static void declare(Contract& c) {
-    c.doc("Reads registered colour + depth image pairs as organized Frames (back-projection through the pinhole "
-          "intrinsics; NaN where depth is 0 or outside [min_depth, max_depth]). Layouts: TUM RGB-D (rgb.txt, depth.txt, "
-          "groundtruth.txt), slambook (color/N.png, depth/N.pgm, pose.txt), 7-Scenes (frame-XXXXXX.color.png, .depth.png, "
-          ".pose.txt), a plain folder of X.png + X_depth.png, or one pair given by color and depth.");
-    c.output<Frame>("frame", "organized XYZRGBA cloud, intrinsics, camera-to-world pose when the layout has one, timestamp");
+    c.doc(
+        "Reads registered colour + depth image pairs as organized Frames (back-projection through the pinhole "
+        "intrinsics; NaN where depth is 0 or outside [min_depth, max_depth]). Layouts: TUM RGB-D (rgb.txt, depth.txt, "
+        "groundtruth.txt), slambook (color/N.png, depth/N.pgm, pose.txt), 7-Scenes (frame-XXXXXX.color.png, "
+        ".depth.png, "
+        ".pose.txt), a plain folder of X.png + X_depth.png, or one pair given by color and depth.");
+    c.output<Frame>("frame",
+                    "organized XYZRGBA cloud, intrinsics, camera-to-world pose when the layout has one, timestamp");
     c.param_string("path", "", "the sequence directory (not needed when color and depth name one pair)");
     c.param_enum("layout", "auto", {"auto", "tum", "slambook", "sevenscenes", "pairs"},
                  "directory layout; auto: rgb.txt+depth.txt = tum, color/+depth/ = slambook, frame-*.color.png = "
                  "sevenscenes, else pairs");
     c.param_string("color", "", "one colour image (with depth): read just this pair");
     c.param_string("depth", "", "the depth image of the pair given by color (16-bit PNG/PGM)");
-    c.param_float("depth_scale", 0.0,
-                  "depth image units per metre; 0 = the layout's default (tum 5000, slambook/sevenscenes/pairs 1000 = mm)")
-        .unit("1/m").min(0);
+    c.param_float(
+         "depth_scale", 0.0,
+         "depth image units per metre; 0 = the layout's default (tum 5000, slambook/sevenscenes/pairs 1000 = mm)")
+        .unit("1/m")
+        .min(0);
     c.param_float("fx", 525.0, "focal length in x (Kinect v1 default, thesis §3.2)").unit("px").min(1e-6);
     c.param_float("fy", 525.0, "focal length in y (Kinect v1 default, thesis §3.2)").unit("px").min(1e-6);
     c.param_float("cx", 319.5, "principal point x (Kinect v1 default, thesis §3.2)").unit("px");
@@ -36,7 +41,8 @@ class RgbdReader : public SourceNode {
     c.param_float("max_dt", 0.02,
                   "TUM: largest time difference between a colour image and its depth image or ground-truth pose "
                   "(associate.py's default)")
-        .unit("s").min(0);
+        .unit("s")
+        .min(0);
   }
 
   void configure(const Params& p) override {
@@ -64,7 +70,8 @@ class RgbdReader : public SourceNode {
       s.sequence = e.sequence;
       s.view = e.view;
       s.identity = files::identity(e.color) + ";" + files::identity(e.depth) + ";" +
-                   (e.pose_file.empty() ? e.pose_text : files::identity(e.pose_file)) + ";scale " + std::to_string(scale_);
+                   (e.pose_file.empty() ? e.pose_text : files::identity(e.pose_file)) + ";scale " +
+                   std::to_string(scale_);
       s.meta["color"] = e.color;
       s.meta["depth"] = e.depth;
       s.meta["layout"] = rgbd::layout_name(layout_);
@@ -112,34 +119,41 @@ class RgbdReader : public SourceNode {
  private:
   std::vector<rgbd::Entry> list() {
     if (color_.empty() != depth_.empty())
-      throw config_error("set both color and depth to read one pair (only " + std::string(color_.empty() ? "depth" : "color") +
-                         " is set)")
+      throw config_error("set both color and depth to read one pair (only " +
+                         std::string(color_.empty() ? "depth" : "color") + " is set)")
           .param(color_.empty() ? "color" : "depth");
     const bool single = !color_.empty();
     if (single && !path_.empty())
       throw config_error("set either path (a sequence) or color and depth (one pair), not both").param("path");
     if (single && layout_param_ != "auto" && layout_param_ != "pairs")
-      throw config_error("color and depth name one pair: use layout auto or pairs, not " + layout_param_).param("layout");
+      throw config_error("color and depth name one pair: use layout auto or pairs, not " + layout_param_)
+          .param("layout");
     if (!single) {
-      if (path_.empty()) throw config_error("set path (a sequence directory) or color and depth (one pair)").param("path");
+      if (path_.empty())
+        throw config_error("set path (a sequence directory) or color and depth (one pair)").param("path");
       if (!files::is_directory(path_))
-        throw config_error("path " + path_ + (files::exists(path_) ? " is not a directory (for one pair set color and depth)"
-                                                                   : " does not exist"))
+        throw config_error(
+            "path " + path_ +
+            (files::exists(path_) ? " is not a directory (for one pair set color and depth)" : " does not exist"))
             .param("path");
     }
-    layout_ = single                    ? rgbd::Layout::Pairs
-              : layout_param_ == "auto" ? rgbd::detect(path_)
-              : layout_param_ == "tum"  ? rgbd::Layout::Tum
-              : layout_param_ == "slambook" ? rgbd::Layout::Slambook
+    layout_ = single                           ? rgbd::Layout::Pairs
+              : layout_param_ == "auto"        ? rgbd::detect(path_)
+              : layout_param_ == "tum"         ? rgbd::Layout::Tum
+              : layout_param_ == "slambook"    ? rgbd::Layout::Slambook
               : layout_param_ == "sevenscenes" ? rgbd::Layout::SevenScenes
                                                : rgbd::Layout::Pairs;
     scale_ = depth_scale_ > 0 ? depth_scale_ : rgbd::default_depth_scale(layout_);
     if (single) return {rgbd::single_pair(color_, depth_)};
     switch (layout_) {
-      case rgbd::Layout::Tum: return rgbd::list_tum(path_, max_dt_);
-      case rgbd::Layout::Slambook: return rgbd::list_slambook(path_);
-      case rgbd::Layout::SevenScenes: return rgbd::list_sevenscenes(path_);
-      case rgbd::Layout::Pairs: break;
+      case rgbd::Layout::Tum:
+        return rgbd::list_tum(path_, max_dt_);
+      case rgbd::Layout::Slambook:
+        return rgbd::list_slambook(path_);
+      case rgbd::Layout::SevenScenes:
+        return rgbd::list_sevenscenes(path_);
+      case rgbd::Layout::Pairs:
+        break;
     }
     return rgbd::list_pairs(path_);
   }

@@ -18,7 +18,9 @@ void declare_sensor_params(Contract& c) {
                 "axial noise sigma_z = c * z^2 (Khoshelham & Elberink 2012: 1.425e-3)")
       .min(0)
       .unit("1/m");
-  c.param_float("disparity_focal", d.disparity_focal, "IR camera focal length used for disparity (580)").min(1).unit("px");
+  c.param_float("disparity_focal", d.disparity_focal, "IR camera focal length used for disparity (580)")
+      .min(1)
+      .unit("px");
   c.param_float("baseline", d.baseline, "projector to IR camera baseline (0.075)").min(0).unit("m");
   c.param_float("subpixel", d.subpixel, "disparity quantisation step (1/8 pixel)").min(1e-6).unit("px");
   c.param_bool("quantise", d.quantise, "quantise disparity to `subpixel` steps");

@@ -20,9 +20,10 @@ constexpr double kPi = 3.14159265358979323846;
 class SimulatorSource : public SourceNode {
  public:
   static void declare(Contract& c) {
-    c.doc("The simulated Kinect home (docs/simulator.md): renders the offline database (each object alone, 6 viewing "
-          "angles, 1-4 m), the online tour of a room, or the segmentation scenes, with ground truth. "
-          "Deterministic for a seed, whatever the thread count.");
+    c.doc(
+        "The simulated Kinect home (docs/simulator.md): renders the offline database (each object alone, 6 viewing "
+        "angles, 1-4 m), the online tour of a room, or the segmentation scenes, with ground truth. "
+        "Deterministic for a seed, whatever the thread count.");
     c.output<Frame>("frame", "organized cloud (camera frame, NaN where invalid), pose and ground truth");
     c.param_enum("preset", "offline", {"offline", "online", "segmentation"},
                  "which dataset: offline (thesis §3.3), online (§3.4), segmentation (§4.4)");
@@ -102,9 +103,10 @@ class SimulatorSource : public SourceNode {
 class ObjectLibrarySource : public SourceNode {
  public:
   static void declare(Contract& c) {
-    c.doc("The simulator's object library (52 objects, stable ids): one sample per object with its name, "
-          "category, size and colours in the metadata, and a studio snapshot of it (for contact sheets "
-          "and docs).");
+    c.doc(
+        "The simulator's object library (52 objects, stable ids): one sample per object with its name, "
+        "category, size and colours in the metadata, and a studio snapshot of it (for contact sheets "
+        "and docs).");
     c.output<Frame>("frame", "a snapshot of the object alone on a plain floor, with ground truth");
     c.param_int("count", -1, "how many objects, in id order (-1 = all)").min(-1);
     c.param_float("angle", kPi / 6, "viewing angle of the snapshot, from the object's front").unit("rad");

@@ -17,15 +17,18 @@ namespace {
 class SnapshotWriter : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Writes one PNG per segment, <dir>/<sample id>_seg<k>.png: the colour image cropped to the segment's pixel "
-          "bounding box (plus margin); pixels outside the segment greyed (faded grey), transparent, or kept. Needs an "
-          "organized frame. Empty segments are skipped. Files are written atomically.");
+    c.doc(
+        "Writes one PNG per segment, <dir>/<sample id>_seg<k>.png: the colour image cropped to the segment's pixel "
+        "bounding box (plus margin); pixels outside the segment greyed (faded grey), transparent, or kept. Needs an "
+        "organized frame. Empty segments are skipped. Files are written atomically.");
     c.input<Frame>("frame", "the organized frame the segments index into");
     c.input<Segments>("segments", "the segments to snapshot");
     c.param_string("dir", "", "output directory (created); empty = this node's directory in the run's artifacts");
     c.param_enum("background", "grey", {"grey", "transparent", "keep"},
                  "pixels outside the segment: faded grey, fully transparent (RGBA PNG), or unchanged");
-    c.param_int("margin", 4, "pixels added around the bounding box on each side (clipped to the image)").unit("px").min(0);
+    c.param_int("margin", 4, "pixels added around the bounding box on each side (clipped to the image)")
+        .unit("px")
+        .min(0);
   }
 
   void configure(const Params& p) override {
@@ -51,8 +54,8 @@ class SnapshotWriter : public Node {
         int u0 = w, v0 = h, u1 = -1, v1 = -1;
         for (int i : idx) {
           if (i < 0 || i >= w * h)
-            throw data_error("segment " + std::to_string(k) + " has point index " + std::to_string(i) + " outside the " +
-                             std::to_string(w) + "x" + std::to_string(h) + " image");
+            throw data_error("segment " + std::to_string(k) + " has point index " + std::to_string(i) +
+                             " outside the " + std::to_string(w) + "x" + std::to_string(h) + " image");
           const int u = i % w, v = i / w;
           inside.at<std::uint8_t>(v, u) = 255;
           u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);

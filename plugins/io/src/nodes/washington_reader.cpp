@@ -38,9 +38,10 @@ std::vector<std::string> subdirs(const std::string& dir) {
 class WashingtonReader : public SourceNode {
  public:
   static void declare(Contract& c) {
-    c.doc("Reads the Washington RGB-D Object Dataset's cropped views (<category>/<instance>/<instance>_<video>_<frame>_"
-          "{crop,depthcrop,maskcrop}.png and _loc.txt) as organized Frames of the crop, back-projected with the crop's "
-          "offset in the full image. object_label = instance; meta holds category, instance, video, frame.");
+    c.doc(
+        "Reads the Washington RGB-D Object Dataset's cropped views (<category>/<instance>/<instance>_<video>_<frame>_"
+        "{crop,depthcrop,maskcrop}.png and _loc.txt) as organized Frames of the crop, back-projected with the crop's "
+        "offset in the full image. object_label = instance; meta holds category, instance, video, frame.");
     c.output<Frame>("frame", "the crop as an organized cloud; instance/class label images from the object mask");
     c.param_required("path", ParamType::String, "the dataset root (the directory holding the category folders)");
     c.param_enum("split", "all", {"all", "train", "test"},
@@ -49,11 +50,16 @@ class WashingtonReader : public SourceNode {
     c.param_list("instances", Json::array(), "keep only these instances, e.g. apple_1 (empty = all)");
     c.param_int("frame_step", 1, "keep every n-th frame of a video (frames 1, 1+n, ...); Lai et al. use 5").min(1);
     c.param_bool("apply_mask", true, "points outside the object mask become NaN");
-    c.param_float("fx", 570.3, "focal length of the full 640x480 image (the dataset toolbox's constant)").unit("px").min(1e-6);
+    c.param_float("fx", 570.3, "focal length of the full 640x480 image (the dataset toolbox's constant)")
+        .unit("px")
+        .min(1e-6);
     c.param_float("fy", 570.3, "focal length in y (the dataset toolbox's constant)").unit("px").min(1e-6);
-    c.param_float("cx", 320.0, "principal point x in the toolbox's convention (x = (u + loc_x - cx) z / fx, u 0-based)").unit("px");
+    c.param_float("cx", 320.0, "principal point x in the toolbox's convention (x = (u + loc_x - cx) z / fx, u 0-based)")
+        .unit("px");
     c.param_float("cy", 240.0, "principal point y in the toolbox's convention").unit("px");
-    c.param_float("depth_scale", 1000.0, "depth image units per metre (the dataset stores millimetres)").unit("1/m").min(1e-9);
+    c.param_float("depth_scale", 1000.0, "depth image units per metre (the dataset stores millimetres)")
+        .unit("1/m")
+        .min(1e-9);
   }
 
   void configure(const Params& p) override {
@@ -69,7 +75,9 @@ class WashingtonReader : public SourceNode {
 
   std::vector<SampleInfo> enumerate() override {
     if (!files::is_directory(root_))
-      throw config_error("Washington RGB-D root " + root_ + (files::exists(root_) ? " is not a directory" : " does not exist")).param("path");
+      throw config_error("Washington RGB-D root " + root_ +
+                         (files::exists(root_) ? " is not a directory" : " does not exist"))
+          .param("path");
     // Every instance of the tree, for stable object ids whatever the filters.
     std::vector<std::pair<std::string, std::string>> all;  // (category, instance)
     for (const auto& cat : subdirs(root_))
@@ -106,17 +114,21 @@ class WashingtonReader : public SourceNode {
           WashingtonItem& it = frames[{video, frame}];
           it.category = cat, it.instance = inst, it.video = video, it.frame = frame, it.object_id = int(id);
           const std::string base = files::join(dir, name.substr(0, name.size() - suf.size()));
-          it.crop = base + kSuffixes[0], it.depth = base + kSuffixes[1], it.mask = base + kSuffixes[2], it.loc = base + kSuffixes[3];
+          it.crop = base + kSuffixes[0], it.depth = base + kSuffixes[1], it.mask = base + kSuffixes[2],
+          it.loc = base + kSuffixes[3];
           break;
         }
       }
       for (auto& [key, it] : frames)
-        if (in_split(it.video) && ((it.frame - 1) % frame_step_ + frame_step_) % frame_step_ == 0) items.push_back(std::move(it));
+        if (in_split(it.video) && ((it.frame - 1) % frame_step_ + frame_step_) % frame_step_ == 0)
+          items.push_back(std::move(it));
     }
     if (items.empty())
-      throw config_error("no Washington RGB-D views under " + root_ + " for split '" + split_ + "'" +
-                         (categories_.empty() && instances_.empty() ? "" : " and the category/instance filters") +
-                         (unparsed ? " (" + std::to_string(unparsed) + " files did not match <instance>_<video>_<frame>_crop.png)" : ""))
+      throw config_error(
+          "no Washington RGB-D views under " + root_ + " for split '" + split_ + "'" +
+          (categories_.empty() && instances_.empty() ? "" : " and the category/instance filters") +
+          (unparsed ? " (" + std::to_string(unparsed) + " files did not match <instance>_<video>_<frame>_crop.png)"
+                    : ""))
           .param("path");
 
     std::vector<SampleInfo> infos;
@@ -147,8 +159,9 @@ class WashingtonReader : public SourceNode {
       const cv::Mat mask = images::load_mask(it.mask);
       images::require_same_size(color, it.crop, depth, it.depth);
       if (mask.size() != depth.size())
-        throw data_error("mask " + it.mask + " is " + std::to_string(mask.cols) + "x" + std::to_string(mask.rows) + " but depth image " +
-                         it.depth + " is " + std::to_string(depth.cols) + "x" + std::to_string(depth.rows));
+        throw data_error("mask " + it.mask + " is " + std::to_string(mask.cols) + "x" + std::to_string(mask.rows) +
+                         " but depth image " + it.depth + " is " + std::to_string(depth.cols) + "x" +
+                         std::to_string(depth.rows));
       Frame f;
       // The crop's pixel (u, v) sits at (u + loc_x, v + loc_y) of the full image in the
       // toolbox's convention, so the crop's principal point is shifted by the crop offset.
@@ -191,7 +204,9 @@ class WashingtonReader : public SourceNode {
     const std::string rest = base.substr(instance.size() + 1);
     const auto us = rest.find('_');
     long long v = 0, f = 0;
-    if (us == std::string::npos || !files::parse_int(rest.substr(0, us), v) || !files::parse_int(rest.substr(us + 1), f)) return false;
+    if (us == std::string::npos || !files::parse_int(rest.substr(0, us), v) ||
+        !files::parse_int(rest.substr(us + 1), f))
+      return false;
     video = int(v), frame = int(f);
     return true;
   }
@@ -205,7 +220,8 @@ class WashingtonReader : public SourceNode {
       if (t.empty()) continue;
       double x = 0, y = 0;
       if (t.size() != 2 || !files::parse_double(t[0], x) || !files::parse_double(t[1], y))
-        throw data_error(path + ":" + std::to_string(ln + 1) + ": expected the crop's top-left corner 'x,y', found '" + lines[ln] + "'");
+        throw data_error(path + ":" + std::to_string(ln + 1) + ": expected the crop's top-left corner 'x,y', found '" +
+                         lines[ln] + "'");
       return {x, y};
     }
     throw data_error(path + ": empty crop location file (expected 'x,y')");
@@ -215,11 +231,12 @@ class WashingtonReader : public SourceNode {
     return filter.empty() || std::find(filter.begin(), filter.end(), name) != filter.end();
   }
 
-  void check_filter(const std::string& param, const std::vector<std::string>& filter, const std::vector<std::string>& known) const {
+  void check_filter(const std::string& param, const std::vector<std::string>& filter,
+                    const std::vector<std::string>& known) const {
     for (const auto& f : filter)
       if (std::find(known.begin(), known.end(), f) == known.end())
-        throw config_error("no " + std::string(param == "categories" ? "category" : "instance") + " '" + f + "' under " + root_ +
-                           did_you_mean(f, known))
+        throw config_error("no " + std::string(param == "categories" ? "category" : "instance") + " '" + f +
+                           "' under " + root_ + did_you_mean(f, known))
             .param(param);
   }
 

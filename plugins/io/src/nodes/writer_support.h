@@ -40,5 +40,4 @@ class OutputDir {
   mutable std::mutex mutex_;
 };
 
-
 }  // namespace homesight::io

@@ -4,7 +4,8 @@
 
 namespace homesight::fusion {
 
-std::optional<Eigen::Isometry3d> floor_map_from(const Eigen::Vector4d& floor, const Eigen::Isometry3d& camera_to_world) {
+std::optional<Eigen::Isometry3d> floor_map_from(const Eigen::Vector4d& floor,
+                                                const Eigen::Isometry3d& camera_to_world) {
   Eigen::Vector3d n = floor.head<3>();
   double d = floor[3];
   const double len = n.norm();

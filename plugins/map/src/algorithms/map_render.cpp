@@ -23,9 +23,12 @@ std::string fmt(const char* f, double v) {
 
 cv::Scalar kind_colour(MapLabelKind k) {  // BGR
   switch (k) {
-    case MapLabelKind::Decided: return {40, 140, 30};
-    case MapLabelKind::Undecided: return {0, 140, 240};
-    default: return {120, 120, 120};
+    case MapLabelKind::Decided:
+      return {40, 140, 30};
+    case MapLabelKind::Undecided:
+      return {0, 140, 240};
+    default:
+      return {120, 120, 120};
   }
 }
 std::string svg_colour(const cv::Scalar& c) {
@@ -38,7 +41,8 @@ cv::Mat thumbnail(const cv::Mat& snap, int side) {
   if (snap.empty() || side <= 0) return {};
   const double s = double(side) / double(std::max(snap.cols, snap.rows));
   cv::Mat out;
-  cv::resize(snap, out, cv::Size(std::max(1, int(std::lround(snap.cols * s))), std::max(1, int(std::lround(snap.rows * s)))), 0, 0,
+  cv::resize(snap, out,
+             cv::Size(std::max(1, int(std::lround(snap.cols * s))), std::max(1, int(std::lround(snap.rows * s)))), 0, 0,
              cv::INTER_AREA);
   return out;
 }
@@ -61,12 +65,23 @@ std::string xml_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&apos;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      case '\'':
+        o += "&apos;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -85,8 +100,10 @@ bool segment_hits(const Eigen::Vector2d& a, const Eigen::Vector2d& e, const Box&
       continue;
     }
     const double t = q[i] / p[i];
-    if (p[i] < 0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
+    if (p[i] < 0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
     if (t0 >= t1) return false;
   }
   return true;
@@ -167,7 +184,9 @@ MapPicture draw_map(const MapPictureInput& in) {
 
   // Canvas bounds: everything drawn, plus a margin and a title band.
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  auto grow = [&](double x, double y) { x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y); };
+  auto grow = [&](double x, double y) {
+    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+  };
   for (const auto& c : in.floor_cells) {
     grow(c.first * in.cell_size * s, -(c.second + 1) * in.cell_size * s);
     grow((c.first + 1) * in.cell_size * s, -c.second * in.cell_size * s);
@@ -177,11 +196,13 @@ MapPicture draw_map(const MapPictureInput& in) {
     grow(p.x(), p.y());
   }
   for (const auto& b : boxes) grow(b.x0, b.y0), grow(b.x1, b.y1);
-  for (const auto& r : req) grow(r.anchor.x() - kMarker, r.anchor.y() - kMarker), grow(r.anchor.x() + kMarker, r.anchor.y() + kMarker);
+  for (const auto& r : req)
+    grow(r.anchor.x() - kMarker, r.anchor.y() - kMarker), grow(r.anchor.x() + kMarker, r.anchor.y() + kMarker);
   if (x0 > x1) x0 = y0 = 0, x1 = y1 = 100;
   const double margin = 20, title_band = 28, legend_band = 30;
   const double ox = margin - x0, oy = margin + title_band - y0;
-  const int W = std::max(int(std::ceil(x1 - x0 + 2 * margin)), int(std::ceil(2 * margin + legend_width(s)))), H = int(std::ceil(y1 - y0 + 2 * margin + title_band + legend_band));
+  const int W = std::max(int(std::ceil(x1 - x0 + 2 * margin)), int(std::ceil(2 * margin + legend_width(s)))),
+            H = int(std::ceil(y1 - y0 + 2 * margin + title_band + legend_band));
   auto shift = [&](const Eigen::Vector2d& p) { return Eigen::Vector2d(p.x() + ox, p.y() + oy); };
   for (auto& b : boxes) b.x0 += ox, b.x1 += ox, b.y0 += oy, b.y1 += oy;
   auto cvp = [](const Eigen::Vector2d& p) { return cv::Point(int(std::lround(p.x())), int(std::lround(p.y()))); };
@@ -191,15 +212,17 @@ MapPicture draw_map(const MapPictureInput& in) {
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
   std::string svg;
   svg += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"" + std::to_string(W) +
-         "\" height=\"" + std::to_string(H) + "\" viewBox=\"0 0 " + std::to_string(W) + " " + std::to_string(H) +
-         "\" font-family=\"Helvetica, Arial, sans-serif\">\n";
+  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"" +
+         std::to_string(W) + "\" height=\"" + std::to_string(H) + "\" viewBox=\"0 0 " + std::to_string(W) + " " +
+         std::to_string(H) + "\" font-family=\"Helvetica, Arial, sans-serif\">\n";
   svg += "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
 
   // Floor seen: cells, merged into runs along x for the SVG.
   const cv::Scalar floor_c(222, 222, 222);
   std::vector<std::pair<int, int>> cells = in.floor_cells;
-  std::sort(cells.begin(), cells.end(), [](const auto& a, const auto& b) { return a.second != b.second ? a.second < b.second : a.first < b.first; });
+  std::sort(cells.begin(), cells.end(), [](const auto& a, const auto& b) {
+    return a.second != b.second ? a.second < b.second : a.first < b.first;
+  });
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   svg += "<g id=\"floor\" fill=\"" + svg_colour(floor_c) + "\">\n";
   const double cs = in.cell_size * s;
@@ -208,8 +231,8 @@ MapPicture draw_map(const MapPictureInput& in) {
     while (j < cells.size() && cells[j].second == cells[i].second && cells[j].first == cells[j - 1].first + 1) ++j;
     const double px0 = cells[i].first * cs + ox, px1 = (cells[j - 1].first + 1) * cs + ox;
     const double py0 = -(cells[i].second + 1) * cs + oy, py1 = -cells[i].second * cs + oy;
-    cv::rectangle(img, cv::Point(int(std::floor(px0)), int(std::floor(py0))), cv::Point(int(std::ceil(px1)) - 1, int(std::ceil(py1)) - 1),
-                  floor_c, cv::FILLED);
+    cv::rectangle(img, cv::Point(int(std::floor(px0)), int(std::floor(py0))),
+                  cv::Point(int(std::ceil(px1)) - 1, int(std::ceil(py1)) - 1), floor_c, cv::FILLED);
     svg += "<rect x=\"" + fmt("%.1f", px0) + "\" y=\"" + fmt("%.1f", py0) + "\" width=\"" + fmt("%.1f", px1 - px0) +
            "\" height=\"" + fmt("%.1f", py1 - py0) + "\"/>\n";
     i = j;
@@ -221,9 +244,10 @@ MapPicture draw_map(const MapPictureInput& in) {
   svg += "<g id=\"grid\" stroke=\"" + svg_colour(grid_c) + "\" stroke-width=\"1\">\n";
   for (int gx = int(std::floor(x0 / s)); gx <= int(std::ceil(x1 / s)); ++gx) {
     const double px = gx * s + ox;
-    cv::line(img, cv::Point(int(px), int(margin + title_band)), cv::Point(int(px), H - int(margin + legend_band)), grid_c, 1);
-    svg += "<line x1=\"" + fmt("%.1f", px) + "\" y1=\"" + fmt("%.1f", margin + title_band) + "\" x2=\"" + fmt("%.1f", px) +
-           "\" y2=\"" + fmt("%.1f", H - margin - legend_band) + "\"/>\n";
+    cv::line(img, cv::Point(int(px), int(margin + title_band)), cv::Point(int(px), H - int(margin + legend_band)),
+             grid_c, 1);
+    svg += "<line x1=\"" + fmt("%.1f", px) + "\" y1=\"" + fmt("%.1f", margin + title_band) + "\" x2=\"" +
+           fmt("%.1f", px) + "\" y2=\"" + fmt("%.1f", H - margin - legend_band) + "\"/>\n";
   }
   for (int gy = int(std::floor(y0 / s)); gy <= int(std::ceil(y1 / s)); ++gy) {
     const double py = gy * s + oy;
@@ -246,9 +270,10 @@ MapPicture draw_map(const MapPictureInput& in) {
     }
     cv::polylines(img, pts, false, trail_c, 2, cv::LINE_AA);
     cv::circle(img, pts.front(), 4, trail_c, cv::FILLED, cv::LINE_AA);
-    svg += "<polyline id=\"trail\" fill=\"none\" stroke=\"" + svg_colour(trail_c) + "\" stroke-width=\"2\" points=\"" + path + "\"/>\n";
-    svg += "<circle cx=\"" + std::to_string(pts.front().x) + "\" cy=\"" + std::to_string(pts.front().y) + "\" r=\"4\" fill=\"" +
-           svg_colour(trail_c) + "\"/>\n";
+    svg += "<polyline id=\"trail\" fill=\"none\" stroke=\"" + svg_colour(trail_c) + "\" stroke-width=\"2\" points=\"" +
+           path + "\"/>\n";
+    svg += "<circle cx=\"" + std::to_string(pts.front().x) + "\" cy=\"" + std::to_string(pts.front().y) +
+           "\" r=\"4\" fill=\"" + svg_colour(trail_c) + "\"/>\n";
   }
 
   // Objects: leader lines first (under everything), then markers, then the label boxes.
@@ -258,8 +283,8 @@ MapPicture draw_map(const MapPictureInput& in) {
     out.markers.push_back(m);
     const auto e = nearest_on(boxes[i], m);
     cv::line(img, cvp(m), cvp(e), cv::Scalar(150, 150, 150), 1, cv::LINE_AA);
-    svg += "<line x1=\"" + fmt("%.1f", m.x()) + "\" y1=\"" + fmt("%.1f", m.y()) + "\" x2=\"" + fmt("%.1f", e.x()) + "\" y2=\"" +
-           fmt("%.1f", e.y()) + "\" stroke=\"#969696\" stroke-width=\"1\"/>\n";
+    svg += "<line x1=\"" + fmt("%.1f", m.x()) + "\" y1=\"" + fmt("%.1f", m.y()) + "\" x2=\"" + fmt("%.1f", e.x()) +
+           "\" y2=\"" + fmt("%.1f", e.y()) + "\" stroke=\"#969696\" stroke-width=\"1\"/>\n";
   }
   for (std::size_t i = 0; i < in.objects.size(); ++i) {
     const auto& o = in.objects[i];
@@ -275,7 +300,8 @@ MapPicture draw_map(const MapPictureInput& in) {
     const Label& l = labels[i];
     const Box& b = boxes[i];
     const cv::Scalar c = kind_colour(o.kind);
-    const cv::Point p0(int(std::lround(b.x0)), int(std::lround(b.y0))), p1(int(std::lround(b.x1)) - 1, int(std::lround(b.y1)) - 1);
+    const cv::Point p0(int(std::lround(b.x0)), int(std::lround(b.y0))),
+        p1(int(std::lround(b.x1)) - 1, int(std::lround(b.y1)) - 1);
     cv::rectangle(img, p0, p1, cv::Scalar(255, 255, 255), cv::FILLED);
     cv::rectangle(img, p0, p1, c, 1);
     svg += "<g class=\"label\" id=\"object-" + std::to_string(o.id) + "\">\n";
@@ -288,9 +314,9 @@ MapPicture draw_map(const MapPictureInput& in) {
       const cv::Rect clip = dst & cv::Rect(0, 0, img.cols, img.rows);
       if (clip.area() > 0) l.thumb(cv::Rect(clip.x - dst.x, clip.y - dst.y, clip.width, clip.height)).copyTo(img(clip));
       if (!o.snapshot_path.empty())
-        svg += "<image x=\"" + std::to_string(tx) + "\" y=\"" + std::to_string(ty) + "\" width=\"" + std::to_string(l.thumb.cols) +
-               "\" height=\"" + std::to_string(l.thumb.rows) + "\" href=\"" + xml_escape(o.snapshot_path) + "\" xlink:href=\"" +
-               xml_escape(o.snapshot_path) + "\"/>\n";
+        svg += "<image x=\"" + std::to_string(tx) + "\" y=\"" + std::to_string(ty) + "\" width=\"" +
+               std::to_string(l.thumb.cols) + "\" height=\"" + std::to_string(l.thumb.rows) + "\" href=\"" +
+               xml_escape(o.snapshot_path) + "\" xlink:href=\"" + xml_escape(o.snapshot_path) + "\"/>\n";
       tx += l.thumb.cols + kPad;
     }
     const int line_h = l.text_h + l.baseline;
@@ -298,10 +324,10 @@ MapPicture draw_map(const MapPictureInput& in) {
     cv::putText(img, l.line1, cv::Point(tx, ty1), kFont, kFontScale, cv::Scalar(20, 20, 20), 1, cv::LINE_AA);
     cv::putText(img, l.line2, cv::Point(tx, ty2), kFont, kFontScale, cv::Scalar(90, 90, 90), 1, cv::LINE_AA);
     // Hershey simplex at 0.42 is about 13 px per em: SVG text of the same size fits the box.
-    svg += "<text x=\"" + std::to_string(tx) + "\" y=\"" + std::to_string(ty1) + "\" font-size=\"12\" fill=\"#141414\">" +
-           xml_escape(l.line1) + "</text>\n";
-    svg += "<text x=\"" + std::to_string(tx) + "\" y=\"" + std::to_string(ty2) + "\" font-size=\"11\" fill=\"#5a5a5a\">" +
-           xml_escape(l.line2) + "</text>\n";
+    svg += "<text x=\"" + std::to_string(tx) + "\" y=\"" + std::to_string(ty1) +
+           "\" font-size=\"12\" fill=\"#141414\">" + xml_escape(l.line1) + "</text>\n";
+    svg += "<text x=\"" + std::to_string(tx) + "\" y=\"" + std::to_string(ty2) +
+           "\" font-size=\"11\" fill=\"#5a5a5a\">" + xml_escape(l.line2) + "</text>\n";
     svg += "</g>\n";
     out.texts.push_back(l.line1);
   }
@@ -310,27 +336,33 @@ MapPicture draw_map(const MapPictureInput& in) {
   // Title and legend: a 1 m scale bar, what the colours mean.
   const std::string title = in.title.empty() ? "semantic map" : in.title;
   cv::putText(img, title, cv::Point(int(margin), int(margin) + 12), kFont, 0.55, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  svg += "<text x=\"" + fmt("%.0f", margin) + "\" y=\"" + fmt("%.0f", margin + 12) + "\" font-size=\"15\">" + xml_escape(title) + "</text>\n";
+  svg += "<text x=\"" + fmt("%.0f", margin) + "\" y=\"" + fmt("%.0f", margin + 12) + "\" font-size=\"15\">" +
+         xml_escape(title) + "</text>\n";
   const int ly = H - int(margin) - 8;
   const int lx = int(margin);
   cv::line(img, cv::Point(lx, ly), cv::Point(lx + int(s), ly), cv::Scalar(0, 0, 0), 2);
   cv::putText(img, "1 m", cv::Point(lx + int(s) + 6, ly + 4), kFont, kFontScale, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  svg += "<line x1=\"" + std::to_string(lx) + "\" y1=\"" + std::to_string(ly) + "\" x2=\"" + std::to_string(lx + int(s)) + "\" y2=\"" +
-         std::to_string(ly) + "\" stroke=\"#000000\" stroke-width=\"2\"/>\n";
-  svg += "<text x=\"" + std::to_string(lx + int(s) + 6) + "\" y=\"" + std::to_string(ly + 4) + "\" font-size=\"12\">1 m</text>\n";
+  svg += "<line x1=\"" + std::to_string(lx) + "\" y1=\"" + std::to_string(ly) + "\" x2=\"" +
+         std::to_string(lx + int(s)) + "\" y2=\"" + std::to_string(ly) + "\" stroke=\"#000000\" stroke-width=\"2\"/>\n";
+  svg += "<text x=\"" + std::to_string(lx + int(s) + 6) + "\" y=\"" + std::to_string(ly + 4) +
+         "\" font-size=\"12\">1 m</text>\n";
   struct Key {
     const char* text;
     cv::Scalar colour;
   };
-  const Key keys[] = {{kLegend[0], trail_c}, {kLegend[1], floor_c}, {kLegend[2], kind_colour(MapLabelKind::Decided)},
-                      {kLegend[3], kind_colour(MapLabelKind::Undecided)}, {kLegend[4], kind_colour(MapLabelKind::Unknown)}};
+  const Key keys[] = {{kLegend[0], trail_c},
+                      {kLegend[1], floor_c},
+                      {kLegend[2], kind_colour(MapLabelKind::Decided)},
+                      {kLegend[3], kind_colour(MapLabelKind::Undecided)},
+                      {kLegend[4], kind_colour(MapLabelKind::Unknown)}};
   int kx = lx + int(s) + 50;
   for (const Key& k : keys) {
     cv::rectangle(img, cv::Point(kx, ly - 6), cv::Point(kx + 12, ly + 4), k.colour, cv::FILLED);
     cv::putText(img, k.text, cv::Point(kx + 16, ly + 4), kFont, kFontScale, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-    svg += "<rect x=\"" + std::to_string(kx) + "\" y=\"" + std::to_string(ly - 6) + "\" width=\"12\" height=\"10\" fill=\"" +
-           svg_colour(k.colour) + "\"/>\n";
-    svg += "<text x=\"" + std::to_string(kx + 16) + "\" y=\"" + std::to_string(ly + 4) + "\" font-size=\"12\">" + k.text + "</text>\n";
+    svg += "<rect x=\"" + std::to_string(kx) + "\" y=\"" + std::to_string(ly - 6) +
+           "\" width=\"12\" height=\"10\" fill=\"" + svg_colour(k.colour) + "\"/>\n";
+    svg += "<text x=\"" + std::to_string(kx + 16) + "\" y=\"" + std::to_string(ly + 4) + "\" font-size=\"12\">" +
+           k.text + "</text>\n";
     kx += 16 + cv::getTextSize(k.text, kFont, kFontScale, 1, nullptr).width + 18;
   }
   svg += "</svg>\n";

@@ -34,7 +34,7 @@ enum class MapLabelKind { Decided, Undecided, Unknown };
 struct MapPictureObject {
   int id = -1;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // map floor plane, metres
-  std::string label;                                 // as written ("undecided", "unknown", a name)
+  std::string label;                                   // as written ("undecided", "unknown", a name)
   MapLabelKind kind = MapLabelKind::Unknown;
   double confidence = 0;
   std::size_t views = 0;
@@ -53,9 +53,9 @@ struct MapPictureInput {
 };
 
 struct MapPicture {
-  cv::Mat png;              // BGR
-  std::string svg;          // a complete SVG document
-  std::vector<Box> boxes;   // the label boxes, canvas pixels, one per object (input order)
+  cv::Mat png;                           // BGR
+  std::string svg;                       // a complete SVG document
+  std::vector<Box> boxes;                // the label boxes, canvas pixels, one per object (input order)
   std::vector<Eigen::Vector2d> markers;  // each object's marker, canvas pixels
   std::vector<std::string> texts;        // each label box's first line
 };

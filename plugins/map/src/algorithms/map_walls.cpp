@@ -8,7 +8,7 @@
 namespace homesight::fusion {
 
 namespace {
-constexpr int kAngles = 90;  // Hough angles, 2° apart: the least-squares refit settles the angle
+constexpr int kAngles = 90;   // Hough angles, 2° apart: the least-squares refit settles the angle
 constexpr long kMargin = 40;  // cells added beyond what a frame needs when the grid grows
 constexpr double kPi = 3.14159265358979323846;
 
@@ -187,7 +187,8 @@ void WallMap::add_frame(const Frame::Cloud& cloud, const Eigen::Isometry3d& came
   slopes_.assign(std::size_t(w / stride + 1), 0.f);
   if (views)
     for (int u = 0; u < w; u += stride) {
-      const Eigen::Vector3f d(float((u - intrinsics->cx) / intrinsics->fx), float((top_row - intrinsics->cy) / intrinsics->fy), 1.f);
+      const Eigen::Vector3f d(float((u - intrinsics->cx) / intrinsics->fx),
+                              float((top_row - intrinsics->cy) / intrinsics->fy), 1.f);
       const float rise = up.dot(d), across = std::sqrt(std::max(1e-12f, d.squaredNorm() - rise * rise));
       slopes_[std::size_t(u / stride)] = rise / across;
     }
@@ -352,7 +353,8 @@ void WallMap::band(Eigen::Vector2d n, double c, std::vector<Band>& out) {
       if (std::abs(n.dot(p) - c) <= half + 1e-9) out.push_back({u.dot(p), id});
     }
   // Ties (cells side by side across the line) in key order, whatever order the bins hold them in.
-  std::sort(out.begin(), out.end(), [](const Band& x, const Band& y) { return x.t < y.t || (x.t == y.t && x.id < y.id); });
+  std::sort(out.begin(), out.end(),
+            [](const Band& x, const Band& y) { return x.t < y.t || (x.t == y.t && x.id < y.id); });
 }
 
 // Thesis §7.2 proposes finding the walls on the map built from many views rather than in each
@@ -526,7 +528,8 @@ cv::Mat WallMap::picture(int ppc) const {
       const int col = int((ix - x0) * ppc), row = int((y1 - iy) * ppc);
       cv::rectangle(img, cv::Rect(col, row, ppc, ppc), colour, cv::FILLED);
     }
-  for (std::size_t i = 1; i < trail_.size(); ++i) cv::line(img, px(trail_[i - 1]), px(trail_[i]), cv::Scalar(200, 120, 0), 1);
+  for (std::size_t i = 1; i < trail_.size(); ++i)
+    cv::line(img, px(trail_[i - 1]), px(trail_[i]), cv::Scalar(200, 120, 0), 1);
   if (!trail_.empty()) cv::circle(img, px(trail_.front()), 3, cv::Scalar(200, 120, 0), cv::FILLED);
   for (const Wall& w : walls_) cv::line(img, px(w.a), px(w.b), cv::Scalar(0, 0, 230), std::max(2, ppc), cv::LINE_AA);
   return img;

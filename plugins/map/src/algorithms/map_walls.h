@@ -16,20 +16,20 @@
 namespace homesight::fusion {
 
 struct WallMapConfig {
-  double cell_size = 0.05;      // metres
-  int pixel_stride = 6;         // every n-th pixel of every n-th row is mapped
-  double max_range = 6.0;       // points farther from the camera are not mapped (metres)
-  double min_height = 0.05;     // points in [min_height, max_height] above the floor occupy a cell
+  double cell_size = 0.05;   // metres
+  int pixel_stride = 6;      // every n-th pixel of every n-th row is mapped
+  double max_range = 6.0;    // points farther from the camera are not mapped (metres)
+  double min_height = 0.05;  // points in [min_height, max_height] above the floor occupy a cell
   double max_height = 2.5;
-  int min_hits = 3;             // points a cell needs to count as occupied (or seen)
-  double occupied_share = 0.2;  // ...and the share of its points that are in the height band
-  double min_length = 1.2;      // a wall is a straight run of occupied cells at least this long
-  double max_gap = 0.3;         // ...with no gap longer than this
-  double thickness = 0.15;      // ...within a band this wide
-  double behind_depth = 0.3;    // the strip beyond a wall that must be unseen
+  int min_hits = 3;              // points a cell needs to count as occupied (or seen)
+  double occupied_share = 0.2;   // ...and the share of its points that are in the height band
+  double min_length = 1.2;       // a wall is a straight run of occupied cells at least this long
+  double max_gap = 0.3;          // ...with no gap longer than this
+  double thickness = 0.15;       // ...within a band this wide
+  double behind_depth = 0.3;     // the strip beyond a wall that must be unseen
   double max_seen_behind = 0.2;  // share of a wall's length with something seen in that strip
-  double top_margin = 0.2;      // a cell's top is seen when it is this far below the view's top
-  double max_topped = 0.5;      // share of a wall's cells whose top may have been seen
+  double top_margin = 0.2;       // a cell's top is seen when it is this far below the view's top
+  double max_topped = 0.5;       // share of a wall's cells whose top may have been seen
   int max_walls = 32;
   double on_wall_distance = 0.10;  // a candidate point this close to a wall lies on it
   double on_wall_fraction = 0.8;   // a candidate with this share of its points on walls is dropped
@@ -105,7 +105,7 @@ class WallMap {
     float view = -1e9f;  // the highest the top image row reached over the cell (-1e9: unknown)
     bool occupied = false;
   };
-  Cell* cell(long ix, long iy);              // nullptr outside the grid
+  Cell* cell(long ix, long iy);  // nullptr outside the grid
   const Cell* cell(long ix, long iy) const;
   void cover(double x0, double y0, double x1, double y1);  // grows the grid over the box
   void touch(Cell& c, long ix, long iy);
@@ -157,7 +157,7 @@ class WallMap {
   std::vector<Piece> pieces_;  // refit's scratch
   std::vector<char> seen_a_, seen_b_;
   std::vector<std::uint32_t> counts_;
-  int top_row_ = -1;           // the highest image row with depth so far
+  int top_row_ = -1;  // the highest image row with depth so far
   std::vector<Wall> walls_;
   std::vector<Eigen::Vector2d> trail_;
   std::size_t frames_ = 0, fits_ = 0;

@@ -14,13 +14,14 @@ namespace {
 class AlignToFloor : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Re-expresses each frame's camera pose in a map frame standing on the floor: z up along the floor normal, "
-          "z = 0 on the floor, x along the first camera's view direction, origin below it. The first frame of a "
-          "sequence with a valid floor plane (e.g. segmentation.calibrate_floor in mode auto) fixes the frame for "
-          "the whole sequence. The multi-view nodes associate candidates on the floor plane (x, y) and map.semantic "
-          "draws the floor at z = 0 (thesis §5.5 assumes the robot's map), so poses from SLAM or a dataset's own "
-          "world frame go through this node first. Frames without a pose are taken as seen from the world origin; "
-          "frames before the first floor fail (nothing to align them to).");
+    c.doc(
+        "Re-expresses each frame's camera pose in a map frame standing on the floor: z up along the floor normal, "
+        "z = 0 on the floor, x along the first camera's view direction, origin below it. The first frame of a "
+        "sequence with a valid floor plane (e.g. segmentation.calibrate_floor in mode auto) fixes the frame for "
+        "the whole sequence. The multi-view nodes associate candidates on the floor plane (x, y) and map.semantic "
+        "draws the floor at z = 0 (thesis §5.5 assumes the robot's map), so poses from SLAM or a dataset's own "
+        "world frame go through this node first. Frames without a pose are taken as seen from the world origin; "
+        "frames before the first floor fail (nothing to align them to).");
     c.input<Frame>("frame", "the frame and its camera-to-world pose");
     c.input<Plane>("plane", "the floor in this frame's camera frame (invalid: none found in this frame)");
     c.output<Frame>("frame", "the same frame, with its camera pose camera-to-map");

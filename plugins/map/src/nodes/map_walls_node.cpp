@@ -41,86 +41,104 @@ void write_png(const fs::path& path, const cv::Mat& img) {
 class MapWallsNode : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Drops the object candidates that lie on a wall of the floor map built from many views (the thesis' "
-          "proposal, §7.2), for the wall pieces and flat fixtures that per-frame wall removal (§4.3.2) leaves. Per "
-          "sequence it accumulates a 2-D grid on the floor of every pixel_stride-th point of each frame: a cell is "
-          "seen when min_hits points fell in it, occupied when enough of them stand between min_height and "
-          "max_height above the floor. Walls are straight runs of occupied cells at least min_length long (gaps "
-          "up to max_gap, within a band `thickness` wide) beyond which nothing was seen (the edge of the observed "
-          "room; a large object's face has its body or the floor behind it) and whose top was not seen (a wall "
-          "rises out of the view; the camera sees over a sofa's back), refitted as cells accumulate. A candidate "
-          "is dropped when on_wall_fraction of its points (floor-projected) lie within on_wall_distance of a wall: "
-          "a piece of wall or a flat thing on it; an object standing against a wall reaches into the room and "
-          "stays. The map frame stands on the floor: fixed by the first frame of the sequence with a valid `plane` "
-          "(z up, x along the world's x laid on the floor, so a world that stands on the floor keeps its axes), "
-          "or, with `plane` unconnected, the pose's own frame (z up, floor at z = 0: the simulator's, or "
-          "map.align_to_floor's output). A frame without a pose is a map of its own (its camera frame and floor). "
-          "Ordered. results.json: per map the walls (ends in the frame's map frame, length, cells), candidates and "
-          "dropped, and with the simulator's class images the candidates and drops by what they show (object, "
-          "wall, other = clutter, floor, mixed, none). Artifacts: <map>.png per map, top-down (seen light grey, "
-          "occupied dark, walls red, the trail blue).");
+    c.doc(
+        "Drops the object candidates that lie on a wall of the floor map built from many views (the thesis' "
+        "proposal, §7.2), for the wall pieces and flat fixtures that per-frame wall removal (§4.3.2) leaves. Per "
+        "sequence it accumulates a 2-D grid on the floor of every pixel_stride-th point of each frame: a cell is "
+        "seen when min_hits points fell in it, occupied when enough of them stand between min_height and "
+        "max_height above the floor. Walls are straight runs of occupied cells at least min_length long (gaps "
+        "up to max_gap, within a band `thickness` wide) beyond which nothing was seen (the edge of the observed "
+        "room; a large object's face has its body or the floor behind it) and whose top was not seen (a wall "
+        "rises out of the view; the camera sees over a sofa's back), refitted as cells accumulate. A candidate "
+        "is dropped when on_wall_fraction of its points (floor-projected) lie within on_wall_distance of a wall: "
+        "a piece of wall or a flat thing on it; an object standing against a wall reaches into the room and "
+        "stays. The map frame stands on the floor: fixed by the first frame of the sequence with a valid `plane` "
+        "(z up, x along the world's x laid on the floor, so a world that stands on the floor keeps its axes), "
+        "or, with `plane` unconnected, the pose's own frame (z up, floor at z = 0: the simulator's, or "
+        "map.align_to_floor's output). A frame without a pose is a map of its own (its camera frame and floor). "
+        "Ordered. results.json: per map the walls (ends in the frame's map frame, length, cells), candidates and "
+        "dropped, and with the simulator's class images the candidates and drops by what they show (object, "
+        "wall, other = clutter, floor, mixed, none). Artifacts: <map>.png per map, top-down (seen light grey, "
+        "occupied dark, walls red, the trail blue).");
     c.ordered();
-    c.input<Frame>("frame", "organized cloud (camera frame) and its camera pose (camera-to-map; without one the "
-                            "frame is mapped alone); its class and instance images, when present, give the "
-                            "ground-truth counts in results.json");
+    c.input<Frame>("frame",
+                   "organized cloud (camera frame) and its camera pose (camera-to-map; without one the "
+                   "frame is mapped alone); its class and instance images, when present, give the "
+                   "ground-truth counts in results.json");
     c.input<Segments>("segments", "the frame's object candidates (indices into the frame's cloud)");
-    c.input<Plane>("plane", "the floor in this frame's camera frame (segmentation.calibrate_floor or "
-                            "segmentation.geometric `plane`): fixes the map frame on the sequence's first valid "
-                            "one and gives each frame's point heights; unconnected: the pose's frame is z-up "
-                            "with the floor at z = 0")
+    c.input<Plane>("plane",
+                   "the floor in this frame's camera frame (segmentation.calibrate_floor or "
+                   "segmentation.geometric `plane`): fixes the map frame on the sequence's first valid "
+                   "one and gives each frame's point heights; unconnected: the pose's frame is z-up "
+                   "with the floor at z = 0")
         .optional();
     c.output<Segments>("segments", "the candidates not on a wall, in their input order");
     c.output<Segments>("dropped", "the candidates on a wall, in their input order");
-    c.output<MapWalls>("walls", "the walls of this frame's map after it: ends on the floor in the frame's map frame "
-                                "(the camera frame for a frame without a pose), length, cells");
+    c.output<MapWalls>("walls",
+                       "the walls of this frame's map after it: ends on the floor in the frame's map frame "
+                       "(the camera frame for a frame without a pose), length, cells");
     c.param_float("cell_size", 0.05, "side of a floor map cell").unit("m").range(0.01, 0.5);
     c.param_int("pixel_stride", 6, "every n-th pixel of every n-th row of each frame is mapped (cost)").range(1, 64);
-    c.param_float("max_range", 6.0, "points farther than this from the camera are not mapped (Kinect depth noise "
-                                    "grows with the square of the distance)")
+    c.param_float("max_range", 6.0,
+                  "points farther than this from the camera are not mapped (Kinect depth noise "
+                  "grows with the square of the distance)")
         .unit("m")
         .range(0.5, 50.0);
-    c.param_float("min_height", 0.05, "points at least this high above the floor occupy their cell (lower: floor, "
-                                      "cords)")
+    c.param_float("min_height", 0.05,
+                  "points at least this high above the floor occupy their cell (lower: floor, "
+                  "cords)")
         .unit("m")
         .range(0.0, 5.0);
     c.param_float("max_height", 2.5, "points at most this high above the floor occupy their cell (higher: ceiling)")
         .unit("m")
         .range(0.0, 10.0);
-    c.param_int("min_hits", 3, "points (over all frames) a cell needs to count as seen, or as occupied").range(1, 1000000);
-    c.param_float("occupied_share", 0.2, "a cell is occupied only when this share of its points is in the height "
-                                         "band (far floor points scatter a few centimetres up)")
+    c.param_int("min_hits", 3, "points (over all frames) a cell needs to count as seen, or as occupied")
+        .range(1, 1000000);
+    c.param_float("occupied_share", 0.2,
+                  "a cell is occupied only when this share of its points is in the height "
+                  "band (far floor points scatter a few centimetres up)")
         .range(0.0, 1.0);
-    c.param_float("min_length", 1.2, "shortest wall: a straight run of occupied cells at least this long (a robot "
-                                     "driving along a wall sees some of it over little more than 1.5 m)")
+    c.param_float("min_length", 1.2,
+                  "shortest wall: a straight run of occupied cells at least this long (a robot "
+                  "driving along a wall sees some of it over little more than 1.5 m)")
         .unit("m")
         .range(0.1, 100.0);
-    c.param_float("max_gap", 0.3, "longest gap within a wall's run (occlusions, doors); longer gaps split it").unit("m").min(0.0);
+    c.param_float("max_gap", 0.3, "longest gap within a wall's run (occlusions, doors); longer gaps split it")
+        .unit("m")
+        .min(0.0);
     c.param_float("thickness", 0.15, "width of the band of cells a wall's run is gathered from (noise, pose error)")
         .unit("m")
         .range(0.01, 2.0);
-    c.param_float("behind_depth", 0.3, "depth of the strip beyond a wall checked for anything seen").unit("m").range(0.0, 5.0);
-    c.param_float("max_seen_behind", 0.2, "a run is cut where something was seen in the strip behind it for longer "
-                                          "than max_gap (a doorway); a piece is a wall only when that happens along "
-                                          "at most this share of it (the less seen side is behind)")
+    c.param_float("behind_depth", 0.3, "depth of the strip beyond a wall checked for anything seen")
+        .unit("m")
+        .range(0.0, 5.0);
+    c.param_float("max_seen_behind", 0.2,
+                  "a run is cut where something was seen in the strip behind it for longer "
+                  "than max_gap (a doorway); a piece is a wall only when that happens along "
+                  "at most this share of it (the less seen side is behind)")
         .range(0.0, 1.0);
-    c.param_float("top_margin", 0.2, "a cell's top is seen when its highest point is this far below the highest "
-                                     "the view reached over it (organized frames)")
+    c.param_float("top_margin", 0.2,
+                  "a cell's top is seen when its highest point is this far below the highest "
+                  "the view reached over it (organized frames)")
         .unit("m")
         .min(0.0);
-    c.param_float("max_topped", 0.5, "a run is a wall only when at most this share of its cells had their top seen "
-                                     "(a wall rises out of the view or to max_height; the camera sees over a sofa's "
-                                     "back or a table)")
+    c.param_float("max_topped", 0.5,
+                  "a run is a wall only when at most this share of its cells had their top seen "
+                  "(a wall rises out of the view or to max_height; the camera sees over a sofa's "
+                  "back or a table)")
         .range(0.0, 1.0);
     c.param_int("max_walls", 32, "most walls per map").range(1, 10000);
     c.param_float("on_wall_distance", 0.10, "a candidate's point this close to a wall (floor-projected) lies on it")
         .unit("m")
         .min(0.0);
-    c.param_float("on_wall_fraction", 0.8, "a candidate is dropped when at least this share of its points lies on "
-                                           "walls; an object against a wall reaches farther into the room")
+    c.param_float("on_wall_fraction", 0.8,
+                  "a candidate is dropped when at least this share of its points lies on "
+                  "walls; an object against a wall reaches farther into the room")
         .range(0.0, 1.0);
     c.param_int("candidate_points", 500, "points tested per candidate, evenly subsampled (cost)").range(1, 10000000);
-    c.param_float("refit_change", 0.02, "the walls are refitted once this share of the occupied cells changed since "
-                                        "the last fit (0: after every frame that changed any; cost)")
+    c.param_float("refit_change", 0.02,
+                  "the walls are refitted once this share of the occupied cells changed since "
+                  "the last fit (0: after every frame that changed any; cost)")
         .range(0.0, 1.0);
     c.param_bool("pictures", true, "write <map>.png per map into the node's artifacts");
   }
@@ -156,8 +174,7 @@ class MapWallsNode : public Node {
   void process(ProcessContext& ctx) override {
     const Frame& frame = ctx.in<Frame>("frame");
     const Segments& segs = ctx.in<Segments>("segments");
-    if (!frame.cloud)
-      throw data_error("the frame has no cloud").node(ctx.node()).port("frame").sample(ctx.sample().id);
+    if (!frame.cloud) throw data_error("the frame has no cloud").node(ctx.node()).port("frame").sample(ctx.sample().id);
     const bool plane_wired = ctx.has("plane");
     std::optional<Eigen::Vector4d> floor;
     if (plane_wired) {
@@ -172,8 +189,8 @@ class MapWallsNode : public Node {
     }
     const Eigen::Isometry3d pose = frame.has_pose ? frame.camera_pose : Eigen::Isometry3d::Identity();
     // Frames without a pose cannot be related to each other: each is a map of its own.
-    const std::string key = frame.has_pose ? (ctx.sample().sequence.empty() ? "sequence" : ctx.sample().sequence)
-                                           : ctx.sample().id;
+    const std::string key =
+        frame.has_pose ? (ctx.sample().sequence.empty() ? "sequence" : ctx.sample().sequence) : ctx.sample().id;
     std::unique_ptr<MapState> single;
     MapState* st = nullptr;
     if (frame.has_pose) {
@@ -185,8 +202,10 @@ class MapWallsNode : public Node {
       st = single.get();
     }
     if (!st->world_to_map) {
-      if (!plane_wired) st->world_to_map = Eigen::Isometry3d::Identity();
-      else if (floor) st->world_to_map = level_frame(*floor, pose);
+      if (!plane_wired)
+        st->world_to_map = Eigen::Isometry3d::Identity();
+      else if (floor)
+        st->world_to_map = level_frame(*floor, pose);
     }
     MapWalls out_walls;
     out_walls.map = key;
@@ -211,16 +230,16 @@ class MapWallsNode : public Node {
     std::vector<Eigen::Vector2d> xy;
     for (const Segment& s : segs) {
       const std::size_t n = s.indices.size();
-      const std::size_t step = std::max<std::size_t>(1, (n + std::size_t(cfg_.candidate_points) - 1) /
-                                                            std::size_t(cfg_.candidate_points));
+      const std::size_t step =
+          std::max<std::size_t>(1, (n + std::size_t(cfg_.candidate_points) - 1) / std::size_t(cfg_.candidate_points));
       xy.clear();
       std::array<std::size_t, 5> classes{};
       std::map<std::uint16_t, std::size_t> instances;
       for (std::size_t i = 0; i < n; i += step) {
         const int idx = s.indices[i];
         if (idx < 0 || std::size_t(idx) >= pts.size())
-          throw data_error("segment index " + std::to_string(idx) + " outside the frame's " + std::to_string(pts.size()) +
-                           " points: wire the segments of this frame")
+          throw data_error("segment index " + std::to_string(idx) + " outside the frame's " +
+                           std::to_string(pts.size()) + " points: wire the segments of this frame")
               .node(ctx.node())
               .port("segments")
               .sample(ctx.sample().id);
@@ -316,10 +335,12 @@ class MapWallsNode : public Node {
     Json json() const {
       Json walls = Json::array();
       for (const MapWall& w : last.walls)
-        walls.push_back({{"a", {w.a.x(), w.a.y(), w.a.z()}}, {"b", {w.b.x(), w.b.y(), w.b.z()}}, {"length", w.length},
+        walls.push_back({{"a", {w.a.x(), w.a.y(), w.a.z()}},
+                         {"b", {w.b.x(), w.b.y(), w.b.z()}},
+                         {"length", w.length},
                          {"cells", w.cells}});
       Json j{{"frames", frames}, {"candidates", candidates}, {"dropped", dropped}, {"occupied_cells", occupied_cells},
-             {"fits", fits}, {"walls", std::move(walls)}};
+             {"fits", fits},     {"walls", std::move(walls)}};
       if (frames_without_floor) j["frames_without_floor"] = frames_without_floor;
       if (has_truth) j["truth"] = truth_json(truth);
       return j;
@@ -346,14 +367,15 @@ class MapWallsNode : public Node {
   void finish(ProcessContext& ctx, MapState* st, std::unique_ptr<MapState>& single, const std::string& key) {
     if (!single) return;
     st->refresh();
-    if (pictures_ && st->world_to_map) write_png(fs::path(ctx.artifact_dir()) / (file_stem(key) + ".png"), st->map.picture());
+    if (pictures_ && st->world_to_map)
+      write_png(fs::path(ctx.artifact_dir()) / (file_stem(key) + ".png"), st->map.picture());
     singles_[key] = static_cast<const Summary&>(*st);
   }
 
   WallMapConfig cfg_;
   bool pictures_ = true;
   // Ordered: one sample at a time, so no lock.
-  std::map<std::string, MapState> maps_;     // by sequence
+  std::map<std::string, MapState> maps_;    // by sequence
   std::map<std::string, Summary> singles_;  // frames without a pose, by sample id
 };
 

@@ -69,21 +69,23 @@ cv::Mat crop(const Frame& f, const Segment& s) {
 class SemanticMapNode : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("The semantic map shown to the owner (thesis figure 1-2). Collects, per sequence, the multi-view map "
-          "(the last one a multiview node emitted), the robot's trail (camera positions), the floor seen (valid "
-          "points within floor_tolerance of floor_height in the map frame, on a cell_size grid) and each object's "
-          "best view (the candidate with the most points). Artifacts, per sequence (in <sequence>/ when the run "
-          "has several): semantic_map.json (objects: id, label or undecided/unknown, confidence, position, "
-          "views, sectors_seen, snapshot path; the trajectory; the floor grid), semantic_map.svg and "
-          "semantic_map.png (top-down: floor in grey, the trail in red, each object at its position with a "
-          "label box — snapshot, label, confidence, views — placed so that no two boxes overlap) and "
-          "snapshots/object_<id>.png. Ordered. results.json: per sequence objects, decided, undecided, unknown, "
-          "frames.");
+    c.doc(
+        "The semantic map shown to the owner (thesis figure 1-2). Collects, per sequence, the multi-view map "
+        "(the last one a multiview node emitted), the robot's trail (camera positions), the floor seen (valid "
+        "points within floor_tolerance of floor_height in the map frame, on a cell_size grid) and each object's "
+        "best view (the candidate with the most points). Artifacts, per sequence (in <sequence>/ when the run "
+        "has several): semantic_map.json (objects: id, label or undecided/unknown, confidence, position, "
+        "views, sectors_seen, snapshot path; the trajectory; the floor grid), semantic_map.svg and "
+        "semantic_map.png (top-down: floor in grey, the trail in red, each object at its position with a "
+        "label box — snapshot, label, confidence, views — placed so that no two boxes overlap) and "
+        "snapshots/object_<id>.png. Ordered. results.json: per sequence objects, decided, undecided, unknown, "
+        "frames.");
     c.ordered();
     c.input<Frame>("frame", "the frame: camera pose (trail, floor), colours (snapshots)");
     c.input<SemanticMap>("map", "the map after this frame (multiview.position or multiview.sectors `map`)");
-    c.input<ViewDecisions>("decisions", "which object each candidate joined (the multiview node's `decisions`), "
-                                        "for the snapshots")
+    c.input<ViewDecisions>("decisions",
+                           "which object each candidate joined (the multiview node's `decisions`), "
+                           "for the snapshots")
         .optional();
     c.input<Segments>("segments", "the candidates the decisions refer to, for the snapshots").optional();
     c.param_float("floor_height", 0.0, "height of the floor in the map frame (the simulator's map: z = 0)").unit("m");
@@ -91,7 +93,9 @@ class SemanticMapNode : public Node {
     c.param_float("cell_size", 0.05, "side of a floor grid cell").unit("m").range(0.005, 1.0);
     c.param_int("pixel_stride", 4, "every n-th pixel of every n-th row is projected for the floor").range(1, 64);
     c.param_float("pixels_per_metre", 80, "scale of the picture").unit("px/m").range(5, 1000);
-    c.param_int("thumbnail", 48, "longest side of an object's snapshot in its label box (0 = none)").unit("px").range(0, 512);
+    c.param_int("thumbnail", 48, "longest side of an object's snapshot in its label box (0 = none)")
+        .unit("px")
+        .range(0, 512);
     c.param_int("snapshot_size", 160, "longest side of the snapshot files (0 = as seen)").unit("px").range(0, 4096);
     c.param_string("title", "", "the picture's title (default: semantic map of <sequence>)");
     c.param_enum("unknown_objects", "draw", {"draw", "omit"},
@@ -117,8 +121,8 @@ class SemanticMapNode : public Node {
           .node(ctx.node())
           .port("frame")
           .sample(ctx.sample().id);
-    const std::string seq = !map.sequence.empty() ? map.sequence
-                                                  : (ctx.sample().sequence.empty() ? "sequence" : ctx.sample().sequence);
+    const std::string seq =
+        !map.sequence.empty() ? map.sequence : (ctx.sample().sequence.empty() ? "sequence" : ctx.sample().sequence);
     Seq& st = seqs_[seq];
     st.map = map;
     ++st.frames;
@@ -152,7 +156,8 @@ class SemanticMapNode : public Node {
         if (img.empty()) continue;
         if (snap_size_ > 0 && std::max(img.cols, img.rows) > snap_size_) {
           const double f = double(snap_size_) / double(std::max(img.cols, img.rows));
-          cv::resize(img, img, cv::Size(std::max(1, int(img.cols * f)), std::max(1, int(img.rows * f))), 0, 0, cv::INTER_AREA);
+          cv::resize(img, img, cv::Size(std::max(1, int(img.cols * f)), std::max(1, int(img.rows * f))), 0, 0,
+                     cv::INTER_AREA);
         }
         snap = {s.point_count(), img, ctx.sample().id};
       }
@@ -164,13 +169,15 @@ class SemanticMapNode : public Node {
     for (const auto& [name, st] : seqs_) {
       std::size_t decided = 0, undecided = 0, unknown = 0;
       for (const auto& o : st.map.objects) (o.label.empty() ? unknown : o.label == kUndecided ? undecided : decided)++;
-      j[name] = {{"frames", st.frames}, {"objects", st.map.objects.size()}, {"decided", decided},
-                 {"undecided", undecided}, {"unknown", unknown}, {"floor_cells", st.floor.size()}};
+      j[name] = {{"frames", st.frames}, {"objects", st.map.objects.size()},
+                 {"decided", decided},  {"undecided", undecided},
+                 {"unknown", unknown},  {"floor_cells", st.floor.size()}};
     }
     return j;
   }
   void write_artifacts(const std::string& dir) override {
-    for (const auto& [name, st] : seqs_) write_sequence(seqs_.size() == 1 ? fs::path(dir) : fs::path(dir) / name, name, st);
+    for (const auto& [name, st] : seqs_)
+      write_sequence(seqs_.size() == 1 ? fs::path(dir) : fs::path(dir) / name, name, st);
   }
 
  private:
@@ -205,7 +212,9 @@ class SemanticMapNode : public Node {
       po.id = o.id;
       po.position = o.position.head<2>();
       po.label = label_text(o.label);
-      po.kind = o.label.empty() ? MapLabelKind::Unknown : o.label == kUndecided ? MapLabelKind::Undecided : MapLabelKind::Decided;
+      po.kind = o.label.empty()         ? MapLabelKind::Unknown
+                : o.label == kUndecided ? MapLabelKind::Undecided
+                                        : MapLabelKind::Decided;
       po.confidence = o.label.empty() ? 0.0 : double(o.scores.confidence);
       po.views = o.views;
       Json jo{{"id", o.id},
@@ -248,8 +257,11 @@ class SemanticMapNode : public Node {
            {"objects", std::move(objects)},
            {"trajectory", std::move(trail)},
            {"floor", {{"cell_size", cell_}, {"cells", st.floor.size()}, {"height", floor_height_}}},
-           {"picture", {{"svg", "semantic_map.svg"}, {"png", "semantic_map.png"},
-                        {"width", drawn.png.cols}, {"height", drawn.png.rows}}}};
+           {"picture",
+            {{"svg", "semantic_map.svg"},
+             {"png", "semantic_map.png"},
+             {"width", drawn.png.cols},
+             {"height", drawn.png.rows}}}};
     write_text(base / "semantic_map.json", j.dump(2) + "\n");
     write_text(base / "semantic_map.svg", drawn.svg);
     write_png(base / "semantic_map.png", drawn.png);

@@ -23,7 +23,8 @@ inline void check_pair(const char* metric, Eigen::Index a, Eigen::Index b) {
     throw data_error(std::string("metric ") + metric + ": histograms of " + std::to_string(a) + " and " +
                      std::to_string(b) + " bins cannot be compared");
 }
-inline void check_query(const char* metric, Eigen::Index query, Eigen::Index cols, Eigen::Index rows, Eigen::Index out) {
+inline void check_query(const char* metric, Eigen::Index query, Eigen::Index cols, Eigen::Index rows,
+                        Eigen::Index out) {
   check_pair(metric, query, cols);
   if (out != rows)
     throw internal_error(std::string("metric ") + metric + ": " + std::to_string(rows) + " models but room for " +
@@ -34,7 +35,8 @@ inline void check_query(const char* metric, Eigen::Index query, Eigen::Index col
 template <class K>
 class BinWiseMetric : public DistanceMetric {
  public:
-  float distance(const Eigen::Ref<const Eigen::VectorXf>& a, const Eigen::Ref<const Eigen::VectorXf>& b) const override {
+  float distance(const Eigen::Ref<const Eigen::VectorXf>& a,
+                 const Eigen::Ref<const Eigen::VectorXf>& b) const override {
     check_pair(K::name, a.size(), b.size());
     return K::apply(array_of(a), array_of(b));
   }

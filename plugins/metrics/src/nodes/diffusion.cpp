@@ -30,7 +30,8 @@ class Diffusion : public DistanceMetric {
   void set_layout(const std::vector<int>& layout) override { layout_ = layout; }
   double sigma() const { return sigma_; }
 
-  float distance(const Eigen::Ref<const Eigen::VectorXf>& a, const Eigen::Ref<const Eigen::VectorXf>& b) const override {
+  float distance(const Eigen::Ref<const Eigen::VectorXf>& a,
+                 const Eigen::Ref<const Eigen::VectorXf>& b) const override {
     check_pair("diffusion", a.size(), b.size());
     std::vector<int> dims = grid_for(a.size());
     std::vector<double> d(static_cast<std::size_t>(a.size()));
@@ -95,8 +96,8 @@ class DiffusionWith : public Diffusion {
 }  // namespace
 
 void register_diffusion(Registry& r) {
-  r.component<DiffusionWith<5>>("metric", "diffusion",
-                                "diffusion distance with a Gaussian of σ = 0.5 bins (thesis eq. 2.18, Ling & Okada 2006)");
+  r.component<DiffusionWith<5>>(
+      "metric", "diffusion", "diffusion distance with a Gaussian of σ = 0.5 bins (thesis eq. 2.18, Ling & Okada 2006)");
   r.component<DiffusionWith<10>>("metric", "diffusion_sigma1", "diffusion distance with σ = 1 bin (thesis eq. 2.18)");
   r.component<DiffusionWith<20>>("metric", "diffusion_sigma2", "diffusion distance with σ = 2 bins (thesis eq. 2.18)");
 }

@@ -24,7 +24,8 @@ class Emd : public DistanceMetric {
  public:
   void set_layout(const std::vector<int>& layout) override { layout_ = layout; }
 
-  float distance(const Eigen::Ref<const Eigen::VectorXf>& a, const Eigen::Ref<const Eigen::VectorXf>& b) const override {
+  float distance(const Eigen::Ref<const Eigen::VectorXf>& a,
+                 const Eigen::Ref<const Eigen::VectorXf>& b) const override {
     check_pair("emd", a.size(), b.size());
     const std::vector<int> grid = grid_for(a.size());
     const double ma = a.cast<double>().sum(), mb = b.cast<double>().sum();

@@ -57,9 +57,10 @@ class JeffreysMetric : public BinWiseMetric<Jeffreys>, public PreparedMetric {
 }  // namespace
 
 void register_jeffreys(Registry& r) {
-  r.component<JeffreysMetric>("metric", "jeffreys",
-                              "Jeffreys divergence Σ (h_i − k_i) ln(h_i / k_i), bins below 1e-6 (empty ones) counted as 1e-6 "
-                              "(thesis eq. 2.14–2.15)");
+  r.component<JeffreysMetric>(
+      "metric", "jeffreys",
+      "Jeffreys divergence Σ (h_i − k_i) ln(h_i / k_i), bins below 1e-6 (empty ones) counted as 1e-6 "
+      "(thesis eq. 2.14–2.15)");
 }
 
 }  // namespace homesight::metrics

@@ -38,7 +38,8 @@ class SquaredChordMetric : public BinWiseMetric<SquaredChord>, public PreparedMe
 }  // namespace
 
 void register_squared_chord(Registry& r) {
-  r.component<SquaredChordMetric>("metric", "squared_chord", "squared chord Σ (sqrt(h_i) − sqrt(k_i))² (thesis eq. 2.16)");
+  r.component<SquaredChordMetric>("metric", "squared_chord",
+                                  "squared chord Σ (sqrt(h_i) − sqrt(k_i))² (thesis eq. 2.16)");
 }
 
 }  // namespace homesight::metrics

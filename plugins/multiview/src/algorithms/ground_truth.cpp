@@ -7,7 +7,8 @@ std::map<int, std::string> object_names(const Json& meta) {
   auto read = [&](const Json& list) {
     if (!list.is_array()) return;
     for (const Json& o : list)
-      if (o.is_object() && o.contains("id") && o["id"].is_number_integer() && o.contains("name") && o["name"].is_string())
+      if (o.is_object() && o.contains("id") && o["id"].is_number_integer() && o.contains("name") &&
+          o["name"].is_string())
         out[o["id"].get<int>()] = o["name"].get<std::string>();
   };
   if (meta.is_object() && meta.contains("objects")) read(meta["objects"]);
@@ -30,7 +31,8 @@ int truth_object(const Frame& f, const Segment& s, double min_fraction) {
   return best;
 }
 
-std::string truth_label(const Frame& f, const Segment& s, const std::map<int, std::string>& names, double min_fraction) {
+std::string truth_label(const Frame& f, const Segment& s, const std::map<int, std::string>& names,
+                        double min_fraction) {
   const int id = truth_object(f, s, min_fraction);
   if (id < 0) return "";
   auto it = names.find(id);

@@ -14,7 +14,8 @@ constexpr double kTwoPi = 6.283185307179586;
 Json vec3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 Json scores_json(const Eigen::VectorXf& v, const std::vector<std::string>& labels) {
   Json o = Json::object();
-  for (std::size_t i = 0; i < labels.size(); ++i) o[labels[i]] = i < std::size_t(v.size()) ? double(v[Eigen::Index(i)]) : 0.0;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    o[labels[i]] = i < std::size_t(v.size()) ? double(v[Eigen::Index(i)]) : 0.0;
   return o;
 }
 double ratio(std::size_t a, std::size_t b) { return b ? double(a) / double(b) : 0.0; }
@@ -27,8 +28,9 @@ void add_weighted(Eigen::VectorXf& sum, const Eigen::VectorXf& scores, float w) 
 }  // namespace
 
 Json to_json(const ViewDecision& d) {
-  return Json{{"segment", d.segment},   {"object", d.object},         {"sector", d.sector},
-              {"label", d.label},       {"confidence", d.confidence}, {"view_label", d.view_label},
+  return Json{{"segment", d.segment},         {"object", d.object},
+              {"sector", d.sector},           {"label", d.label},
+              {"confidence", d.confidence},   {"view_label", d.view_label},
               {"position", vec3(d.position)}, {"points", d.point_count}};
 }
 
@@ -43,7 +45,8 @@ double MultiviewMap::distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b
   return config_.planar ? (a - b).head<2>().norm() : (a - b).norm();
 }
 
-std::vector<MultiviewMap::Added> MultiviewMap::add_frame(const Eigen::Vector3d& robot, const std::vector<ViewInput>& in) {
+std::vector<MultiviewMap::Added> MultiviewMap::add_frame(const Eigen::Vector3d& robot,
+                                                         const std::vector<ViewInput>& in) {
   ++frames_;
   std::vector<Added> out(in.size());
   std::vector<std::size_t> view_ids(in.size());
@@ -239,7 +242,9 @@ Json MultiviewMap::report() const {
       Json sectors = Json::array();
       for (std::size_t s = 0; s < f.sector_views.size(); ++s)
         if (f.sector_views[s])
-          sectors.push_back({{"sector", s}, {"views", f.sector_views[s]}, {"scores", scores_json(f.sector_scores[s], axis_.labels())}});
+          sectors.push_back({{"sector", s},
+                             {"views", f.sector_views[s]},
+                             {"scores", scores_json(f.sector_scores[s], axis_.labels())}});
       o["sectors"] = std::move(sectors);
     }
     objs.push_back(std::move(o));

@@ -33,9 +33,9 @@ struct FusedObject {
   int id = -1;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   std::size_t views = 0;
-  Eigen::VectorXf scores;                    // on the map's label axis
+  Eigen::VectorXf scores;                      // on the map's label axis
   std::vector<Eigen::VectorXf> sector_scores;  // sectors: per sector (zero vector when empty)
-  std::vector<std::size_t> sector_views;     // sectors: views per sector
+  std::vector<std::size_t> sector_views;       // sectors: views per sector
   Decision decision;
   std::size_t best_view = 0;  // index (in the map's views) of the view with the most points
 };

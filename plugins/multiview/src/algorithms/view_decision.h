@@ -12,12 +12,12 @@
 namespace homesight::fusion {
 
 struct ViewDecision {
-  int segment = -1;     // index into the frame's Segments
-  int object = -1;      // id of the map object the candidate joined
-  int sector = -1;      // the sector it was seen from (multiview.sectors), else -1
-  std::string label;    // the object's label after this frame ("" unknown, "undecided" on a tie)
+  int segment = -1;   // index into the frame's Segments
+  int object = -1;    // id of the map object the candidate joined
+  int sector = -1;    // the sector it was seen from (multiview.sectors), else -1
+  std::string label;  // the object's label after this frame ("" unknown, "undecided" on a tie)
   float confidence = 0.f;
-  std::string view_label;  // what this view alone says (same rule)
+  std::string view_label;                              // what this view alone says (same rule)
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // the candidate's centroid, map frame, metres
   std::size_t point_count = 0;
 };

@@ -18,30 +18,38 @@ class MultiviewBase : public Node {
  public:
   static void declare_common(Contract& c) {
     c.ordered();
-    c.input<Frame>("frame", "the frame: its camera pose (camera-to-map) places the candidates; its instance image, "
-                            "when present, gives the ground truth for the recall in results.json");
+    c.input<Frame>("frame",
+                   "the frame: its camera pose (camera-to-map) places the candidates; its instance image, "
+                   "when present, gives the ground truth for the recall in results.json");
     c.input<Segments>("segments", "the frame's object candidates (centroids in the camera frame, point counts)");
-    c.input<ScoresList>("scores", "one Scores per segment (a classifier's or a multi-modal fusion's answer); "
-                                  "unconnected: the candidates are only associated, every map object unlabelled")
+    c.input<ScoresList>("scores",
+                        "one Scores per segment (a classifier's or a multi-modal fusion's answer); "
+                        "unconnected: the candidates are only associated, every map object unlabelled")
         .optional();
-    c.output<SemanticMap>("map", "the sequence's map after this frame: every object with id, position, views, "
-                                 "fused scores and label (\"\" unknown, \"undecided\" on a tie)");
-    c.output<Detections>("detections", "per candidate, the current decision: its object's label, confidence and "
-                                       "fused scores, the object's map position, the candidate's point count");
-    c.output<ViewDecisions>("decisions", "per candidate: the map object it joined, its sector, the object's label "
-                                         "after this frame and the view's own label (for map.semantic)");
-    c.param_float("association_radius", 0.30, "a candidate joins the nearest map object at most this far away, else "
-                                              "starts a new one (thesis §5.5)")
+    c.output<SemanticMap>("map",
+                          "the sequence's map after this frame: every object with id, position, views, "
+                          "fused scores and label (\"\" unknown, \"undecided\" on a tie)");
+    c.output<Detections>("detections",
+                         "per candidate, the current decision: its object's label, confidence and "
+                         "fused scores, the object's map position, the candidate's point count");
+    c.output<ViewDecisions>("decisions",
+                            "per candidate: the map object it joined, its sector, the object's label "
+                            "after this frame and the view's own label (for map.semantic)");
+    c.param_float("association_radius", 0.30,
+                  "a candidate joins the nearest map object at most this far away, else "
+                  "starts a new one (thesis §5.5)")
         .unit("m")
         .min(0.0);
     c.param_enum("association_space", "floor", {"floor", "3d"},
                  "where the association distance is measured: floor = in the map's floor plane (x, y), robust to "
                  "partial views that shift a centroid's height; 3d = Euclidean in the map frame");
-    c.param_int("min_views", 1, "an object seen in fewer views stays unknown (its label withheld, in the map, the "
-                                "detections and the recall): one view may be an artefact or background")
+    c.param_int("min_views", 1,
+                "an object seen in fewer views stays unknown (its label withheld, in the map, the "
+                "detections and the recall): one view may be an artefact or background")
         .min(1);
-    c.param_float("truth_min_fraction", 0.5, "ground truth (recall only): a candidate shows the object whose instance "
-                                             "covers at least this fraction of its points, else nothing")
+    c.param_float("truth_min_fraction", 0.5,
+                  "ground truth (recall only): a candidate shows the object whose instance "
+                  "covers at least this fraction of its points, else nothing")
         .range(0.0, 1.0);
   }
   void configure(const Params& p) override {
@@ -137,15 +145,16 @@ class MultiviewBase : public Node {
 class Position : public MultiviewBase {
  public:
   static void declare(Contract& c) {
-    c.doc("Multi-view fusion by position (thesis §5.5): each candidate's centroid goes into the map frame through "
-          "the frame's camera pose and joins the nearest map object within association_radius, or starts a new "
-          "one; an object's position is the point-count-weighted mean of its views' centroids and its scores the "
-          "average of its views' scores weighted by their point counts; its label is the arg-max, \"undecided\" on "
-          "a tie, unknown when all scores are 0. One map per sequence (SampleInfo::sequence); ordered, so the map "
-          "is the same for any --threads. results.json: per sequence the map objects (id, label, confidence, "
-          "position, views, scores) and, when the frames carry ground truth (simulator), recall: single_view "
-          "(each view's own arg-max), multi_view (the final label of the object each view joined), "
-          "multi_view_online (its label right after that frame) and object_recall.");
+    c.doc(
+        "Multi-view fusion by position (thesis §5.5): each candidate's centroid goes into the map frame through "
+        "the frame's camera pose and joins the nearest map object within association_radius, or starts a new "
+        "one; an object's position is the point-count-weighted mean of its views' centroids and its scores the "
+        "average of its views' scores weighted by their point counts; its label is the arg-max, \"undecided\" on "
+        "a tie, unknown when all scores are 0. One map per sequence (SampleInfo::sequence); ordered, so the map "
+        "is the same for any --threads. results.json: per sequence the map objects (id, label, confidence, "
+        "position, views, scores) and, when the frames carry ground truth (simulator), recall: single_view "
+        "(each view's own arg-max), multi_view (the final label of the object each view joined), "
+        "multi_view_online (its label right after that frame) and object_recall.");
     declare_common(c);
   }
 };
@@ -153,13 +162,14 @@ class Position : public MultiviewBase {
 class Sectors : public MultiviewBase {
  public:
   static void declare(Contract& c) {
-    c.doc("Multi-view fusion by sector (thesis §6.3.4, figure 6-5): association as multiview.position (§5.5); the "
-          "space around each map object is cut into `sectors` equal angular sectors (from the map's +x axis, "
-          "counter-clockwise) by the robot's position seen from the object; views average within their sector "
-          "(weighted by point count) and the object's scores are the mean over its non-empty sectors, so a robot "
-          "standing in front of an object for many frames casts one vote, not many. Label: arg-max, \"undecided\" "
-          "on a tie, unknown when all scores are 0. Sectors are recomputed from the object's current position. "
-          "Ordered; results.json as multiview.position plus each object's per-sector views and scores.");
+    c.doc(
+        "Multi-view fusion by sector (thesis §6.3.4, figure 6-5): association as multiview.position (§5.5); the "
+        "space around each map object is cut into `sectors` equal angular sectors (from the map's +x axis, "
+        "counter-clockwise) by the robot's position seen from the object; views average within their sector "
+        "(weighted by point count) and the object's scores are the mean over its non-empty sectors, so a robot "
+        "standing in front of an object for many frames casts one vote, not many. Label: arg-max, \"undecided\" "
+        "on a tie, unknown when all scores are 0. Sectors are recomputed from the object's current position. "
+        "Ordered; results.json as multiview.position plus each object's per-sector views and scores.");
     declare_common(c);
     c.param_int("sectors", 12, "number of sectors around each object (thesis §6.3.4)").range(1, 360);
   }

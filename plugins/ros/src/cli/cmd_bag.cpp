@@ -31,16 +31,18 @@ int cmd_bag(Args& args, const std::vector<std::string>& /*plugin_dirs*/) {
   }
   const rosio::BagInfo info = rosio::inspect_bag(pos[0]);
   std::size_t width = 5, type_width = 4;
-  for (const auto& t : info.topics) width = std::max(width, t.name.size()), type_width = std::max(type_width, t.type.size());
+  for (const auto& t : info.topics)
+    width = std::max(width, t.name.size()), type_width = std::max(type_width, t.type.size());
   char line[512];
   std::printf("bag:      %s (%.1f MB)\n", info.path.c_str(), double(info.bytes) / 1e6);
   std::printf("start:    %.6f s\nend:      %.6f s\nduration: %.3f s\nmessages: %zu\n\n", info.start, info.end,
               info.end - info.start, info.messages);
-  std::snprintf(line, sizeof line, "%-*s  %-*s  %8s  %9s\n", int(width), "topic", int(type_width), "type", "messages", "rate (Hz)");
+  std::snprintf(line, sizeof line, "%-*s  %-*s  %8s  %9s\n", int(width), "topic", int(type_width), "type", "messages",
+                "rate (Hz)");
   std::cout << line;
   for (const auto& t : info.topics) {
-    std::snprintf(line, sizeof line, "%-*s  %-*s  %8zu  %9.2f\n", int(width), t.name.c_str(), int(type_width), t.type.c_str(),
-                  t.messages, t.rate());
+    std::snprintf(line, sizeof line, "%-*s  %-*s  %8zu  %9.2f\n", int(width), t.name.c_str(), int(type_width),
+                  t.type.c_str(), t.messages, t.rate());
     std::cout << line;
   }
   std::cout.flush();

@@ -65,7 +65,8 @@ std::atomic<bool> g_stop{false};
 extern "C" void on_stop_signal(int) { g_stop.store(true); }
 
 // The output `flag` names, or the first / last node output of `type` (named `name` when given).
-std::string pick_port(const Graph& g, const std::string& given, const std::string& type, const std::string& name, bool last) {
+std::string pick_port(const Graph& g, const std::string& given, const std::string& type, const std::string& name,
+                      bool last) {
   if (!given.empty()) return given == "none" ? "" : given;
   std::string found;
   for (const auto& n : g.nodes) {
@@ -93,9 +94,9 @@ std::size_t parse_count(const std::string& flag, const std::string& value, std::
   long long n = -1;
   try {
     n = std::stoll(value, &used);
-  } catch (const std::exception&) {
-  }
-  if (used != value.size() || n < (long long)min) throw config_error(flag + " expects a whole number >= " + std::to_string(min) + ", got '" + value + "'");
+  } catch (const std::exception&) {}
+  if (used != value.size() || n < (long long)min)
+    throw config_error(flag + " expects a whole number >= " + std::to_string(min) + ", got '" + value + "'");
   return std::size_t(n);
 }
 
@@ -133,9 +134,12 @@ int cmd_ros(Args& args, const std::vector<std::string>& plugin_dirs) {
   args.option("--detections", detections_flag);
   args.option("--map", map_flag);
   if (args.option("--on-error", value)) {
-    if (value == "skip") opt.on_error = int(OnError::Skip);
-    else if (value == "abort") opt.on_error = int(OnError::Abort);
-    else throw config_error("--on-error expects skip or abort, got '" + value + "'");
+    if (value == "skip")
+      opt.on_error = int(OnError::Skip);
+    else if (value == "abort")
+      opt.on_error = int(OnError::Abort);
+    else
+      throw config_error("--on-error expects skip or abort, got '" + value + "'");
   }
   const auto pos = args.positional();
   if (pos.size() != 1) throw config_error("homesight ros takes one PIPELINE file (see --help)");
@@ -240,7 +244,8 @@ int cmd_ros(Args& args, const std::vector<std::string>& plugin_dirs) {
     const Segments& segs = v[1].empty() ? no_segments : v[1].get<Segments>();
     const Detections* dets = det_slot && !v[det_slot].empty() ? &v[det_slot].get<Detections>() : nullptr;
     objects_pub.publish(rosio::object_markers(frame, segs, dets, camera));
-    if (map_slot) markers_pub.publish(rosio::map_markers(v[map_slot].empty() ? no_map : v[map_slot].get<SemanticMap>(), world));
+    if (map_slot)
+      markers_pub.publish(rosio::map_markers(v[map_slot].empty() ? no_map : v[map_slot].get<SemanticMap>(), world));
     if (segments_pub.getNumSubscribers() > 0) segments_pub.publish(rosio::segments_cloud(frame, segs, dets, camera));
     if (!receipt.isZero()) latency_ms.push_back((ros::Time::now() - receipt).toSec() * 1e3);
     if (max_frames && ++published >= max_frames) feed.shutdown();
@@ -248,8 +253,8 @@ int cmd_ros(Args& args, const std::vector<std::string>& plugin_dirs) {
   std::cerr << "homesight ros: " << g.name << " on " << ros::master::getURI() << ", "
             << (config.cloud_topic.empty() ? config.color_topic + " + " + config.depth_topic + " + " + config.info_topic
                                            : config.cloud_topic)
-            << ", poses: " << feed.pose_mode() << "; publishing /homesight/objects, /homesight/markers, /homesight/segments"
-            << std::endl;
+            << ", poses: " << feed.pose_mode()
+            << "; publishing /homesight/objects, /homesight/markers, /homesight/segments" << std::endl;
 
   RunSummary summary;
   std::exception_ptr failure;
@@ -269,21 +274,25 @@ int cmd_ros(Args& args, const std::vector<std::string>& plugin_dirs) {
   if (failure) return report_exception(failure);
 
   const rosio::LiveStats st = feed.stats();
-  const Json live_json = {{"master", ros::master::getURI()},
-                          {"frames_received", st.received},
-                          {"frames_processed", summary.samples},
-                          {"frames_dropped", st.dropped},
-                          {"frames_unpaired", st.unpaired},
-                          {"queue", queue},
-                          {"threads", opt.threads},
-                          {"latency_ms", {{"median", percentile(latency_ms, 0.5)}, {"p95", percentile(latency_ms, 0.95)},
-                                          {"max", latency_ms.empty() ? 0.0 : *std::max_element(latency_ms.begin(), latency_ms.end())},
-                                          {"frames", latency_ms.size()}}},
-                          {"published", {{"objects", candidates}, {"labels", detections}, {"map", map_port}, {"map_frame", map_frame}}}};
+  const Json live_json = {
+      {"master", ros::master::getURI()},
+      {"frames_received", st.received},
+      {"frames_processed", summary.samples},
+      {"frames_dropped", st.dropped},
+      {"frames_unpaired", st.unpaired},
+      {"queue", queue},
+      {"threads", opt.threads},
+      {"latency_ms",
+       {{"median", percentile(latency_ms, 0.5)},
+        {"p95", percentile(latency_ms, 0.95)},
+        {"max", latency_ms.empty() ? 0.0 : *std::max_element(latency_ms.begin(), latency_ms.end())},
+        {"frames", latency_ms.size()}}},
+      {"published", {{"objects", candidates}, {"labels", detections}, {"map", map_port}, {"map_frame", map_frame}}}};
   exec::write_file_atomic(opt.out_dir + "/live.json", live_json.dump(2) + "\n");
-  std::cerr << "homesight ros: " << st.received << " frames received, " << summary.samples << " processed, " << st.dropped
-            << " dropped (pipeline behind), " << st.unpaired << " without a depth partner; latency median "
-            << percentile(latency_ms, 0.5) << " ms, p95 " << percentile(latency_ms, 0.95) << " ms\n";
+  std::cerr << "homesight ros: " << st.received << " frames received, " << summary.samples << " processed, "
+            << st.dropped << " dropped (pipeline behind), " << st.unpaired
+            << " without a depth partner; latency median " << percentile(latency_ms, 0.5) << " ms, p95 "
+            << percentile(latency_ms, 0.95) << " ms\n";
   // Stopping is how a live run ends: not an interruption (unless it stopped the fit).
   if (!stop_fit.load()) summary.interrupted = false;
   return report_run(summary);

@@ -11,9 +11,11 @@ namespace {
 class LiveSource : public SourceNode {
  public:
   static void declare(Contract& c) {
-    c.doc("The frames of a running `homesight ros`: ros.bag's parameters name the topics it subscribes to (path is "
-          "not read). Only `homesight ros` creates it, in place of the pipeline's ros.bag run source.");
-    c.output<Frame>("frame", "organized XYZRGBA cloud, intrinsics from CameraInfo, camera-to-world pose when known, timestamp");
+    c.doc(
+        "The frames of a running `homesight ros`: ros.bag's parameters name the topics it subscribes to (path is "
+        "not read). Only `homesight ros` creates it, in place of the pipeline's ros.bag run source.");
+    c.output<Frame>("frame",
+                    "organized XYZRGBA cloud, intrinsics from CameraInfo, camera-to-world pose when known, timestamp");
     declare_bag_params(c);
   }
   void configure(const Params&) override {}

@@ -20,11 +20,13 @@ namespace {
 class RosbagReader : public SourceNode {
  public:
   static void declare(Contract& c) {
-    c.doc("Reads a ROS 1 bag as organized Frames: colour + depth sensor_msgs/Image topics with their CameraInfo "
-          "(synchronised by header stamp within sync_tolerance), or a sensor_msgs/PointCloud2 topic. Camera poses from "
-          "/tf (world_frame, camera_frame; interpolated at the stamp) or from nav_msgs/Odometry and a fixed mounting. "
-          "Sample id = the header stamp (sec.nsec). `homesight bag BAG` lists a bag's topics.");
-    c.output<Frame>("frame", "organized XYZRGBA cloud, intrinsics from CameraInfo, camera-to-world pose when known, timestamp");
+    c.doc(
+        "Reads a ROS 1 bag as organized Frames: colour + depth sensor_msgs/Image topics with their CameraInfo "
+        "(synchronised by header stamp within sync_tolerance), or a sensor_msgs/PointCloud2 topic. Camera poses from "
+        "/tf (world_frame, camera_frame; interpolated at the stamp) or from nav_msgs/Odometry and a fixed mounting. "
+        "Sample id = the header stamp (sec.nsec). `homesight bag BAG` lists a bag's topics.");
+    c.output<Frame>("frame",
+                    "organized XYZRGBA cloud, intrinsics from CameraInfo, camera-to-world pose when known, timestamp");
     declare_bag_params(c);
   }
 
@@ -43,7 +45,8 @@ class RosbagReader : public SourceNode {
       i.id = s.id;
       i.sequence = sequence;
       i.view = s.view;
-      i.identity = identity + ";" + (cloud ? config_.cloud_topic : config_.color_topic + "+" + config_.depth_topic) + "@" + s.id;
+      i.identity =
+          identity + ";" + (cloud ? config_.cloud_topic : config_.color_topic + "+" + config_.depth_topic) + "@" + s.id;
       i.meta["timestamp"] = s.stamp;
       i.meta["bag"] = config_.path;
       infos.push_back(std::move(i));

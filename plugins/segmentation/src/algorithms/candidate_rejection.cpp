@@ -25,12 +25,14 @@ void describe_segment(const CloudView& view, Segment& s) {
       box.y0 = std::min(box.y0, v), box.y1 = std::max(box.y1, v);
     }
   }
-  s.centroid = s.indices.empty() ? Eigen::Vector3f::Zero() : Eigen::Vector3f((sum / double(s.indices.size())).cast<float>());
+  s.centroid =
+      s.indices.empty() ? Eigen::Vector3f::Zero() : Eigen::Vector3f((sum / double(s.indices.size())).cast<float>());
   s.bbox = view.organized && !s.indices.empty() ? box : BoundingBox{};
 }
 
-CandidateSet reject_candidates(const CloudView& view, const VoxelSet& voxels, const std::vector<std::vector<int>>& clusters,
-                               const RejectSettings& s, const PointSet* coordinates) {
+CandidateSet reject_candidates(const CloudView& view, const VoxelSet& voxels,
+                               const std::vector<std::vector<int>>& clusters, const RejectSettings& s,
+                               const PointSet* coordinates) {
   CandidateSet out;
   out.border_checked = view.organized;
   const std::size_t nc = clusters.size();
@@ -109,12 +111,14 @@ CandidateSet reject_candidates(const CloudView& view, const VoxelSet& voxels, co
   for (std::size_t c = 0; c < nc; ++c) {
     Segment& seg = all[c];
     const bool any = !seg.indices.empty();
-    seg.centroid = any ? Eigen::Vector3f((sums[c] / double(seg.indices.size())).cast<float>()) : Eigen::Vector3f::Zero();
+    seg.centroid =
+        any ? Eigen::Vector3f((sums[c] / double(seg.indices.size())).cast<float>()) : Eigen::Vector3f::Zero();
     seg.bbox = out.border_checked && any ? boxes[c] : BoundingBox{};
   }
   for (std::size_t c = 0; c < nc; ++c) {
     const std::size_t nv = clusters[c].size();
-    const bool size_ok = nv >= std::size_t(std::max<long long>(0, s.min_voxels)) && (s.max_voxels < 0 || nv <= std::size_t(s.max_voxels));
+    const bool size_ok = nv >= std::size_t(std::max<long long>(0, s.min_voxels)) &&
+                         (s.max_voxels < 0 || nv <= std::size_t(s.max_voxels));
     const bool border_ok = !out.border_checked || frustum.distance(nearest[c]) >= float(s.border_margin);
     if (size_ok && border_ok) {
       out.kept.push_back(std::move(all[c]));

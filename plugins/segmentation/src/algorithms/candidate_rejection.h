@@ -53,8 +53,9 @@ struct CandidateSet {
 // view). `clusters` hold voxel numbers. Unorganized clouds skip the border rule. `coordinates`,
 // when given, are voxels.sorted_points with their coordinates (the set the voxels were made
 // of): read from there rather than from the frame, whose 32-byte points lie megabytes apart.
-CandidateSet reject_candidates(const CloudView& view, const VoxelSet& voxels, const std::vector<std::vector<int>>& clusters,
-                               const RejectSettings& s, const PointSet* coordinates = nullptr);
+CandidateSet reject_candidates(const CloudView& view, const VoxelSet& voxels,
+                               const std::vector<std::vector<int>>& clusters, const RejectSettings& s,
+                               const PointSet* coordinates = nullptr);
 
 // Fill a segment's centroid (mean of its points) and image bounding box from its indices.
 void describe_segment(const CloudView& view, Segment& s);

@@ -7,12 +7,14 @@
 namespace homesight::seg {
 
 void mark_range(const CloudView& view, std::size_t begin, std::size_t end, double max_distance,
-                const PlaneCoefficients* calibrated, double band, std::uint8_t* mark, std::uint8_t* labels, RangePass& r) {
+                const PlaneCoefficients* calibrated, double band, std::uint8_t* mark, std::uint8_t* labels,
+                RangePass& r) {
   const PlaneF plane = calibrated ? plane_f(*calibrated) : PlaneF{};
   const RangeCounts c = range_band_marks(view.points + begin, end - begin, float(max_distance), plane,
                                          calibrated ? float(band) : 0.f, mark + begin, labels + begin);
   if (r.band == 0 && c.band > 0)
-    r.first_band = std::size_t(static_cast<const std::uint8_t*>(std::memchr(mark + begin, kInBand, end - begin)) - mark);
+    r.first_band =
+        std::size_t(static_cast<const std::uint8_t*>(std::memchr(mark + begin, kInBand, end - begin)) - mark);
   r.in_range += c.in_range, r.band += c.band;
 }
 

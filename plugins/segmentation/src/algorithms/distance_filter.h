@@ -20,6 +20,7 @@ struct RangePass {
   std::size_t first_band = 0;
 };
 void mark_range(const CloudView& view, std::size_t begin, std::size_t end, double max_distance,
-                const PlaneCoefficients* calibrated, double band, std::uint8_t* mark, std::uint8_t* labels, RangePass& r);
+                const PlaneCoefficients* calibrated, double band, std::uint8_t* mark, std::uint8_t* labels,
+                RangePass& r);
 
 }  // namespace homesight::seg

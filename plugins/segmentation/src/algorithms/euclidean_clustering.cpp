@@ -23,8 +23,8 @@ struct DisjointSets {
 };
 }  // namespace
 
-std::vector<std::vector<int>> euclidean_clusters(const std::vector<Eigen::Vector3f>& points, const PlaneCoefficients& plane,
-                                                 double tolerance) {
+std::vector<std::vector<int>> euclidean_clusters(const std::vector<Eigen::Vector3f>& points,
+                                                 const PlaneCoefficients& plane, double tolerance) {
   const std::size_t n = points.size();
   std::vector<std::vector<int>> groups;
   if (n == 0) return groups;
@@ -64,11 +64,12 @@ std::vector<std::vector<int>> euclidean_clusters(const std::vector<Eigen::Vector
 
   DisjointSets sets(n);
   for (std::size_t c = 0; c < nc; ++c)
-    for (int k = start[c] + 1; k < start[c + 1]; ++k) sets.join(members[std::size_t(start[c])], members[std::size_t(k)]);
+    for (int k = start[c] + 1; k < start[c + 1]; ++k)
+      sets.join(members[std::size_t(start[c])], members[std::size_t(k)]);
   // Points within tol are at most two cells apart: the 12 cells "after" a cell in its 5×5
   // neighbourhood (the other 12 see it).
-  static const int kForward[12][2] = {{1, 0}, {2, 0}, {-2, 1}, {-1, 1}, {0, 1}, {1, 1}, {2, 1},
-                                      {-2, 2}, {-1, 2}, {0, 2}, {1, 2}, {2, 2}};
+  static const int kForward[12][2] = {{1, 0}, {2, 0},  {-2, 1}, {-1, 1}, {0, 1}, {1, 1},
+                                      {2, 1}, {-2, 2}, {-1, 2}, {0, 2},  {1, 2}, {2, 2}};
   auto link_cells = [&](int a, int b) {
     const int ra = members[std::size_t(start[a])], rb = members[std::size_t(start[b])];
     if (sets.find(ra) == sets.find(rb)) return;

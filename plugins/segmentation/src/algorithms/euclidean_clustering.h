@@ -12,7 +12,7 @@ namespace homesight::seg {
 // search runs on a 2-D grid of tolerance-sized cells in the plane's coordinates; points off the
 // plane are measured in 3-D all the same. Returns groups of point numbers (ascending within a
 // group), largest group first, ties by first member.
-std::vector<std::vector<int>> euclidean_clusters(const std::vector<Eigen::Vector3f>& points, const PlaneCoefficients& plane,
-                                                 double tolerance);
+std::vector<std::vector<int>> euclidean_clusters(const std::vector<Eigen::Vector3f>& points,
+                                                 const PlaneCoefficients& plane, double tolerance);
 
 }  // namespace homesight::seg

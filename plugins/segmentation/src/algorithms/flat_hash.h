@@ -49,10 +49,13 @@ class FlatIdMap {
   // Pack three signed cell coordinates (each within ±2^20) into one key.
   static constexpr std::int32_t kCellOffset = 1 << 20;
   static std::uint64_t cell_key(std::int64_t x, std::int64_t y, std::int64_t z) {
-    return offset_cell_key(std::uint64_t(x + kCellOffset), std::uint64_t(y + kCellOffset), std::uint64_t(z + kCellOffset));
+    return offset_cell_key(std::uint64_t(x + kCellOffset), std::uint64_t(y + kCellOffset),
+                           std::uint64_t(z + kCellOffset));
   }
   // The same from coordinates already offset by kCellOffset (each in [0, 2^21)).
-  static std::uint64_t offset_cell_key(std::uint64_t x, std::uint64_t y, std::uint64_t z) { return (x << 42) | (y << 21) | z; }
+  static std::uint64_t offset_cell_key(std::uint64_t x, std::uint64_t y, std::uint64_t z) {
+    return (x << 42) | (y << 21) | z;
+  }
 
  private:
   static constexpr std::uint64_t kEmpty = ~std::uint64_t(0);

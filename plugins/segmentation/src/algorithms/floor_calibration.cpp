@@ -52,7 +52,8 @@ FloorFound calibrate_floor(const std::vector<const CloudView*>& frames, const Fl
   FloorFound f;
   // Merge the frames' points into one view so one RANSAC sees them all.
   std::vector<pcl::PointXYZRGBA> merged;
-  const std::size_t per_frame = std::max<std::size_t>(1, std::size_t(s.max_points) / std::max<std::size_t>(1, frames.size()));
+  const std::size_t per_frame =
+      std::max<std::size_t>(1, std::size_t(s.max_points) / std::max<std::size_t>(1, frames.size()));
   for (const CloudView* v : frames) {
     if (!v || !v->points) continue;
     for (int i : sample_points(*v, per_frame)) merged.push_back(v->points[i]);

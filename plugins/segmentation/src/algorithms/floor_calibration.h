@@ -10,19 +10,19 @@
 namespace homesight::seg {
 
 struct FloorSearch {
-  double threshold = 0.05;  // m, RANSAC inlier distance (§4.3.1)
-  int iterations = 500;     // RANSAC hypotheses per plane
+  double threshold = 0.05;                         // m, RANSAC inlier distance (§4.3.1)
+  int iterations = 500;                            // RANSAC hypotheses per plane
   Eigen::Vector3f up = Eigen::Vector3f(0, -1, 0);  // the camera's up axis (optical frame: −y)
-  double max_tilt = 0.785398;  // rad, how far the floor normal may lean from `up` (45°)
-  int max_points = 60000;   // points used (a regular subsample of the frames)
+  double max_tilt = 0.785398;                      // rad, how far the floor normal may lean from `up` (45°)
+  int max_points = 60000;                          // points used (a regular subsample of the frames)
   std::uint64_t seed = 42;
 };
 
 struct FloorFound {
   bool found = false;
   PlaneCoefficients plane = PlaneCoefficients(0, -1, 0, 0);  // normal towards the camera
-  std::size_t support = 0;  // inliers among the points searched
-  std::string reason;       // why not, when not found
+  std::size_t support = 0;                                   // inliers among the points searched
+  std::string reason;                                        // why not, when not found
 };
 
 // Calibration (§4.3.1): one RANSAC plane over the calibration frames' points together — frames

@@ -13,6 +13,7 @@ inline Eigen::Vector3f project_to_plane(const Eigen::Vector3f& p, const PlaneCoe
   const Eigen::Vector3f n = plane.head<3>();
   return p - (n.dot(p) + plane[3]) * n;
 }
-std::vector<Eigen::Vector3f> project_to_plane(const std::vector<Eigen::Vector3f>& points, const PlaneCoefficients& plane);
+std::vector<Eigen::Vector3f> project_to_plane(const std::vector<Eigen::Vector3f>& points,
+                                              const PlaneCoefficients& plane);
 
 }  // namespace homesight::seg

@@ -74,8 +74,9 @@ FloorSplit split_by_floor(const CloudView& view, const std::vector<int>& points,
   return out;
 }
 
-PointSet split_marked(const CloudView& view, const std::uint8_t* mark, std::size_t in_range, const PlaneCoefficients* floor,
-                      const FloorSettings& s, std::uint8_t* labels, SplitCounts& counts) {
+PointSet split_marked(const CloudView& view, const std::uint8_t* mark, std::size_t in_range,
+                      const PlaneCoefficients* floor, const FloorSettings& s, std::uint8_t* labels,
+                      SplitCounts& counts) {
   // No floor known: a plane through the camera, and limits no height reaches.
   const PlaneF plane = floor ? plane_f(*floor) : PlaneF{};
   const float margin = floor ? float(s.margin) : -std::numeric_limits<float>::infinity();

@@ -51,7 +51,8 @@ FloorPlane refine_floor(const CloudView& view, const std::vector<int>& band, con
 // normals computed four at a time, the agreeing ones added to `support` in column order (the
 // order refine_floor adds them: add_floor_support). `points` and `mark` are the row's.
 void add_band_support(const NormalRow& sums, const pcl::PointXYZRGBA* points, const std::uint8_t* mark, int width,
-                      const Eigen::Vector3f& floor_normal, float min_dot, RowNormals& normals, PlaneAccumulator& support);
+                      const Eigen::Vector3f& floor_normal, float min_dot, RowNormals& normals,
+                      PlaneAccumulator& support);
 
 // Step 3: split `points` by their height above the (refined) floor: at most `margin` above it
 // (or below it) is floor, above `max_height` is removed, the rest remains (floor_split_marks,
@@ -64,7 +65,8 @@ FloorSplit split_by_floor(const CloudView& view, const std::vector<int>& points,
 // The same over a frame's marked pixels (mark != kOut; `in_range` of them): floor pixels
 // labelled kFloor, the counts of floor and high points in `counts`, the remaining points
 // gathered. No `floor`: every point in range remains.
-PointSet split_marked(const CloudView& view, const std::uint8_t* mark, std::size_t in_range, const PlaneCoefficients* floor,
-                      const FloorSettings& s, std::uint8_t* labels, SplitCounts& counts);
+PointSet split_marked(const CloudView& view, const std::uint8_t* mark, std::size_t in_range,
+                      const PlaneCoefficients* floor, const FloorSettings& s, std::uint8_t* labels,
+                      SplitCounts& counts);
 
 }  // namespace homesight::seg

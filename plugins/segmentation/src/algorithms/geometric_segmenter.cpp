@@ -32,7 +32,8 @@ FloorPlane mark_and_refine(const CloudView& view, const PlaneCoefficients& calib
   std::size_t marked = 0;
   auto mark_to = [&](std::size_t end) {
     end = std::min(size, std::max(end, marked + chunk));
-    if (end > marked) mark_range(view, marked, end, s.distance.max_distance, &calibrated, s.floor.band, mark, labels, range);
+    if (end > marked)
+      mark_range(view, marked, end, s.distance.max_distance, &calibrated, s.floor.band, mark, labels, range);
     marked = std::max(marked, end);
   };
   while (marked < size && range.band == 0) mark_to(marked + chunk);
@@ -61,14 +62,17 @@ FloorPlane mark_and_refine(const CloudView& view, const PlaneCoefficients& calib
 }  // namespace
 
 std::string warn_floor_kept(std::size_t support, long long min_points) {
-  return "floor not re-estimated: " + std::to_string(support) + " points near the calibrated plane have a floor-like normal (needs more than " +
-         std::to_string(min_points) + "); the calibrated plane was used";
+  return "floor not re-estimated: " + std::to_string(support) +
+         " points near the calibrated plane have a floor-like normal (needs more than " + std::to_string(min_points) +
+         "); the calibrated plane was used";
 }
 std::string warn_no_floor() { return "no floor plane known (calibration found none): floor removal skipped"; }
 std::string warn_unorganized_border() {
   return "unorganized cloud: the field-of-view border rule of candidate rejection was skipped";
 }
-std::string warn_unorganized_normals() { return "unorganized cloud: no integral-image normals, the floor plane cannot be re-estimated"; }
+std::string warn_unorganized_normals() {
+  return "unorganized cloud: no integral-image normals, the floor plane cannot be re-estimated";
+}
 
 namespace {
 
@@ -84,7 +88,8 @@ PointSet remove_floor(const CloudView& view, const Plane& calibrated, const Geom
     fp = mark_and_refine(view, calibrated.coefficients, s, mark, labels, range);
   } else {
     fp.plane = calibrated.coefficients;
-    mark_range(view, 0, view.size, s.distance.max_distance, &calibrated.coefficients, s.floor.band, mark, labels, range);
+    mark_range(view, 0, view.size, s.distance.max_distance, &calibrated.coefficients, s.floor.band, mark, labels,
+               range);
     if (!view.organized && range.band > std::size_t(std::max<long long>(0, s.floor.min_points)))
       r.warnings.push_back(warn_unorganized_normals());
   }

@@ -46,8 +46,8 @@ const IntegralNormals::GatheredRow& IntegralNormals::gathered(const CloudView& v
 
 // normal_of four pixels at a time (the tail one by one): the windows are transposed into one
 // vector per component, then every operation is the scalar one, lane by lane.
-void IntegralNormals::row_normals(const NormalRow& row, const pcl::PointXYZRGBA* points, int n, const int* cols, float* nx,
-                                  float* ny, float* nz, std::uint8_t* ok) {
+void IntegralNormals::row_normals(const NormalRow& row, const pcl::PointXYZRGBA* points, int n, const int* cols,
+                                  float* nx, float* ny, float* nz, std::uint8_t* ok) {
   const NormalWindow *prefix = row.prefix(), *carry = row.carry();
   const int k = row.k();
   const Float4 one = {1.f, 1.f, 1.f, 1.f}, half = {0.5f, 0.5f, 0.5f, 0.5f}, zero = {0.f, 0.f, 0.f, 0.f};
@@ -126,8 +126,8 @@ void IntegralNormals::window_sums(int j_begin, int j_end, int k, int shift) {
   prefix_[std::size_t(j_end)] = NormalWindow{};  // the start of the next block (j_end is a boundary or W + k)
 }
 
-bool IntegralNormals::scan_rows(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin,
-                                int row_end, int col_begin, int col_end, RowCallback cb, void* fn,
+bool IntegralNormals::scan_rows(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s,
+                                int row_begin, int row_end, int col_begin, int col_end, RowCallback cb, void* fn,
                                 PrepareCallback prepare, void* prepare_fn) {
   if (!can_scan(view)) return false;
   const int W = view.width, H = view.height;

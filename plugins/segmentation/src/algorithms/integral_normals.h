@@ -97,9 +97,10 @@ class IntegralNormals {
   // mask row by row (segmentation.geometric's distance filter) thus runs just ahead of the scan,
   // which reads the points while they are still in cache.
   template <class PrepareFn, class RowFn>
-  bool scan_prepared(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin, int row_end,
-                     PrepareFn&& prepare, RowFn&& row_fn) {
-    return scan_rows(view, usable, s, row_begin, row_end, 0, -1, &call<RowFn>, &row_fn, &call_prepare<PrepareFn>, &prepare);
+  bool scan_prepared(const CloudView& view, const std::uint8_t* usable, const NormalSettings& s, int row_begin,
+                     int row_end, PrepareFn&& prepare, RowFn&& row_fn) {
+    return scan_rows(view, usable, s, row_begin, row_end, 0, -1, &call<RowFn>, &row_fn, &call_prepare<PrepareFn>,
+                     &prepare);
   }
   // The same for the pixels of columns [col_begin, col_end) only (-1: to the last column):
   // row.at(u) for u in [row.begin(), row.end()) ⊇ those columns, the values a whole-row scan
@@ -159,9 +160,9 @@ class IntegralNormals {
   void window_sums(int j_begin, int j_end, int k, int shift);
 
   const std::uint8_t* usable_ = nullptr;  // the scan's `usable` (null: every finite point)
-  PrepareCallback prepare_ = nullptr;      // scan_prepared's producer of `usable`
+  PrepareCallback prepare_ = nullptr;     // scan_prepared's producer of `usable`
   void* prepare_fn_ = nullptr;
-  int ready_rows_ = 0;                     // rows of `usable` valid so far
+  int ready_rows_ = 0;                 // rows of `usable` valid so far
   std::vector<NormalWindow> ring_;     // the last k difference rows, row r in slot r mod k
   std::vector<NormalWindow> columns_;  // column sums of the current row, with k zero columns of padding
   std::vector<NormalWindow> prefix_;   // the current row's prefix sums of columns_, per block
@@ -177,7 +178,10 @@ class IntegralNormals {
 class RowNormals {
  public:
   explicit RowNormals(int width)
-      : columns_(std::size_t(std::max(0, width)) + 1), nx_(columns_.size()), ny_(columns_.size()), nz_(columns_.size()),
+      : columns_(std::size_t(std::max(0, width)) + 1),
+        nx_(columns_.size()),
+        ny_(columns_.size()),
+        nz_(columns_.size()),
         ok_(columns_.size()) {}
   // Lists the pixels u in [begin, end) for which keep(u), without a branch per pixel (every u is
   // written, the next one over it unless kept: the spare slot takes the last).

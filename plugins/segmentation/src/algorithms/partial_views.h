@@ -13,7 +13,7 @@ namespace homesight::seg {
 enum class ImageSide { Left, Right, Top, Bottom };
 
 struct PartialViewSettings {
-  std::vector<double> keep;     // fractions of the segment's image extent kept, each in (0, 1)
+  std::vector<double> keep;      // fractions of the segment's image extent kept, each in (0, 1)
   std::vector<ImageSide> sides;  // which image border does the cutting
   std::size_t min_points = 200;  // smaller parts are not made
 };

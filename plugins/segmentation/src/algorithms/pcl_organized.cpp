@@ -71,11 +71,12 @@ GeometricResult segment_pcl_organized(const Frame& frame, const Plane& calibrate
     std::size_t best = 0;
     for (std::size_t k = 0; k < coefficients.size(); ++k) {
       if (coefficients[k].values.size() != 4) continue;
-      PlaneCoefficients c(coefficients[k].values[0], coefficients[k].values[1], coefficients[k].values[2], coefficients[k].values[3]);
+      PlaneCoefficients c(coefficients[k].values[0], coefficients[k].values[1], coefficients[k].values[2],
+                          coefficients[k].values[3]);
       c = orient_like(c, pc.head<3>());
       const Eigen::Vector4f centroid = regions[k].getCentroid().homogeneous();
-      if (c.head<3>().dot(pc.head<3>()) > float(s.floor.normal_dot) && std::fabs(pc.dot(centroid)) < float(s.floor.band) &&
-          inliers[k].indices.size() > best) {
+      if (c.head<3>().dot(pc.head<3>()) > float(s.floor.normal_dot) &&
+          std::fabs(pc.dot(centroid)) < float(s.floor.band) && inliers[k].indices.size() > best) {
         best = inliers[k].indices.size();
         if (best > std::size_t(s.floor.min_points)) floor = c, r.floor_refined = true;
       }
@@ -98,7 +99,8 @@ GeometricResult segment_pcl_organized(const Frame& frame, const Plane& calibrate
   for (int i : split.remaining) remaining[std::size_t(i)] = 1;
   std::vector<int> walls;
   for (std::size_t k = 0; k < coefficients.size(); ++k) {
-    if (coefficients[k].values.size() != 4 || inliers[k].indices.size() <= std::size_t(std::max<long long>(0, s.walls.min_points)))
+    if (coefficients[k].values.size() != 4 ||
+        inliers[k].indices.size() <= std::size_t(std::max<long long>(0, s.walls.min_points)))
       continue;
     ++r.wall_planes;
     const PlaneCoefficients plane(coefficients[k].values[0], coefficients[k].values[1], coefficients[k].values[2],
@@ -150,8 +152,8 @@ GeometricResult segment_pcl_organized(const Frame& frame, const Plane& calibrate
     }
     r.voxels += cells.size();
     describe_segment(view, seg);
-    const bool keep = cells.size() >= std::size_t(s.reject.min_voxels) && cells.size() <= std::size_t(s.reject.max_voxels) &&
-                      border >= float(s.reject.border_margin);
+    const bool keep = cells.size() >= std::size_t(s.reject.min_voxels) &&
+                      cells.size() <= std::size_t(s.reject.max_voxels) && border >= float(s.reject.border_margin);
     (keep ? r.candidates.kept : r.candidates.rejected).push_back(std::move(seg));
     (keep ? r.candidates.kept_voxels : r.candidates.rejected_voxels).push_back(cells.size());
   }

@@ -59,8 +59,8 @@ std::size_t inliers_in(const PointSet& pts, const PlaneCoefficients& pl, float t
 
 }  // namespace
 
-void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers, PointSet& in,
-                    PointSet& out) {
+void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers,
+                    PointSet& in, PointSet& out) {
   in.resize(inliers + 1);
   out.resize(pts.size() - inliers + 1);
   const std::size_t na =
@@ -115,8 +115,10 @@ RansacPlane ransac_plane(const PointSet& candidates, const RansacSettings& s, st
       // Adaptive stop (as PCL's RANSAC): iterations after which a better plane is unlikely.
       const double w = double(score) / double(m);
       const double miss = 1.0 - w * w * w;
-      if (miss <= 0.0) needed = 0;
-      else if (miss < 1.0) needed = std::log(1.0 - s.probability) / std::log(miss);
+      if (miss <= 0.0)
+        needed = 0;
+      else if (miss < 1.0)
+        needed = std::log(1.0 - s.probability) / std::log(miss);
     }
   }
   if (best_score < 3) return result;
@@ -132,7 +134,8 @@ RansacPlane ransac_plane(const PointSet& candidates, const RansacSettings& s, st
   }
   result.found = result.count >= 3;
   result.plane = best;
-  if (s.lists && result.count > s.min_inliers) split_by_plane(candidates, best, thr, result.count, result.inliers, result.outliers);
+  if (s.lists && result.count > s.min_inliers)
+    split_by_plane(candidates, best, thr, result.count, result.inliers, result.outliers);
   return result;
 }
 

@@ -51,14 +51,14 @@ class PlaneAccumulator {
  private:
   using Double2 = kernels::Double2;
   std::size_t n_ = 0;
-  Double2 s_xy_ = {0, 0}, s_z_ = {0, 0};                                // Σx Σy, Σz
+  Double2 s_xy_ = {0, 0}, s_z_ = {0, 0};                               // Σx Σy, Σz
   Double2 ss_xx_xy_ = {0, 0}, ss_xz_yz_ = {0, 0}, ss_yy_zz_ = {0, 0};  // Σxx Σxy, Σxz Σyz, Σyy Σzz
 };
 
 struct RansacSettings {
-  double threshold = 0.05;   // m, inlier distance
-  int iterations = 200;      // hypotheses at most
-  int score_sample = 2000;   // hypotheses are scored on this many random candidates (0 = all)
+  double threshold = 0.05;    // m, inlier distance
+  int iterations = 200;       // hypotheses at most
+  int score_sample = 2000;    // hypotheses are scored on this many random candidates (0 = all)
   double probability = 0.99;  // stop once a better hypothesis is this unlikely
   // A plane with at most this many inliers is reported (found, plane, count) without its inlier
   // and outlier lists: the caller discards it, and the lists are a pass that costs.
@@ -71,9 +71,9 @@ struct RansacSettings {
 struct RansacPlane {
   bool found = false;
   PlaneCoefficients plane = PlaneCoefficients(0, -1, 0, 0);
-  std::size_t count = 0;      // inliers
-  PointSet inliers;   // a subset of the candidates (empty when count ≤ min_inliers)
-  PointSet outliers;  // the other candidates (likewise)
+  std::size_t count = 0;  // inliers
+  PointSet inliers;       // a subset of the candidates (empty when count ≤ min_inliers)
+  PointSet outliers;      // the other candidates (likewise)
 };
 
 // RANSAC plane among `candidates`: hypotheses from three random
@@ -87,8 +87,8 @@ RansacPlane ransac_plane(const PointSet& candidates, const RansacSettings& s, st
 // Splits `pts` by their distance to `pl` (at most `threshold`: in), keeping their order;
 // `inliers` is how many are in (ransac_plane's count). Without a branch per point: walls and
 // objects interleave. The second form keeps only the inliers' indices.
-void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers, PointSet& in,
-                    PointSet& out);
+void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers,
+                    PointSet& in, PointSet& out);
 void split_by_plane(const PointSet& pts, const PlaneCoefficients& pl, float threshold, std::size_t inliers,
                     std::vector<int>& in_index, PointSet& out);
 

@@ -39,7 +39,8 @@ VoxelSet voxelize(const CloudView& /*view*/, const PointSet& points, double leaf
     if (std::size_t(voxel) == sums.size()) sums.emplace_back(Eigen::Vector3d::Zero());
     voxel_of[k] = voxel;
   }
-  for (std::size_t k = 0; k < n; ++k) sums[std::size_t(voxel_of[k])] += Eigen::Vector3d(points.x[k], points.y[k], points.z[k]);
+  for (std::size_t k = 0; k < n; ++k)
+    sums[std::size_t(voxel_of[k])] += Eigen::Vector3d(points.x[k], points.y[k], points.z[k]);
   const std::size_t nv = cells.size();
   // Counting sort of the points by voxel (stable, so members stay ascending).
   out.offsets.resize(nv + 1);
@@ -55,7 +56,8 @@ VoxelSet voxelize(const CloudView& /*view*/, const PointSet& points, double leaf
 void index_members(VoxelSet& voxels, std::size_t frame_size) {
   std::vector<int> voxel_at(frame_size, -1);
   for (std::size_t v = 0; v < voxels.size(); ++v)
-    for (int k = voxels.offsets[v]; k < voxels.offsets[v + 1]; ++k) voxel_at[std::size_t(voxels.members[std::size_t(k)])] = int(v);
+    for (int k = voxels.offsets[v]; k < voxels.offsets[v + 1]; ++k)
+      voxel_at[std::size_t(voxels.members[std::size_t(k)])] = int(v);
   voxels.sorted_points.clear();
   voxels.sorted_voxels.clear();
   for (std::size_t i = 0; i < frame_size; ++i)

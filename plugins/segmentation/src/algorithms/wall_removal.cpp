@@ -14,8 +14,8 @@ std::size_t points_behind(const CloudView& view, const PlaneCoefficients& plane,
   return count_behind(view.points, view.size, stride, facing_camera(plane_f(plane)), float(margin)) * stride;
 }
 
-bool is_wall(const CloudView& view, const PlaneCoefficients& plane,
-             std::size_t inliers, const PlaneCoefficients& floor, const WallSettings& s, std::size_t* behind) {
+bool is_wall(const CloudView& view, const PlaneCoefficients& plane, std::size_t inliers, const PlaneCoefficients& floor,
+             const WallSettings& s, std::size_t* behind) {
   if (behind) *behind = 0;
   if (!(std::fabs(plane.head<3>().dot(floor.head<3>())) < float(s.max_dot))) return false;
   if (s.max_behind >= 1.0) return true;
@@ -63,9 +63,12 @@ WallRemoval remove_walls(const CloudView& view, const PointSet& points, const Pl
     current = &temp;
   }
   // What the planes left, and the planes that are not walls.
-  if (!kept.empty()) out.remaining = merge(*current, kept);
-  else if (current == &temp) out.remaining = std::move(temp);
-  else out.remaining = points;
+  if (!kept.empty())
+    out.remaining = merge(*current, kept);
+  else if (current == &temp)
+    out.remaining = std::move(temp);
+  else
+    out.remaining = points;
   out.walls = std::move(walls);
   return out;
 }

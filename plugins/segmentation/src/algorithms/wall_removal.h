@@ -10,7 +10,7 @@ namespace homesight::seg {
 struct WallPlane {
   PlaneCoefficients plane;
   std::size_t points = 0;
-  bool wall = false;  // vertical (|normal · floor normal| < max_dot) and nothing seen behind it
+  bool wall = false;       // vertical (|normal · floor normal| < max_dot) and nothing seen behind it
   std::size_t behind = 0;  // points seen beyond the plane (estimated from a subsample)
 };
 
@@ -24,12 +24,12 @@ std::size_t points_behind(const CloudView& view, const PlaneCoefficients& plane,
                           std::size_t sample = 20000);
 
 // Algorithm 2's wall test with the check above: vertical and at most max_behind × inliers behind.
-bool is_wall(const CloudView& view, const PlaneCoefficients& plane,
-             std::size_t inliers, const PlaneCoefficients& floor, const WallSettings& s, std::size_t* behind = nullptr);
+bool is_wall(const CloudView& view, const PlaneCoefficients& plane, std::size_t inliers, const PlaneCoefficients& floor,
+             const WallSettings& s, std::size_t* behind = nullptr);
 
 struct WallRemoval {
-  PointSet remaining;          // ascending
-  std::vector<int> walls;      // ascending
+  PointSet remaining;             // ascending
+  std::vector<int> walls;         // ascending
   std::vector<WallPlane> planes;  // every large plane found, in order
 };
 

@@ -33,7 +33,8 @@ HOMESIGHT_KERNEL void gather_points(std::size_t n, const pcl::PointXYZRGBA* poin
       const Int4 bytes = {usable[u], usable[u + 1], usable[u + 2], usable[u + 3]};
       ok &= bytes != Int4{0, 0, 0, 0};
     }
-    const Float4 ox = select(ok, x, zero), oy = select(ok, y, zero), oz = select(ok, z, zero), ou = select(ok, one, zero);
+    const Float4 ox = select(ok, x, zero), oy = select(ok, y, zero), oz = select(ok, z, zero),
+                 ou = select(ok, one, zero);
     std::memcpy(gx + u, &ox, sizeof ox), std::memcpy(gy + u, &oy, sizeof oy), std::memcpy(gz + u, &oz, sizeof oz);
     std::memcpy(gu + u, &ou, sizeof ou);
   }
@@ -56,7 +57,8 @@ HOMESIGHT_KERNEL void differences(std::size_t W, float edge, float vertical_mask
     const float zl = cz[u], zr = cz[u + 2], za = az[u + 1], zb = bz[u + 1];
     // The padding's usable factor is 0: no horizontal difference at the image's sides.
     const float mh = cu[u] * cu[u + 2] * float(std::fabs(zl - zr) <= edge * (std::fabs(zl) + 1.f) * 2.f);
-    const float mv = vertical_mask * au[u + 1] * bu[u + 1] * float(std::fabs(za - zb) <= edge * (std::fabs(za) + 1.f) * 2.f);
+    const float mv =
+        vertical_mask * au[u + 1] * bu[u + 1] * float(std::fabs(za - zb) <= edge * (std::fabs(za) + 1.f) * 2.f);
     float* d = o + 8 * u;
     d[0] = (cx[u + 2] - cx[u]) * mh, d[1] = (cy[u + 2] - cy[u]) * mh, d[2] = (zr - zl) * mh, d[3] = mh;
     d[4] = (bx[u + 1] - ax[u + 1]) * mv, d[5] = (by[u + 1] - ay[u + 1]) * mv, d[6] = (zb - za) * mv, d[7] = mv;
@@ -67,8 +69,10 @@ HOMESIGHT_KERNEL void differences(std::size_t W, float edge, float vertical_mask
 
 void gather_row(std::size_t n, const pcl::PointXYZRGBA* points, const std::uint8_t* usable, float* gx, float* gy,
                 float* gz, float* gu) {
-  if (usable) gather_points<true>(n, points, usable, gx, gy, gz, gu);
-  else gather_points<false>(n, points, nullptr, gx, gy, gz, gu);
+  if (usable)
+    gather_points<true>(n, points, usable, gx, gy, gz, gu);
+  else
+    gather_points<false>(n, points, nullptr, gx, gy, gz, gu);
 }
 
 void gather_row_reference(std::size_t n, const pcl::PointXYZRGBA* points, const std::uint8_t* usable, float* gx,

@@ -37,10 +37,11 @@ class Baseline : public Node {
 
 struct PclStock : Baseline<segment_pcl_stock> {
   static void declare(Contract& c) {
-    c.doc("Baseline: the chapter 4 chain written with stock PCL classes, as the thesis did — PassThrough, "
-          "IntegralImageNormalEstimation, SACSegmentation for the floor (Algorithm 1's re-estimate) and the walls "
-          "(Algorithm 2), VoxelGrid (its leaf layout as the voxel index), ProjectInliers (eq. 4.1), "
-          "EuclideanClusterExtraction, §4.3.6 rejection. Same parameters and outputs as segmentation.geometric.");
+    c.doc(
+        "Baseline: the chapter 4 chain written with stock PCL classes, as the thesis did — PassThrough, "
+        "IntegralImageNormalEstimation, SACSegmentation for the floor (Algorithm 1's re-estimate) and the walls "
+        "(Algorithm 2), VoxelGrid (its leaf layout as the voxel index), ProjectInliers (eq. 4.1), "
+        "EuclideanClusterExtraction, §4.3.6 rejection. Same parameters and outputs as segmentation.geometric.");
     declare_segmenter_ports(c);
     declare_all(c);
   }
@@ -48,12 +49,13 @@ struct PclStock : Baseline<segment_pcl_stock> {
 
 struct PclOrganized : Baseline<segment_pcl_organized> {
   static void declare(Contract& c) {
-    c.doc("Baseline: PCL's organized segmentation — IntegralImageNormalEstimation, OrganizedMultiPlaneSegmentation "
-          "(segmentAndRefine, 1000 inliers at least) for the floor (the largest region parallel to and near the "
-          "calibrated plane, Algorithm 1's thresholds) and the walls (vertical regions of more than wall_min_points), "
-          "then OrganizedConnectedComponentSegmentation with a EuclideanClusterComparator (cluster_tolerance) on the "
-          "rest, §4.3.6 rejection counting 2 cm voxels. Same parameters and outputs as segmentation.geometric; needs "
-          "an organized cloud. ransac_* and seed are unused.");
+    c.doc(
+        "Baseline: PCL's organized segmentation — IntegralImageNormalEstimation, OrganizedMultiPlaneSegmentation "
+        "(segmentAndRefine, 1000 inliers at least) for the floor (the largest region parallel to and near the "
+        "calibrated plane, Algorithm 1's thresholds) and the walls (vertical regions of more than wall_min_points), "
+        "then OrganizedConnectedComponentSegmentation with a EuclideanClusterComparator (cluster_tolerance) on the "
+        "rest, §4.3.6 rejection counting 2 cm voxels. Same parameters and outputs as segmentation.geometric; needs "
+        "an organized cloud. ransac_* and seed are unused.");
     declare_segmenter_ports(c);
     declare_all(c);
   }

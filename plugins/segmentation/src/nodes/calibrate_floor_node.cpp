@@ -16,26 +16,29 @@ namespace {
 class CalibrateFloor : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("The floor plane (a, b, c, d) in the camera frame, normal towards the camera (thesis §4.3.1). mode 'fit': "
-          "RANSAC over the training source's frames — calibration frames of the bare floor — once, saved as the "
-          "node's state and as floor_plane.yaml in its artifacts; 'given': the plane in `coefficients` (e.g. a "
-          "floor_plane.yaml from an earlier fit); 'auto': for scans with unknown mounting, the floor is found in each "
-          "frame — the largest plane whose normal is within max_tilt of the camera's up axis, the lowest along it "
-          "when several are comparably large. The executor runs a fit pass for this node in every mode (it is "
-          "trainable); in 'given' and 'auto' the pass learns nothing, so any source will do as fit_source.");
+    c.doc(
+        "The floor plane (a, b, c, d) in the camera frame, normal towards the camera (thesis §4.3.1). mode 'fit': "
+        "RANSAC over the training source's frames — calibration frames of the bare floor — once, saved as the "
+        "node's state and as floor_plane.yaml in its artifacts; 'given': the plane in `coefficients` (e.g. a "
+        "floor_plane.yaml from an earlier fit); 'auto': for scans with unknown mounting, the floor is found in each "
+        "frame — the largest plane whose normal is within max_tilt of the camera's up axis, the lowest along it "
+        "when several are comparably large. The executor runs a fit pass for this node in every mode (it is "
+        "trainable); in 'given' and 'auto' the pass learns nothing, so any source will do as fit_source.");
     c.input<Frame>("frame", "the frame (auto: searched for the floor; fit/given: only paces the output)");
     c.output<Plane>("plane", "the floor plane; invalid when auto mode found no floor in the frame");
     declare_timing_output(c);
     c.param_enum("mode", "fit", {"fit", "given", "auto"}, "where the plane comes from (see the node doc)");
     c.param_list("coefficients", Json::array(), "mode 'given': the plane [a, b, c, d], camera frame, metres");
     c.param_float("calibration_threshold", 0.05, "RANSAC inlier distance of the floor plane (Table 4.1, §4.3.1)")
-        .unit("m").min(1e-4);
+        .unit("m")
+        .min(1e-4);
     c.param_int("calibration_iterations", 500, "RANSAC hypotheses per plane (not in the thesis)").range(1, 100000);
     c.param_list("up", Json::array({0.0, -1.0, 0.0}),
                  "the camera's up axis in the camera frame (optical frame: x right, y down, z forward)");
     c.param_float("max_tilt", 0.785398,
                   "how far the floor normal may lean from `up` (45°: the camera may look down steeply)")
-        .unit("rad").range(0.0, 3.14159);
+        .unit("rad")
+        .range(0.0, 3.14159);
     c.param_int("seed", 42, "seed of the RANSAC generator").min(0);
     c.param_int("calibration_frames", 30,
                 "mode 'fit': the first N frames of the training source calibrate the floor (the thesis calibrates "
@@ -58,13 +61,16 @@ class CalibrateFloor : public Node {
     const auto k = p.numbers("coefficients");
     if (mode_ == "given") {
       if (k.size() != 4)
-        throw config_error("mode 'given' needs coefficients [a, b, c, d] (got " + std::to_string(k.size()) + " numbers)")
+        throw config_error("mode 'given' needs coefficients [a, b, c, d] (got " + std::to_string(k.size()) +
+                           " numbers)")
             .node(p.node())
             .param("coefficients");
       plane_ = normalised(PlaneCoefficients(float(k[0]), float(k[1]), float(k[2]), float(k[3])), p.node());
       have_plane_ = true;
     } else if (!k.empty()) {
-      throw config_error("coefficients are only read in mode 'given' (mode is '" + mode_ + "')").node(p.node()).param("coefficients");
+      throw config_error("coefficients are only read in mode 'given' (mode is '" + mode_ + "')")
+          .node(p.node())
+          .param("coefficients");
     }
     node_ = p.node();
   }
@@ -92,7 +98,8 @@ class CalibrateFloor : public Node {
       throw data_error("mode 'fit' needs calibration frames, and the fit source gave none").node(node_);
     const FloorFound found = calibrate_floor(views, search_);
     if (!found.found)
-      throw data_error("floor calibration failed: " + found.reason + " (" + std::to_string(views.size()) + " frames)").node(node_);
+      throw data_error("floor calibration failed: " + found.reason + " (" + std::to_string(views.size()) + " frames)")
+          .node(node_);
     plane_ = found.plane;
     have_plane_ = true;
   }
@@ -105,7 +112,8 @@ class CalibrateFloor : public Node {
     const std::string text = ss.str();
     const auto open = text.find('['), close = text.find(']');
     PlaneCoefficients pl;
-    std::istringstream nums(open == std::string::npos || close == std::string::npos ? "" : text.substr(open + 1, close - open - 1));
+    std::istringstream nums(
+        open == std::string::npos || close == std::string::npos ? "" : text.substr(open + 1, close - open - 1));
     bool ok = true;
     for (int i = 0; i < 4 && ok; ++i) {
       char comma = 0;

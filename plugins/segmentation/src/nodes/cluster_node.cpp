@@ -11,13 +11,15 @@ namespace {
 class ClusterNode : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Euclidean clustering (thesis §4.3.5) of the floor-projected voxels with cluster_tolerance: single "
-          "linkage, as pcl::EuclideanClusterExtraction; the groups so formed are groups of the unprojected voxels.");
+    c.doc(
+        "Euclidean clustering (thesis §4.3.5) of the floor-projected voxels with cluster_tolerance: single "
+        "linkage, as pcl::EuclideanClusterExtraction; the groups so formed are groups of the unprojected voxels.");
     c.input<Segments>("projected", "the floor-projected voxels (segmentation.project_to_floor)");
     c.input<Plane>("plane", "the floor plane the voxels were projected on");
-    c.output<Segments>("clusters",
-                       "one Segment per cluster whose indices are VOXEL NUMBERS (positions in the voxel list), not frame "
-                       "indices — segmentation.reject restores full resolution; centroid: mean of the projected voxels");
+    c.output<Segments>(
+        "clusters",
+        "one Segment per cluster whose indices are VOXEL NUMBERS (positions in the voxel list), not frame "
+        "indices — segmentation.reject restores full resolution; centroid: mean of the projected voxels");
     declare_timing_output(c);
     declare_cluster(c);
   }

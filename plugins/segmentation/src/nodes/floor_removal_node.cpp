@@ -12,15 +12,17 @@ namespace {
 class FloorRemoval : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Algorithm 1 (thesis §4.3.3): the points within floor_band of the calibrated plane whose normal agrees "
-          "with it (normal · floor normal > floor_normal_dot) re-estimate the plane by PCA when there are more than "
-          "floor_min_points of them — else the calibrated plane is kept, with a warning (no floor visible). Then "
-          "points below the plane or at most floor_margin above it are floor, those above max_height are removed, "
-          "the rest go on.");
+    c.doc(
+        "Algorithm 1 (thesis §4.3.3): the points within floor_band of the calibrated plane whose normal agrees "
+        "with it (normal · floor normal > floor_normal_dot) re-estimate the plane by PCA when there are more than "
+        "floor_min_points of them — else the calibrated plane is kept, with a warning (no floor visible). Then "
+        "points below the plane or at most floor_margin above it are floor, those above max_height are removed, "
+        "the rest go on.");
     c.input<Frame>("frame", "the frame");
     c.input<Plane>("plane", "the calibrated floor plane (segmentation.calibrate_floor)");
     c.input<Normals>("normals", "the frame's normals (segmentation.normals)");
-    c.input<Indices>("indices", "the points to split (the distance filter's); every finite point when unconnected").optional();
+    c.input<Indices>("indices", "the points to split (the distance filter's); every finite point when unconnected")
+        .optional();
     c.output<Indices>("indices", "the points that are neither floor nor too high, ascending");
     c.output<Indices>("floor", "the floor points");
     c.output<Plane>("plane", "the refined floor plane (the calibrated one when it could not be re-estimated)");
@@ -33,7 +35,8 @@ class FloorRemoval : public Node {
     const Frame& f = frame_input(ctx);
     const CloudView view(f);
     log_.count_frame(ctx);
-    const std::vector<int> points = ctx.has("indices") ? checked_indices(ctx, "indices", view) : points_in_range(view, 1e30);
+    const std::vector<int> points =
+        ctx.has("indices") ? checked_indices(ctx, "indices", view) : points_in_range(view, 1e30);
     const Plane& calibrated = ctx.in<Plane>("plane");
     const auto& normals = ctx.in<Normals>("normals").normals;
     if (!normals || normals->size() != view.size)

@@ -11,11 +11,12 @@ namespace {
 class Geometric : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("The geometric segmentation of thesis chapter 4 in one pass over shared buffers: distance filter (§4.3.2), "
-          "normals (§3.3.4), floor removal (Algorithm 1), wall removal (Algorithm 2), voxel grid, floor projection "
-          "(eq. 4.1), Euclidean clustering (§4.3.5) and rejection (§4.3.6) — the same parameters and results as the "
-          "chain of segmentation.* nodes in pipelines/include/segmentation.yaml, faster: normals are computed only "
-          "where floor removal reads them, and not at all when too few points lie near the floor.");
+    c.doc(
+        "The geometric segmentation of thesis chapter 4 in one pass over shared buffers: distance filter (§4.3.2), "
+        "normals (§3.3.4), floor removal (Algorithm 1), wall removal (Algorithm 2), voxel grid, floor projection "
+        "(eq. 4.1), Euclidean clustering (§4.3.5) and rejection (§4.3.6) — the same parameters and results as the "
+        "chain of segmentation.* nodes in pipelines/include/segmentation.yaml, faster: normals are computed only "
+        "where floor removal reads them, and not at all when too few points lie near the floor.");
     declare_segmenter_ports(c);
     declare_all(c);
   }

@@ -15,11 +15,12 @@ namespace {
 class MaskNode : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("One segment per frame, for frames that already show a single object (the Washington RGB-D crops of "
-          "io.washington_rgbd, a pre-segmented view): the points whose instance label is non-zero (source: labels), or "
-          "every point with finite coordinates (source: valid); auto takes the labels when the frame has an instance "
-          "image. Only measured points are kept (a labelled pixel without depth is left out). A frame with fewer than "
-          "min_points such points gives no segment, and the run report counts it with a warning.");
+    c.doc(
+        "One segment per frame, for frames that already show a single object (the Washington RGB-D crops of "
+        "io.washington_rgbd, a pre-segmented view): the points whose instance label is non-zero (source: labels), or "
+        "every point with finite coordinates (source: valid); auto takes the labels when the frame has an instance "
+        "image. Only measured points are kept (a labelled pixel without depth is left out). A frame with fewer than "
+        "min_points such points gives no segment, and the run report counts it with a warning.");
     c.input<Frame>("frame", "the frame: an organized cloud for the bounding box; its instance image for source labels");
     c.output<Segments>("segments",
                        "zero or one segment: ascending full-resolution indices, centroid (camera frame, metres) and, "
@@ -70,7 +71,7 @@ class MaskNode : public Node {
     if (seg.indices.size() < min_points_) {
       log_.count(ctx, "too_few_points");
       log_.add(ctx, std::string("fewer than min_points usable ") + (use_labels ? "labelled" : "valid") +
-                                    " points: no segment");
+                        " points: no segment");
     } else {
       seg.centroid = (sum / double(seg.indices.size())).cast<float>();
       out.push_back(std::move(seg));

@@ -57,7 +57,8 @@ Json WarningLog::report() const {
   const std::size_t frames = counter("frames");
   std::lock_guard<std::mutex> lock(mutex_);
   Json w = Json::array();
-  for (const auto& [msg, e] : entries_) w.push_back({{"message", msg}, {"samples", e.samples}, {"first_sample", e.first}});
+  for (const auto& [msg, e] : entries_)
+    w.push_back({{"message", msg}, {"samples", e.samples}, {"first_sample", e.first}});
   return Json{{"frames", frames}, {"warnings", std::move(w)}};
 }
 
@@ -70,8 +71,8 @@ std::vector<int> checked_indices(const ProcessContext& ctx, const std::string& p
     const bool in_bounds = idx[k] >= 0 && std::size_t(idx[k]) < size;
     const bool ascending = k == 0 || idx[k] > idx[k - 1];
     if (!in_bounds || !ascending)
-      throw data_error("indices on port '" + port + "' must be ascending and within the frame's " + std::to_string(size) +
-                       " points (entry " + std::to_string(k) + " is " + std::to_string(idx[k]) +
+      throw data_error("indices on port '" + port + "' must be ascending and within the frame's " +
+                       std::to_string(size) + " points (entry " + std::to_string(k) + " is " + std::to_string(idx[k]) +
                        "): is it wired to the same frame's stage?")
           .node(ctx.node())
           .port(port)

@@ -23,7 +23,9 @@ const Frame& frame_input(const ProcessContext& ctx, const std::string& port = "f
 class StopWatch {
  public:
   StopWatch() : t0_(std::chrono::steady_clock::now()) {}
-  double ms() const { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_).count(); }
+  double ms() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_).count();
+  }
   void emit(ProcessContext& ctx) const { ctx.out<Timing>("timing", Timing{ctx.node(), ms()}); }
 
  private:

@@ -75,12 +75,14 @@ class RecycledNormals {
 class NormalsNode : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Integral-image normals by the average 3-D gradient (thesis §3.3.4), robust to NaN holes: each window "
-          "averages the neighbour differences that exist, so pixels beside a hole keep their normals (stock PCL "
-          "shrinks the window to the distance from the hole and loses them). Normals point towards the camera. "
-          "Needs an organized cloud; an unorganized one gets no normals (all NaN), with a warning.");
+    c.doc(
+        "Integral-image normals by the average 3-D gradient (thesis §3.3.4), robust to NaN holes: each window "
+        "averages the neighbour differences that exist, so pixels beside a hole keep their normals (stock PCL "
+        "shrinks the window to the distance from the hole and loses them). Normals point towards the camera. "
+        "Needs an organized cloud; an unorganized one gets no normals (all NaN), with a warning.");
     c.input<Frame>("frame", "the frame");
-    c.input<Indices>("indices", "only these points take part (e.g. the distance filter's); all finite points when unconnected")
+    c.input<Indices>("indices",
+                     "only these points take part (e.g. the distance filter's); all finite points when unconnected")
         .optional();
     c.input<Segments>("segments",
                       "only these segments' points get normals (e.g. the candidates a shape feature describes): the "
@@ -126,26 +128,31 @@ class NormalsNode : public Node {
     const std::size_t W = std::size_t(std::max(0, view.width));
     RowNormals normals(view.width);
     for (const Span& span : spans)
-      organized = IntegralNormals::for_this_thread().scan(view, in, s_, span.row_begin, span.row_end, span.col_begin, span.col_end,
-                                                          [&](int v, const NormalRow& sums) {
-        const std::size_t row = std::size_t(v) * W;
-        auto usable = [&](std::size_t i) { return (!in || in[i]) && view.valid(i); };
-        if (want) normals.list(sums.begin(), sums.end(), [&](int u) { return want[row + std::size_t(u)]; });
-        else normals.list(sums.begin(), sums.end(), [&](int u) { return usable(row + std::size_t(u)); });
-        normals.compute(sums, view.points + row);
-        for (int j = 0; j < normals.size(); ++j) {
-          const std::size_t i = row + std::size_t(normals.column(j));
-          auto& o = (*cloud)[i];
-          if (normals.ok(j) && (!want || usable(i)))
-            o.normal_x = normals.nx(j), o.normal_y = normals.ny(j), o.normal_z = normals.nz(j);
-          else if (want)
-            o = RecycledNormals::none();  // it may hold an earlier frame's normal
-        }
-      }) && organized;
+      organized = IntegralNormals::for_this_thread().scan(
+                      view, in, s_, span.row_begin, span.row_end, span.col_begin, span.col_end,
+                      [&](int v, const NormalRow& sums) {
+                        const std::size_t row = std::size_t(v) * W;
+                        auto usable = [&](std::size_t i) { return (!in || in[i]) && view.valid(i); };
+                        if (want)
+                          normals.list(sums.begin(), sums.end(), [&](int u) { return want[row + std::size_t(u)]; });
+                        else
+                          normals.list(sums.begin(), sums.end(), [&](int u) { return usable(row + std::size_t(u)); });
+                        normals.compute(sums, view.points + row);
+                        for (int j = 0; j < normals.size(); ++j) {
+                          const std::size_t i = row + std::size_t(normals.column(j));
+                          auto& o = (*cloud)[i];
+                          if (normals.ok(j) && (!want || usable(i)))
+                            o.normal_x = normals.nx(j), o.normal_y = normals.ny(j), o.normal_z = normals.nz(j);
+                          else if (want)
+                            o = RecycledNormals::none();  // it may hold an earlier frame's normal
+                        }
+                      }) &&
+                  organized;
     if (!organized && view.size > 0) log_.add(ctx, "unorganized cloud: no integral-image normals");
     std::vector<int> written;
     if (want)
-      for (const Segment& seg : ctx.in<Segments>("segments")) written.insert(written.end(), seg.indices.begin(), seg.indices.end());
+      for (const Segment& seg : ctx.in<Segments>("segments"))
+        written.insert(written.end(), seg.indices.begin(), seg.indices.end());
     recycled.wrote(cloud.get(), std::move(written), !want);
     ctx.out<Normals>("normals", Normals{cloud});
     watch.emit(ctx);
@@ -168,7 +175,8 @@ class NormalsNode : public Node {
   // boxes (a cable, the rim of a chair), so boxes would scan mostly empty pixels. A scan's
   // values do not depend on its extent (IntegralNormals::scan), so this is the whole-frame
   // result, bit for bit.
-  std::vector<Span> segment_spans(const ProcessContext& ctx, const CloudView& view, std::vector<std::uint8_t>& wanted) const {
+  std::vector<Span> segment_spans(const ProcessContext& ctx, const CloudView& view,
+                                  std::vector<std::uint8_t>& wanted) const {
     const auto& segments = ctx.in<Segments>("segments");
     const int W = std::max(1, view.width), H = std::max(1, view.height);
     constexpr int kTileRows = IntegralNormals::kRestartRows, kTileColumns = 32;
@@ -201,10 +209,12 @@ class NormalsNode : public Node {
         }
         int e = t;
         while (e < tiles && row[e]) ++e;
-        const Span run{b * kTileRows, std::min(H, (b + 1) * kTileRows), t * kTileColumns, std::min(W, e * kTileColumns)};
+        const Span run{b * kTileRows, std::min(H, (b + 1) * kTileRows), t * kTileColumns,
+                       std::min(W, e * kTileColumns)};
         std::size_t joined = spans.size();
         for (std::size_t o : open)
-          if (spans[o].col_begin == run.col_begin && spans[o].col_end == run.col_end && spans[o].row_end == run.row_begin)
+          if (spans[o].col_begin == run.col_begin && spans[o].col_end == run.col_end &&
+              spans[o].row_end == run.row_begin)
             joined = o;
         if (joined < spans.size())
           spans[joined].row_end = run.row_end;

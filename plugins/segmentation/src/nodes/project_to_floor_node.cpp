@@ -10,8 +10,9 @@ namespace {
 class ProjectToFloor : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Projects each voxel's centroid onto the floor plane, p' = p − (n·p + d) n (thesis eq. 4.1), so parts of "
-          "one object seen apart (a chair's seat and legs) fall together while objects side by side stay apart.");
+    c.doc(
+        "Projects each voxel's centroid onto the floor plane, p' = p − (n·p + d) n (thesis eq. 4.1), so parts of "
+        "one object seen apart (a chair's seat and legs) fall together while objects side by side stay apart.");
     c.input<Segments>("voxels", "the voxels (segmentation.voxel_grid)");
     c.input<Plane>("plane", "the floor plane");
     c.output<Segments>("projected", "the same voxels, centroids projected onto the floor; member indices unchanged");

@@ -14,16 +14,18 @@ namespace {
 class RejectNode : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("Candidate rejection (thesis §4.3.6): keeps clusters of min_voxels..max_voxels voxels whose every point is "
-          "at least border_margin from the field of view's border, measured as the perpendicular distance to the "
-          "nearest side plane of the viewing frustum; restores the candidates to full resolution through the voxel "
-          "index. Also paints the label image (0 invalid, 1 floor, 2 wall, 3 object, 4 rejected — also points above "
-          "the height limit —, 5 too far) from the stages' outputs. Unorganized clouds skip the border rule, with a "
-          "warning in the run report.");
+    c.doc(
+        "Candidate rejection (thesis §4.3.6): keeps clusters of min_voxels..max_voxels voxels whose every point is "
+        "at least border_margin from the field of view's border, measured as the perpendicular distance to the "
+        "nearest side plane of the viewing frustum; restores the candidates to full resolution through the voxel "
+        "index. Also paints the label image (0 invalid, 1 floor, 2 wall, 3 object, 4 rejected — also points above "
+        "the height limit —, 5 too far) from the stages' outputs. Unorganized clouds skip the border rule, with a "
+        "warning in the run report.");
     c.input<Frame>("frame", "the frame");
     c.input<Segments>("voxels", "the voxels (segmentation.voxel_grid), the index back to full resolution");
     c.input<Segments>("clusters", "the clusters of voxel numbers (segmentation.cluster)");
-    c.input<Indices>("in_range", "the distance filter's points, for the label image (all finite points when unconnected)")
+    c.input<Indices>("in_range",
+                     "the distance filter's points, for the label image (all finite points when unconnected)")
         .optional();
     c.input<Indices>("floor", "floor removal's floor points, for the label image").optional();
     c.input<Indices>("walls", "wall removal's wall points, for the label image").optional();
@@ -54,8 +56,10 @@ class RejectNode : public Node {
     CandidateSet cand = reject_candidates(view, voxels, clusters, s_);
     if (!cand.border_checked && !clusters.empty()) log_.add(ctx, warn_unorganized_border());
     auto list = [&](const char* port) { return ctx.has(port) ? checked_indices(ctx, port, view) : std::vector<int>{}; };
-    const std::vector<int> in_range = ctx.has("in_range") ? checked_indices(ctx, "in_range", view) : points_in_range(view, 1e30);
-    ctx.out<LabelImage>("labels", make_label_image(view, in_range, list("floor"), list("walls"), cand.kept, cand.rejected));
+    const std::vector<int> in_range =
+        ctx.has("in_range") ? checked_indices(ctx, "in_range", view) : points_in_range(view, 1e30);
+    ctx.out<LabelImage>("labels",
+                        make_label_image(view, in_range, list("floor"), list("walls"), cand.kept, cand.rejected));
     ctx.out<Segments>("segments", std::move(cand.kept));
     ctx.out<Segments>("rejected", std::move(cand.rejected));
     watch.emit(ctx);

@@ -7,7 +7,8 @@ void declare_distance(Contract& c) {
   c.param_float("max_distance", d.max_distance,
                 "points farther than this along the optical axis (z) are dropped: Kinect depth noise grows with "
                 "distance (Table 4.1, §4.3.2)")
-      .unit("m").min(0.0);
+      .unit("m")
+      .min(0.0);
 }
 
 void declare_normals(Contract& c) {
@@ -18,14 +19,16 @@ void declare_normals(Contract& c) {
       .min(0.0);
   c.param_float("normal_smoothing", d.smoothing,
                 "side of the window over which the 3-D gradients are averaged (Table 4.1, §3.3.4)")
-      .unit("px").range(1.0, 100.0);
+      .unit("px")
+      .range(1.0, 100.0);
 }
 
 void declare_floor(Contract& c) {
   const FloorSettings d;
   c.param_float("floor_band", d.band,
                 "points this close to the calibrated floor plane may re-estimate it (Table 4.1, Algorithm 1, §4.3.3)")
-      .unit("m").min(0.0);
+      .unit("m")
+      .min(0.0);
   c.param_float("floor_normal_dot", d.normal_dot,
                 "...and must have normal · floor normal above this (Table 4.1, Algorithm 1)")
       .range(-1.0, 1.0);
@@ -43,19 +46,24 @@ void declare_floor(Contract& c) {
 
 void declare_walls(Contract& c) {
   const WallSettings d;
-  c.param_float("wall_threshold", d.threshold, "RANSAC inlier distance of the wall planes (Table 4.1, Algorithm 2, §4.3.3)")
-      .unit("m").min(0.0);
+  c.param_float("wall_threshold", d.threshold,
+                "RANSAC inlier distance of the wall planes (Table 4.1, Algorithm 2, §4.3.3)")
+      .unit("m")
+      .min(0.0);
   c.param_int("wall_min_points", d.min_points,
               "a plane must have more inliers than this to leave the temporary cloud (Table 4.1, Algorithm 2)")
       .min(0);
-  c.param_float("wall_max_dot", d.max_dot,
-                "a large plane with |normal · floor normal| below this is a wall and is removed (Table 4.1, Algorithm 2)")
+  c.param_float(
+       "wall_max_dot", d.max_dot,
+       "a large plane with |normal · floor normal| below this is a wall and is removed (Table 4.1, Algorithm 2)")
       .range(0.0, 1.0);
-  c.param_float("wall_max_behind", d.max_behind,
-                "a vertical plane with more than this share of its inlier count seen beyond it (by 2 × wall_threshold) is "
-                "an object's face, not a wall (not in the thesis: nothing is seen through a wall; 1 = Algorithm 2 as printed)")
+  c.param_float(
+       "wall_max_behind", d.max_behind,
+       "a vertical plane with more than this share of its inlier count seen beyond it (by 2 × wall_threshold) is "
+       "an object's face, not a wall (not in the thesis: nothing is seen through a wall; 1 = Algorithm 2 as printed)")
       .range(0.0, 1.0);
-  c.param_int("wall_max_planes", d.max_planes, "at most this many large planes are taken out (not in the thesis: a bound on the loop)")
+  c.param_int("wall_max_planes", d.max_planes,
+              "at most this many large planes are taken out (not in the thesis: a bound on the loop)")
       .range(0, 100);
   c.param_int("ransac_iterations", d.iterations,
               "RANSAC hypotheses per plane at most, with PCL's adaptive stop at probability 0.99 (not in Table 4.1)")
@@ -75,7 +83,8 @@ void declare_cluster(Contract& c) {
   const ClusterSettings d;
   c.param_float("cluster_tolerance", d.tolerance,
                 "floor-projected voxels closer than this belong to one candidate (Table 4.1, §4.3.5)")
-      .unit("m").min(1e-4);
+      .unit("m")
+      .min(1e-4);
 }
 
 void declare_reject(Contract& c) {
@@ -87,7 +96,8 @@ void declare_reject(Contract& c) {
                 "the perpendicular one from the point to the nearest side plane of the viewing frustum (the planes "
                 "through the optical centre and the image's outer edges), so it is metric at the point's depth "
                 "(Table 4.1, §4.3.6). Skipped, with a warning, for unorganized clouds")
-      .unit("m").min(0.0);
+      .unit("m")
+      .min(0.0);
 }
 
 void declare_all(Contract& c) {
@@ -139,7 +149,8 @@ RejectSettings read_reject(const Params& p) {
 }
 
 GeometricSettings read_all(const Params& p) {
-  return {read_distance(p), read_normals(p), read_floor(p), read_walls(p), read_voxels(p), read_cluster(p), read_reject(p)};
+  return {read_distance(p), read_normals(p), read_floor(p), read_walls(p),
+          read_voxels(p),   read_cluster(p), read_reject(p)};
 }
 
 }  // namespace homesight::seg

@@ -8,7 +8,9 @@ namespace homesight::seg {
 void register_timing_type(Registry& r) {
   r.type<Timing>(
       "how long a node took on one sample (node name, milliseconds)",
-      [](const Timing& t) { return Json{{"node", t.node}, {"ms", t.ms}}; },
+      [](const Timing& t) {
+        return Json{{"node", t.node}, {"ms", t.ms}};
+      },
       [](const Timing& t, std::ostream& os) {
         bin::write_string(os, t.node);
         bin::write(os, t.ms);

@@ -12,12 +12,14 @@ namespace {
 class VoxelGridNode : public Node {
  public:
   static void declare(Contract& c) {
-    c.doc("A voxel grid (thesis §4.3.4) on the absolute grid floor(p / voxel_size), as pcl::VoxelGrid: one voxel "
-          "per occupied cube, its centroid the mean of its points, and its member points kept — the index back to "
-          "full resolution that segmentation.reject uses.");
+    c.doc(
+        "A voxel grid (thesis §4.3.4) on the absolute grid floor(p / voxel_size), as pcl::VoxelGrid: one voxel "
+        "per occupied cube, its centroid the mean of its points, and its member points kept — the index back to "
+        "full resolution that segmentation.reject uses.");
     c.input<Frame>("frame", "the frame");
     c.input<Indices>("indices", "the points to thin (after wall removal)");
-    c.output<Segments>("voxels", "one Segment per voxel: its member points (frame indices) and centroid, in order of first point");
+    c.output<Segments>(
+        "voxels", "one Segment per voxel: its member points (frame indices) and centroid, in order of first point");
     declare_timing_output(c);
     declare_voxels(c);
   }
@@ -25,7 +27,8 @@ class VoxelGridNode : public Node {
   void process(ProcessContext& ctx) override {
     const StopWatch watch;
     const CloudView view(frame_input(ctx));
-    ctx.out<Segments>("voxels", voxels_to_segments(view, voxelize(view, checked_indices(ctx, "indices", view), s_.leaf)));
+    ctx.out<Segments>("voxels",
+                      voxels_to_segments(view, voxelize(view, checked_indices(ctx, "indices", view), s_.leaf)));
     watch.emit(ctx);
   }
 

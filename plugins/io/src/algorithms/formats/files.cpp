@@ -41,7 +41,8 @@ std::vector<std::string> expand(const std::string& path, const std::vector<std::
     glob_t g{};
     if (::glob(path.c_str(), 0, nullptr, &g) == 0)
       for (std::size_t i = 0; i < g.gl_pathc; ++i)
-        if (fs::is_regular_file(g.gl_pathv[i], ec) && extension_matches(g.gl_pathv[i], exts)) out.emplace_back(g.gl_pathv[i]);
+        if (fs::is_regular_file(g.gl_pathv[i], ec) && extension_matches(g.gl_pathv[i], exts))
+          out.emplace_back(g.gl_pathv[i]);
     ::globfree(&g);
   }
   std::sort(out.begin(), out.end());

@@ -19,8 +19,8 @@ bool exists(const std::string& path);
 // never ends.
 std::string not_a_regular_file(const std::string& path);
 bool is_directory(const std::string& path);
-std::string stem(const std::string& path);       // "a/b/x.pcd" -> "x"
-std::string filename(const std::string& path);   // "a/b/x.pcd" -> "x.pcd"
+std::string stem(const std::string& path);      // "a/b/x.pcd" -> "x"
+std::string filename(const std::string& path);  // "a/b/x.pcd" -> "x.pcd"
 std::string join(const std::string& dir, const std::string& name);
 
 // What makes a file's content what it is, cheaply: absolute path, size and modification time.

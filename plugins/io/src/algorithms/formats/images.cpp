@@ -35,7 +35,8 @@ cv::Mat load_depth(const std::string& path) {
   cv::Mat m = read(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR, "depth");
   if (m.channels() != 1 || (m.depth() != CV_16U && m.depth() != CV_32F))
     throw data_error("depth image " + path + " must be single-channel 16-bit (or 32-bit float); it has " +
-                     std::to_string(m.channels()) + " channel(s) of " + (m.depth() == CV_8U ? "8" : "other") + "-bit data");
+                     std::to_string(m.channels()) + " channel(s) of " + (m.depth() == CV_8U ? "8" : "other") +
+                     "-bit data");
   return m;
 }
 
@@ -44,8 +45,8 @@ cv::Mat load_mask(const std::string& path) { return read(path, cv::IMREAD_GRAYSC
 void require_same_size(const cv::Mat& color, const std::string& color_path, const cv::Mat& depth,
                        const std::string& depth_path) {
   if (color.size() != depth.size())
-    throw data_error("colour image " + color_path + " is " + size_str(color) + " but depth image " + depth_path + " is " +
-                     size_str(depth) + ": only registered depth (same size as the colour image) is supported");
+    throw data_error("colour image " + color_path + " is " + size_str(color) + " but depth image " + depth_path +
+                     " is " + size_str(depth) + ": only registered depth (same size as the colour image) is supported");
 }
 
 Frame::Cloud::Ptr back_project(const cv::Mat& color, const cv::Mat& depth, const Intrinsics& k,

@@ -22,9 +22,9 @@ void require_same_size(const cv::Mat& color, const std::string& color_path, cons
                        const std::string& depth_path);
 
 struct DepthConversion {
-  double scale = 1000.0;  // depth image units per metre
+  double scale = 1000.0;                    // depth image units per metre
   double min_depth = 0.0, max_depth = 0.0;  // metres; max 0 = no limit
-  std::uint16_t invalid = 0;  // a 16-bit value that also means "no depth" besides 0 (0 = none)
+  std::uint16_t invalid = 0;                // a 16-bit value that also means "no depth" besides 0 (0 = none)
 };
 
 // The organized cloud of a registered colour + depth pair (pinhole model: x = (u - cx) z / fx,

@@ -27,9 +27,12 @@ namespace {
 std::uint8_t pcl_datatype(char type, int size) {
   using F = pcl::PCLPointField;
   switch (type) {
-    case 'F': return size == 4 ? F::FLOAT32 : F::FLOAT64;
-    case 'I': return size == 1 ? F::INT8 : size == 2 ? F::INT16 : size == 4 ? F::INT32 : F::INT64;
-    default: return size == 1 ? F::UINT8 : size == 2 ? F::UINT16 : size == 4 ? F::UINT32 : F::UINT64;
+    case 'F':
+      return size == 4 ? F::FLOAT32 : F::FLOAT64;
+    case 'I':
+      return size == 1 ? F::INT8 : size == 2 ? F::INT16 : size == 4 ? F::INT32 : F::INT64;
+    default:
+      return size == 1 ? F::UINT8 : size == 2 ? F::UINT16 : size == 4 ? F::UINT32 : F::UINT64;
   }
 }
 
@@ -66,15 +69,18 @@ std::vector<std::uint8_t> read_bytes(const std::string& path, std::uint64_t offs
 std::vector<std::uint8_t> unpack(const std::string& path, const Header& h) {
   const auto packed = read_bytes(path, h.data_offset + 8, h.compressed_bytes);
   std::vector<std::uint8_t> by_field(h.raw_bytes());
-  const unsigned got = pcl::lzfDecompress(packed.data(), h.compressed_bytes, by_field.data(), unsigned(by_field.size()));
+  const unsigned got =
+      pcl::lzfDecompress(packed.data(), h.compressed_bytes, by_field.data(), unsigned(by_field.size()));
   if (got != by_field.size())
-    corrupt(path, "the compressed block does not unpack to " + std::to_string(by_field.size()) + " bytes (corrupt LZF data)");
+    corrupt(path,
+            "the compressed block does not unpack to " + std::to_string(by_field.size()) + " bytes (corrupt LZF data)");
   std::vector<std::uint8_t> out(by_field.size());
   const std::size_t step = h.point_bytes();
   std::size_t block = 0, offset = 0;
   for (std::size_t f = 0; f < h.fields.size(); ++f) {
     const std::size_t bytes = std::size_t(h.sizes[f]) * std::size_t(h.counts[f]);
-    for (std::uint64_t p = 0; p < h.points; ++p) std::memcpy(&out[p * step + offset], &by_field[block + p * bytes], bytes);
+    for (std::uint64_t p = 0; p < h.points; ++p)
+      std::memcpy(&out[p * step + offset], &by_field[block + p * bytes], bytes);
     block += bytes * h.points, offset += bytes;
   }
   return out;
@@ -103,10 +109,14 @@ bool put_value(std::vector<std::uint8_t>& out, char type, int size, const std::s
     const long long hi = size == 8 ? std::numeric_limits<long long>::max() : (1LL << (8 * size - 1)) - 1;
     if (v > hi || v < -hi - 1) return false;
     switch (size) {
-      case 1: return put(out, std::int8_t(v)), true;
-      case 2: return put(out, std::int16_t(v)), true;
-      case 4: return put(out, std::int32_t(v)), true;
-      default: return put(out, std::int64_t(v)), true;
+      case 1:
+        return put(out, std::int8_t(v)), true;
+      case 2:
+        return put(out, std::int16_t(v)), true;
+      case 4:
+        return put(out, std::int32_t(v)), true;
+      default:
+        return put(out, std::int64_t(v)), true;
     }
   }
   if (w[0] == '-') return false;  // strtoull would wrap it
@@ -116,10 +126,14 @@ bool put_value(std::vector<std::uint8_t>& out, char type, int size, const std::s
   if (end != w.c_str() + w.size() || errno == ERANGE) return false;
   if (size < 8 && v > (1ULL << (8 * size)) - 1) return false;
   switch (size) {
-    case 1: return put(out, std::uint8_t(v)), true;
-    case 2: return put(out, std::uint16_t(v)), true;
-    case 4: return put(out, std::uint32_t(v)), true;
-    default: return put(out, std::uint64_t(v)), true;
+    case 1:
+      return put(out, std::uint8_t(v)), true;
+    case 2:
+      return put(out, std::uint16_t(v)), true;
+    case 4:
+      return put(out, std::uint32_t(v)), true;
+    default:
+      return put(out, std::uint64_t(v)), true;
   }
 }
 
@@ -141,18 +155,20 @@ std::vector<std::uint8_t> parse_ascii(const std::string& path, const Header& h) 
     if (t.empty()) continue;
     if (++n > h.points) break;
     if (t.size() != values)
-      corrupt(path, "line " + std::to_string(line_no) + " has " + std::to_string(t.size()) + " values, " + std::to_string(values) + " expected");
+      corrupt(path, "line " + std::to_string(line_no) + " has " + std::to_string(t.size()) + " values, " +
+                        std::to_string(values) + " expected");
     std::size_t k = 0;
     for (std::size_t f = 0; f < h.fields.size(); ++f)
       for (int c = 0; c < h.counts[f]; ++c, ++k)
         if (!put_value(out, h.types[f], h.sizes[f], t[k]))
-          corrupt(path, "line " + std::to_string(line_no) + ": '" + t[k].substr(0, 40) + "' is not a " +
-                        (h.types[f] == 'F' ? std::string("number") : std::to_string(8 * h.sizes[f]) + "-bit integer") +
-                        " (field '" + h.fields[f].substr(0, 40) + "')");
+          corrupt(path,
+                  "line " + std::to_string(line_no) + ": '" + t[k].substr(0, 40) + "' is not a " +
+                      (h.types[f] == 'F' ? std::string("number") : std::to_string(8 * h.sizes[f]) + "-bit integer") +
+                      " (field '" + h.fields[f].substr(0, 40) + "')");
   }
   if (n != h.points)
     corrupt(path, "it has " + std::string(n > h.points ? "more than " + std::to_string(h.points) : std::to_string(n)) +
-                  " points but its header says " + std::to_string(h.points));
+                      " points but its header says " + std::to_string(h.points));
   return out;
 }
 
@@ -166,9 +182,15 @@ Frame::Cloud::Ptr load(const std::string& path) {
   const Header header = read_header(path);
   pcl::PCLPointCloud2 blob = empty_blob(header);
   switch (header.data) {
-    case Header::Data::Binary: blob.data = read_bytes(path, header.data_offset, header.raw_bytes()); break;
-    case Header::Data::BinaryCompressed: blob.data = unpack(path, header); break;
-    case Header::Data::Ascii: blob.data = parse_ascii(path, header); break;
+    case Header::Data::Binary:
+      blob.data = read_bytes(path, header.data_offset, header.raw_bytes());
+      break;
+    case Header::Data::BinaryCompressed:
+      blob.data = unpack(path, header);
+      break;
+    case Header::Data::Ascii:
+      blob.data = parse_ascii(path, header);
+      break;
   }
 
   auto cloud = pcl::make_shared<Frame::Cloud>();
@@ -188,7 +210,8 @@ Frame::Cloud::Ptr load(const std::string& path) {
     }
     cloud->width = xyz.width, cloud->height = xyz.height;
   }
-  if (cloud->size() != header.points) throw data_error("cannot read PCD file " + path + ": it decoded to the wrong number of points");
+  if (cloud->size() != header.points)
+    throw data_error("cannot read PCD file " + path + ": it decoded to the wrong number of points");
   // Filters skip their finiteness checks on a dense cloud, so it must be true only when it is so.
   cloud->is_dense = true;
   for (const auto& p : cloud->points)
@@ -225,7 +248,8 @@ std::string encode(const Frame::Cloud& cloud, Format format) {
     out.resize(at + 16 * cloud.size());
     char* p = &out[at];
     for (const auto& q : cloud.points) {  // x y z rgba, as PCL packs them without padding
-      std::memcpy(p, &q.x, 4), std::memcpy(p + 4, &q.y, 4), std::memcpy(p + 8, &q.z, 4), std::memcpy(p + 12, &q.rgba, 4);
+      std::memcpy(p, &q.x, 4), std::memcpy(p + 4, &q.y, 4), std::memcpy(p + 8, &q.z, 4),
+          std::memcpy(p + 12, &q.rgba, 4);
       p += 16;
     }
     return out;
@@ -236,8 +260,10 @@ std::string encode(const Frame::Cloud& cloud, Format format) {
   os << out << "DATA ascii\n";
   for (const auto& q : cloud.points) {
     for (float v : {q.x, q.y, q.z}) {
-      if (std::isnan(v)) os << "nan ";
-      else os << v << ' ';
+      if (std::isnan(v))
+        os << "nan ";
+      else
+        os << v << ' ';
     }
     os << q.rgba << '\n';
   }

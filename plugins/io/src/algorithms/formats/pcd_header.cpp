@@ -58,7 +58,9 @@ bool valid_element(char type, int size) {
 
 }  // namespace
 
-void corrupt(const std::string& path, const std::string& why) { throw data_error("corrupt PCD file " + path + ": " + why); }
+void corrupt(const std::string& path, const std::string& why) {
+  throw data_error("corrupt PCD file " + path + ": " + why);
+}
 
 std::size_t Header::point_bytes() const {
   std::size_t n = 0;
@@ -91,7 +93,8 @@ Header read_header(const std::string& path) {
   while (!have_data) {
     // A last line without its newline is cut off: a truncated header, or no PCD file at all.
     if (!std::getline(is, line) || is.eof())
-      corrupt(path, h.header_lines == 0 ? "it does not start with a PCD header (not a PCD file?)" : "the header ends before its DATA line");
+      corrupt(path, h.header_lines == 0 ? "it does not start with a PCD header (not a PCD file?)"
+                                        : "the header ends before its DATA line");
     if (++h.header_lines > 64) corrupt(path, "no DATA line in the first 64 lines (not a PCD file?)");
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
@@ -108,12 +111,14 @@ Header read_header(const std::string& path) {
       std::vector<int>& dst = key == "SIZE" ? h.sizes : h.counts;
       for (std::size_t i = 1; i < t.size(); ++i) {
         long long v = 0;
-        if (!files::parse_int(t[i], v) || v <= 0 || v > (key == "SIZE" ? 8 : 1 << 16)) corrupt(path, "bad " + key + " entry '" + t[i].substr(0, 40) + "'");
+        if (!files::parse_int(t[i], v) || v <= 0 || v > (key == "SIZE" ? 8 : 1 << 16))
+          corrupt(path, "bad " + key + " entry '" + t[i].substr(0, 40) + "'");
         dst.push_back(int(v));
       }
     } else if (key == "TYPE") {
       for (std::size_t i = 1; i < t.size(); ++i) {
-        if (t[i].size() != 1 || std::string("IUF").find(t[i][0]) == std::string::npos) corrupt(path, "bad TYPE entry '" + t[i].substr(0, 40) + "'");
+        if (t[i].size() != 1 || std::string("IUF").find(t[i][0]) == std::string::npos)
+          corrupt(path, "bad TYPE entry '" + t[i].substr(0, 40) + "'");
         h.types.push_back(t[i][0]);
       }
     } else if (key == "WIDTH") {
@@ -124,10 +129,14 @@ Header read_header(const std::string& path) {
       h.points = header_count(path, key, t), have_points = true;
     } else if (key == "DATA") {
       if (t.size() != 2) corrupt(path, "DATA must be ascii, binary or binary_compressed");
-      if (t[1] == "ascii") h.data = Header::Data::Ascii;
-      else if (t[1] == "binary") h.data = Header::Data::Binary;
-      else if (t[1] == "binary_compressed") h.data = Header::Data::BinaryCompressed;
-      else corrupt(path, "DATA must be ascii, binary or binary_compressed");
+      if (t[1] == "ascii")
+        h.data = Header::Data::Ascii;
+      else if (t[1] == "binary")
+        h.data = Header::Data::Binary;
+      else if (t[1] == "binary_compressed")
+        h.data = Header::Data::BinaryCompressed;
+      else
+        corrupt(path, "DATA must be ascii, binary or binary_compressed");
       have_data = true;
     } else {
       corrupt(path, "unknown header line '" + line.substr(0, 40) + "' (not a PCD file?)");
@@ -140,24 +149,25 @@ Header read_header(const std::string& path) {
     corrupt(path, "FIELDS, SIZE, TYPE and COUNT list different numbers of entries");
   for (std::size_t i = 0; i < h.fields.size(); ++i)
     if (!valid_element(h.types[i], h.sizes[i]))
-      corrupt(path, "field '" + h.fields[i].substr(0, 40) + "' has TYPE " + h.types[i] + " and SIZE " + std::to_string(h.sizes[i]) +
-                    ", which PCD does not define");
+      corrupt(path, "field '" + h.fields[i].substr(0, 40) + "' has TYPE " + h.types[i] + " and SIZE " +
+                        std::to_string(h.sizes[i]) + ", which PCD does not define");
   if (!have_width) corrupt(path, "no WIDTH line");
   if (!have_height) h.height = 1;
   if (!have_points) h.points = h.width * h.height;
   if (h.width > kMaxPoints || h.height > kMaxPoints || h.points > kMaxPoints)
-    corrupt(path, "WIDTH " + std::to_string(h.width) + ", HEIGHT " + std::to_string(h.height) + ", POINTS " + std::to_string(h.points) +
-                  " is implausibly large");
+    corrupt(path, "WIDTH " + std::to_string(h.width) + ", HEIGHT " + std::to_string(h.height) + ", POINTS " +
+                      std::to_string(h.points) + " is implausibly large");
   if (h.width * h.height != h.points)
-    corrupt(path, "WIDTH x HEIGHT (" + std::to_string(h.width) + " x " + std::to_string(h.height) + ") does not equal POINTS (" +
-                  std::to_string(h.points) + ")");
+    corrupt(path, "WIDTH x HEIGHT (" + std::to_string(h.width) + " x " + std::to_string(h.height) +
+                      ") does not equal POINTS (" + std::to_string(h.points) + ")");
   if (h.points == 0) corrupt(path, "it holds no points");
   if (h.point_bytes() > kMaxPointBytes)
     corrupt(path, "a point of " + std::to_string(h.point_bytes()) + " bytes is implausibly large");
   for (const char* axis : {"x", "y", "z"}) {
     int i = h.field(axis);
     if (i < 0) corrupt(path, std::string("no '") + axis + "' field");
-    if (h.types[i] != 'F' || h.sizes[i] != 4 || h.counts[i] != 1) corrupt(path, std::string("field '") + axis + "' is not a 32-bit float");
+    if (h.types[i] != 'F' || h.sizes[i] != 4 || h.counts[i] != 1)
+      corrupt(path, std::string("field '") + axis + "' is not a 32-bit float");
   }
   for (const char* colour : {"rgb", "rgba"}) {
     int i = h.field(colour);
@@ -168,29 +178,35 @@ Header read_header(const std::string& path) {
   const std::uint64_t body = h.file_size - h.data_offset;
   const std::uint64_t raw = h.raw_bytes();
   if (h.data == Header::Data::Binary) {
-    if (body < raw) corrupt(path, "the file is truncated (" + std::to_string(body) + " data bytes, " + std::to_string(raw) + " expected)");
+    if (body < raw)
+      corrupt(path,
+              "the file is truncated (" + std::to_string(body) + " data bytes, " + std::to_string(raw) + " expected)");
   } else if (h.data == Header::Data::BinaryCompressed) {
     std::uint32_t sizes[2] = {0, 0};
-    if (body < 8 || !is.read(reinterpret_cast<char*>(sizes), 8)) corrupt(path, "the file is truncated (no compressed block)");
+    if (body < 8 || !is.read(reinterpret_cast<char*>(sizes), 8))
+      corrupt(path, "the file is truncated (no compressed block)");
     if (sizes[1] != raw)
-      corrupt(path, "the compressed block unpacks to " + std::to_string(sizes[1]) + " bytes but the header needs " + std::to_string(raw));
+      corrupt(path, "the compressed block unpacks to " + std::to_string(sizes[1]) + " bytes but the header needs " +
+                        std::to_string(raw));
     // PCL's lzfDecompress reads its first control byte before it looks at the input length.
-    if (sizes[0] == 0 && raw > 0) corrupt(path, "the compressed block is empty but must unpack to " + std::to_string(raw) + " bytes");
+    if (sizes[0] == 0 && raw > 0)
+      corrupt(path, "the compressed block is empty but must unpack to " + std::to_string(raw) + " bytes");
     // The unpacked buffer is allocated before unpacking: refuse a size no LZF block this short can
     // reach (an LZF back-reference of 3 bytes yields at most 264), so a tiny file cannot ask for GBs.
     if (std::uint64_t(sizes[1]) > (std::uint64_t(sizes[0]) / 3 + 1) * 264)
-      corrupt(path, "the compressed block of " + std::to_string(sizes[0]) + " bytes cannot unpack to " + std::to_string(sizes[1]) +
-                    " bytes");
+      corrupt(path, "the compressed block of " + std::to_string(sizes[0]) + " bytes cannot unpack to " +
+                        std::to_string(sizes[1]) + " bytes");
     if (8 + std::uint64_t(sizes[0]) > body)
-      corrupt(path, "the file is truncated (" + std::to_string(body - 8) + " compressed bytes, " + std::to_string(sizes[0]) + " expected)");
+      corrupt(path, "the file is truncated (" + std::to_string(body - 8) + " compressed bytes, " +
+                        std::to_string(sizes[0]) + " expected)");
     h.compressed_bytes = sizes[0];
   } else {
     // Every value of an ascii point takes at least one character and a separator.
     std::uint64_t values = 0;
     for (int c : h.counts) values += std::uint64_t(c);
     if (body < h.points * values)
-      corrupt(path, "the file is truncated (" + std::to_string(body) + " data bytes cannot hold " + std::to_string(h.points) +
-                    " points of " + std::to_string(values) + " values)");
+      corrupt(path, "the file is truncated (" + std::to_string(body) + " data bytes cannot hold " +
+                        std::to_string(h.points) + " points of " + std::to_string(values) + " values)");
   }
   check_fits(path, h);
   return h;

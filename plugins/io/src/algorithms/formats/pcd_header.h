@@ -22,7 +22,7 @@ struct Header {
   std::uint32_t compressed_bytes = 0;  // binary_compressed: the LZF block's length (after its 8-byte prefix)
   int header_lines = 0;                // lines up to and including DATA (ascii errors count from here)
 
-  std::size_t point_bytes() const;   // one point, packed as in the file
+  std::size_t point_bytes() const;  // one point, packed as in the file
   std::uint64_t raw_bytes() const { return points * point_bytes(); }
   int field(const std::string& name) const;  // index, or -1
 };

@@ -10,7 +10,8 @@ namespace homesight::io::poses {
 Parsed from_tq(const std::vector<std::string>& tok, std::size_t first, const std::string& where) {
   Parsed p;
   if (tok.size() != first + 7) {
-    p.error = where + ": expected 7 numbers 'tx ty tz qx qy qz qw', found " + std::to_string(tok.size() - std::min(tok.size(), first));
+    p.error = where + ": expected 7 numbers 'tx ty tz qx qy qz qw', found " +
+              std::to_string(tok.size() - std::min(tok.size(), first));
     return p;
   }
   double v[7];
@@ -52,7 +53,8 @@ Parsed from_matrix_file(const std::string& path) {
       return p;
     }
     if (t.size() != 4) {
-      p.error = where + ": expected 4 numbers in row " + std::to_string(row + 1) + " of a 4x4 pose matrix, found " + std::to_string(t.size());
+      p.error = where + ": expected 4 numbers in row " + std::to_string(row + 1) + " of a 4x4 pose matrix, found " +
+                std::to_string(t.size());
       return p;
     }
     for (int c = 0; c < 4; ++c) {
@@ -70,9 +72,11 @@ Parsed from_matrix_file(const std::string& path) {
   const Eigen::Matrix3d r = m.topLeftCorner<3, 3>();
   // A reflection (determinant -1) is orthonormal too, and the quaternion below would silently
   // turn it into some rotation.
-  if (!m.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-6) || !(r * r.transpose()).isApprox(Eigen::Matrix3d::Identity(), 1e-3) ||
-      !(r.determinant() > 0)) {
-    p.error = path + ": not a rigid transform (the rotation is not orthonormal, is a reflection, or the last row is not 0 0 0 1)";
+  if (!m.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-6) ||
+      !(r * r.transpose()).isApprox(Eigen::Matrix3d::Identity(), 1e-3) || !(r.determinant() > 0)) {
+    p.error =
+        path +
+        ": not a rigid transform (the rotation is not orthonormal, is a reflection, or the last row is not 0 0 0 1)";
     return p;
   }
   // Re-orthonormalise: the files store 6-7 significant digits.

@@ -15,10 +15,14 @@ namespace homesight::io::rgbd {
 
 const char* layout_name(Layout l) {
   switch (l) {
-    case Layout::Tum: return "tum";
-    case Layout::Slambook: return "slambook";
-    case Layout::SevenScenes: return "sevenscenes";
-    case Layout::Pairs: return "pairs";
+    case Layout::Tum:
+      return "tum";
+    case Layout::Slambook:
+      return "slambook";
+    case Layout::SevenScenes:
+      return "sevenscenes";
+    case Layout::Pairs:
+      return "pairs";
   }
   return "?";
 }
@@ -78,7 +82,8 @@ std::vector<Stamped> read_tum_list(const std::string& path, const std::string& d
     if (t.empty()) continue;
     Stamped s;
     if (t.size() != 2 || !files::parse_double(t[0], s.t))
-      throw config_error(path + ":" + std::to_string(ln + 1) + ": expected 'timestamp filename', found '" + lines[ln] + "'")
+      throw config_error(path + ":" + std::to_string(ln + 1) + ": expected 'timestamp filename', found '" + lines[ln] +
+                         "'")
           .param("path");
     s.token = t[0];
     s.file = files::join(dir, t[1]);
@@ -98,7 +103,8 @@ struct GroundTruth {
 
 Layout detect(const std::string& dir) {
   if (files::exists(files::join(dir, "rgb.txt")) && files::exists(files::join(dir, "depth.txt"))) return Layout::Tum;
-  if (files::is_directory(files::join(dir, "color")) && files::is_directory(files::join(dir, "depth"))) return Layout::Slambook;
+  if (files::is_directory(files::join(dir, "color")) && files::is_directory(files::join(dir, "depth")))
+    return Layout::Slambook;
   if (is_sevenscenes_dir(dir)) return Layout::SevenScenes;
   for (const auto& d : sorted_entries(dir, true))
     if (starts_with(d, "seq-") && is_sevenscenes_dir(files::join(dir, d))) return Layout::SevenScenes;
@@ -116,7 +122,8 @@ std::vector<Entry> list_tum(const std::string& dir, double max_dt) {
   };
   std::vector<Candidate> cands;
   for (std::size_t c = 0; c < rgb.size(); ++c) {
-    auto lo = std::lower_bound(depth.begin(), depth.end(), rgb[c].t - max_dt, [](const Stamped& s, double t) { return s.t < t; });
+    auto lo = std::lower_bound(depth.begin(), depth.end(), rgb[c].t - max_dt,
+                               [](const Stamped& s, double t) { return s.t < t; });
     for (auto it = lo; it != depth.end() && it->t <= rgb[c].t + max_dt; ++it) {
       const double diff = std::abs(it->t - rgb[c].t);
       if (diff < max_dt) cands.push_back({diff, c, std::size_t(it - depth.begin())});
@@ -139,7 +146,8 @@ std::vector<Entry> list_tum(const std::string& dir, double max_dt) {
       if (t.empty()) continue;
       GroundTruth g;
       const std::string where = gt_path + ":" + std::to_string(ln + 1);
-      if (!files::parse_double(t[0], g.t)) throw config_error(where + ": '" + t[0] + "' is not a timestamp").param("path");
+      if (!files::parse_double(t[0], g.t))
+        throw config_error(where + ": '" + t[0] + "' is not a timestamp").param("path");
       g.pose = poses::from_tq(t, 1, where);
       g.text = lines[ln];
       gt.push_back(std::move(g));
@@ -161,7 +169,8 @@ std::vector<Entry> list_tum(const std::string& dir, double max_dt) {
     if (!gt.empty()) {
       // Interpolate between the ground-truth poses around the colour time stamp when both are
       // within max_dt; else take the nearest within max_dt; else the frame has no pose.
-      auto hi = std::lower_bound(gt.begin(), gt.end(), e.timestamp, [](const GroundTruth& g, double t) { return g.t < t; });
+      auto hi =
+          std::lower_bound(gt.begin(), gt.end(), e.timestamp, [](const GroundTruth& g, double t) { return g.t < t; });
       const GroundTruth* next = hi != gt.end() ? &*hi : nullptr;
       const GroundTruth* prev = hi != gt.begin() ? &*(hi - 1) : nullptr;
       const bool prev_ok = prev && e.timestamp - prev->t <= max_dt;
@@ -175,7 +184,8 @@ std::vector<Entry> list_tum(const std::string& dir, double max_dt) {
         e.has_pose = true;
         if (e.pose.ok()) {
           if (used.size() == 2 && next->t > prev->t)
-            e.pose.pose = poses::interpolate(prev->pose.pose, next->pose.pose, (e.timestamp - prev->t) / (next->t - prev->t));
+            e.pose.pose =
+                poses::interpolate(prev->pose.pose, next->pose.pose, (e.timestamp - prev->t) / (next->t - prev->t));
           else
             e.pose.pose = used.front()->pose.pose;
         }
@@ -242,16 +252,21 @@ std::vector<Entry> list_sevenscenes(const std::string& dir) {
   if (is_sevenscenes_dir(dir)) seqs.emplace_back("", dir);
   for (const auto& d : sorted_entries(dir, true))
     if (starts_with(d, "seq-") && is_sevenscenes_dir(files::join(dir, d))) seqs.emplace_back(d, files::join(dir, d));
-  if (seqs.empty()) throw config_error("7-Scenes layout: no frame-XXXXXX.color.png files in " + dir + " or its seq-* folders").param("path");
+  if (seqs.empty())
+    throw config_error("7-Scenes layout: no frame-XXXXXX.color.png files in " + dir + " or its seq-* folders")
+        .param("path");
 
   std::vector<Entry> out;
   for (const auto& [seq, sdir] : seqs) {
     for (const auto& f : sorted_entries(sdir, false)) {
       if (!starts_with(f, "frame-")) continue;
       std::string ext;
-      if (ends_with(f, ".color.png")) ext = ".color.png";
-      else if (ends_with(f, ".color.jpg")) ext = ".color.jpg";
-      else continue;
+      if (ends_with(f, ".color.png"))
+        ext = ".color.png";
+      else if (ends_with(f, ".color.jpg"))
+        ext = ".color.jpg";
+      else
+        continue;
       const std::string base = f.substr(0, f.size() - ext.size());  // frame-000000
       Entry e;
       e.id = seq.empty() ? base : seq + "_" + base;

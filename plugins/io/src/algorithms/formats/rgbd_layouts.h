@@ -27,8 +27,8 @@ struct Entry {
   std::string pose_file;
   std::string pose_text;  // the pose line, for the sample identity
   // How to read the depth image (set by the reader from the layout and its parameters).
-  double depth_scale = 1000.0;        // units per metre
-  unsigned short invalid_depth = 0;   // a value meaning "no depth" besides 0 (0 = none)
+  double depth_scale = 1000.0;       // units per metre
+  unsigned short invalid_depth = 0;  // a value meaning "no depth" besides 0 (0 = none)
   // A problem found while listing that concerns only this sample (a data error at process time).
   std::string error;
 };

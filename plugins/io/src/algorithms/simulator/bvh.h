@@ -35,8 +35,7 @@ class Bvh {
   // Every primitive whose box meets the frustum, sorted by `near` ascending.
   void query(const Frustum& f, std::vector<Candidate>& out) const;
   // Nearest hit along one world-space ray (index into the primitive list, -1 when none).
-  int closest_hit(const std::vector<Primitive>& prims, const Vec3& origin, const Vec3& dir, float tmax,
-                  float& t) const;
+  int closest_hit(const std::vector<Primitive>& prims, const Vec3& origin, const Vec3& dir, float tmax, float& t) const;
 
   const std::vector<BvhNode>& nodes() const { return nodes_; }
   const std::vector<int>& order() const { return order_; }

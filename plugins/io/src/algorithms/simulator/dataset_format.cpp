@@ -72,8 +72,8 @@ cv::Mat read_png(const IndexEntry& e, const fs::path& path, int type, int width,
   cv::Mat m = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   if (m.empty()) throw sample_error(e, path.string(), "unreadable PNG");
   if (m.type() != type)
-    throw sample_error(e, path.string(), std::string("expected a ") + (type == CV_16UC1 ? "16-bit" : "8-bit") +
-                                             " single-channel PNG");
+    throw sample_error(e, path.string(),
+                       std::string("expected a ") + (type == CV_16UC1 ? "16-bit" : "8-bit") + " single-channel PNG");
   if (m.cols != width || m.rows != height)
     throw sample_error(e, path.string(),
                        "image is " + std::to_string(m.cols) + "x" + std::to_string(m.rows) + ", the cloud " +
@@ -83,9 +83,7 @@ cv::Mat read_png(const IndexEntry& e, const fs::path& path, int type, int width,
 
 }  // namespace
 
-void write_text_atomic(const std::string& path, const std::string& text) {
-  homesight::write_file_atomic(path, text);
-}
+void write_text_atomic(const std::string& path, const std::string& text) { homesight::write_file_atomic(path, text); }
 
 std::string intrinsics_yaml(const Intrinsics& k) {
   std::ostringstream os;
@@ -188,8 +186,7 @@ Frame read_sample(const std::string& dir, const IndexEntry& e, bool allow_outsid
     throw sample_error(e, cloud_path.string(), "unreadable PCD (" + why + ")");
   }
   const int W = static_cast<int>(cloud->width), H = static_cast<int>(cloud->height);
-  if (l.contains("width") && l.contains("height") &&
-      (l["width"].get<int>() != W || l["height"].get<int>() != H))
+  if (l.contains("width") && l.contains("height") && (l["width"].get<int>() != W || l["height"].get<int>() != H))
     throw sample_error(e, cloud_path.string(),
                        "cloud is " + std::to_string(W) + "x" + std::to_string(H) + ", the index says " +
                            std::to_string(l["width"].get<int>()) + "x" + std::to_string(l["height"].get<int>()));
@@ -205,7 +202,8 @@ Frame read_sample(const std::string& dir, const IndexEntry& e, bool allow_outsid
   }
   if (l.contains("camera_pose")) {
     const Json& rows = l["camera_pose"];
-    if (!rows.is_array() || rows.size() != 4) throw sample_error(e, where(e), "camera_pose must be 4 rows of 4 numbers");
+    if (!rows.is_array() || rows.size() != 4)
+      throw sample_error(e, where(e), "camera_pose must be 4 rows of 4 numbers");
     Eigen::Matrix4d M;
     for (int r = 0; r < 4; ++r) {
       if (!rows[r].is_array() || rows[r].size() != 4)

@@ -38,11 +38,11 @@ struct Material {
   float scale = 0.1f;  // metres
   int axis = 2;
   Vec3 panel_lo{0, 0, 0}, panel_hi{0, 0, 0};  // Panel: region in the primitive's local frame
-  float specular = 0.0f;    // 0 matte .. 1 mirror-like (glossy plastic ~0.3, metal ~0.7)
-  float shininess = 32.0f;  // Blinn-Phong exponent
-  float ir_albedo = -1.0f;  // reflectance at the Kinect's 830 nm; < 0 = luminance of albedo
-  Vec3 emission{0, 0, 0};   // light sources seen by the camera (the sky through a window)
-  bool no_depth = false;    // glass, sky: the Kinect never measures these
+  float specular = 0.0f;                      // 0 matte .. 1 mirror-like (glossy plastic ~0.3, metal ~0.7)
+  float shininess = 32.0f;                    // Blinn-Phong exponent
+  float ir_albedo = -1.0f;                    // reflectance at the Kinect's 830 nm; < 0 = luminance of albedo
+  Vec3 emission{0, 0, 0};                     // light sources seen by the camera (the sky through a window)
+  bool no_depth = false;                      // glass, sky: the Kinect never measures these
 };
 
 // A primitive placed in the scene: local frame (R, t) is local-to-world.
@@ -52,8 +52,8 @@ struct Primitive {
   Vec3 t = Vec3::Zero();
   Vec3 size{0.5f, 0.5f, 0.5f};
   std::uint16_t material = 0;
-  std::uint16_t instance = 0;     // 0 = background, else object id + 1
-  std::uint8_t pixel_class = 0;   // PixelClass code: 1 floor, 2 wall, 3 object, 4 other
+  std::uint16_t instance = 0;    // 0 = background, else object id + 1
+  std::uint8_t pixel_class = 0;  // PixelClass code: 1 floor, 2 wall, 3 object, 4 other
 };
 
 // World-space bounding box of a primitive.
@@ -145,9 +145,12 @@ inline float intersect_unit_sphere(const Vec3& o, const Vec3& d, float tmin, flo
 
 inline float intersect_local(Shape shape, const Vec3& size, const Vec3& o, const Vec3& d, float tmin, float tmax) {
   switch (shape) {
-    case Shape::Box: return intersect_box(size, o, d, tmin, tmax);
-    case Shape::Cylinder: return intersect_cylinder(size, o, d, tmin, tmax);
-    case Shape::Ellipsoid: return intersect_unit_sphere(o, d, tmin, tmax);
+    case Shape::Box:
+      return intersect_box(size, o, d, tmin, tmax);
+    case Shape::Cylinder:
+      return intersect_cylinder(size, o, d, tmin, tmax);
+    case Shape::Ellipsoid:
+      return intersect_unit_sphere(o, d, tmin, tmax);
   }
   return -1.0f;
 }

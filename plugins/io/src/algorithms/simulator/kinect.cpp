@@ -16,8 +16,8 @@ namespace homesight::io::sim {
 Eigen::Isometry3d camera_pose(double x, double y, double yaw, const CameraMount& mount) {
   const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0.0), up(0, 0, 1);
   const Eigen::Vector3d z = std::cos(mount.pitch) * heading - std::sin(mount.pitch) * up;  // forward, down
-  const Eigen::Vector3d xr = heading.cross(up);                                           // right
-  const Eigen::Vector3d yd = z.cross(xr);                                                 // down
+  const Eigen::Vector3d xr = heading.cross(up);                                            // right
+  const Eigen::Vector3d yd = z.cross(xr);                                                  // down
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear().col(0) = xr;
   T.linear().col(1) = yd;
@@ -39,13 +39,13 @@ struct PrimRay {
 
 // What pass 1 leaves per pixel.
 struct Scratch {
-  std::vector<float> z;        // true depth along the optical axis (kInf on a miss)
-  std::vector<int> prim;       // primitive hit, -1 on a miss
-  std::vector<float> radiance;  // linear RGB, 3 per pixel
-  std::vector<float> pdrop;    // probability the sensor loses this pixel's depth
-  std::vector<float> znoisy;   // measured depth, NaN when invalid
-  std::vector<float> field;    // coarse dropout noise grid
-  std::vector<float> row;      // motion blur row buffer
+  std::vector<float> z;                // true depth along the optical axis (kInf on a miss)
+  std::vector<int> prim;               // primitive hit, -1 on a miss
+  std::vector<float> radiance;         // linear RGB, 3 per pixel
+  std::vector<float> pdrop;            // probability the sensor loses this pixel's depth
+  std::vector<float> znoisy;           // measured depth, NaN when invalid
+  std::vector<float> field;            // coarse dropout noise grid
+  std::vector<float> row;              // motion blur row buffer
   std::vector<std::uint8_t> shadowed;  // projector shadow mask
   std::vector<PrimRay> rays;
   std::vector<Candidate> cands;
@@ -104,8 +104,7 @@ float beyond_range_depth(const SensorModel& sensor) {
   const float fb = static_cast<float>(sensor.disparity_focal * sensor.baseline);
   const float q = static_cast<float>(sensor.subpixel);
   const float sigma_d = static_cast<float>(sensor.noise_coefficient) * fb;
-  const float sigma_g =
-      sensor.quantise ? std::sqrt(std::max(0.0f, sigma_d * sigma_d - q * q / 12.0f)) : sigma_d;
+  const float sigma_g = sensor.quantise ? std::sqrt(std::max(0.0f, sigma_d * sigma_d - q * q / 12.0f)) : sigma_d;
   const double reach = 3.5 * std::abs(static_cast<double>(sigma_g)) + (sensor.quantise ? q : 0.0);
   const double d_max = 0.99 * static_cast<double>(fb) / sensor.max_depth - reach;
   if (!(sensor.max_depth > 0.0) || !std::isfinite(sensor.max_depth) || !(fb > 0.0f) || !(d_max > 0.0)) return kInf;
@@ -188,7 +187,8 @@ Shading shade(const Scene& scene, const SensorModel& sensor, const Primitive& pr
     keep *= 1.0f - static_cast<float>(sensor.specular_dropout) * m.specular * std::min(1.0f, (1.0f - cos_i) / 0.7f);
   const float graze = static_cast<float>(sensor.grazing_cos);
   if (cos_i < graze) keep *= cos_i / graze;
-  if (sun_irradiance > 0.0f) keep *= 1.0f - std::min(1.0f, static_cast<float>(sensor.sunlight_dropout) * sun_irradiance);
+  if (sun_irradiance > 0.0f)
+    keep *= 1.0f - std::min(1.0f, static_cast<float>(sensor.sunlight_dropout) * sun_irradiance);
   out.pdrop = 1.0f - keep;
   return out;
 }
@@ -204,8 +204,8 @@ void trace(const Scene& scene, const Mat3& Rc, const Vec3& oc, const Intrinsics&
   for (int ty = 0; ty < H; ty += kTile) {
     for (int tx = 0; tx < W; tx += kTile) {
       const int u1 = std::min(W, tx + kTile), v1 = std::min(H, ty + kTile);
-      const Frustum f = tile_frustum(Rc, oc, (tx - 0.5f - cx) / fx, (ty - 0.5f - cy) / fy,
-                                     (u1 - 0.5f - cx) / fx, (v1 - 0.5f - cy) / fy);
+      const Frustum f = tile_frustum(Rc, oc, (tx - 0.5f - cx) / fx, (ty - 0.5f - cy) / fy, (u1 - 0.5f - cx) / fx,
+                                     (v1 - 0.5f - cy) / fy);
       scene.bvh().query(f, s.cands);
       for (int v = ty; v < v1; ++v) {
         const float yn = (v - cy) / fy;
@@ -242,7 +242,8 @@ void trace(const Scene& scene, const Mat3& Rc, const Vec3& oc, const Intrinsics&
             const Vec3 normal = p.R * local_normal(p.shape, p.size, local);
             const Shading sh = shade(scene, *sensor, p, local, world, normal, -dw / dn, best, z_far);
             rad[0] = sh.radiance[0], rad[1] = sh.radiance[1], rad[2] = sh.radiance[2];
-            s.irradiance[0] += sh.irradiance[0], s.irradiance[1] += sh.irradiance[1], s.irradiance[2] += sh.irradiance[2];
+            s.irradiance[0] += sh.irradiance[0], s.irradiance[1] += sh.irradiance[1],
+                s.irradiance[2] += sh.irradiance[2];
             s.pdrop[idx] = sh.pdrop;
           }
         }
@@ -253,9 +254,8 @@ void trace(const Scene& scene, const Mat3& Rc, const Vec3& oc, const Intrinsics&
 
 // Pass 1 with shading, for AVX2 and for the baseline (kernels/simd.h): most of its time is the
 // solid textures' lattice hashes, 32-bit multiplies. A frame is the same bytes on either path.
-HOMESIGHT_AVX2_CLONES void trace_shaded(
-    const Scene& scene, const Mat3& Rc, const Vec3& oc, const Intrinsics& K, const SensorModel& sensor, float z_far,
-    Scratch& s) {
+HOMESIGHT_AVX2_CLONES void trace_shaded(const Scene& scene, const Mat3& Rc, const Vec3& oc, const Intrinsics& K,
+                                        const SensorModel& sensor, float z_far, Scratch& s) {
   trace<true>(scene, Rc, oc, K, &sensor, z_far, s);
 }
 
@@ -290,14 +290,14 @@ inline float trapezoid_cdf(float x, float a, float b) {
 
 }  // namespace
 
-void cast_depth(const Scene& scene, const Eigen::Isometry3d& camera_to_map, const Intrinsics& K,
-                std::vector<float>& z, std::vector<int>& prim) {
+void cast_depth(const Scene& scene, const Eigen::Isometry3d& camera_to_map, const Intrinsics& K, std::vector<float>& z,
+                std::vector<int>& prim) {
   Scratch& s = scratch();
   const std::size_t n = static_cast<std::size_t>(K.width) * K.height;
   s.z.resize(n);
   s.prim.resize(n);
-  trace<false>(scene, camera_to_map.linear().cast<float>(), camera_to_map.translation().cast<float>(), K, nullptr,
-               kInf, s);
+  trace<false>(scene, camera_to_map.linear().cast<float>(), camera_to_map.translation().cast<float>(), K, nullptr, kInf,
+               s);
   z = s.z;
   prim = s.prim;
 }
@@ -355,8 +355,7 @@ void render_frame(const Scene& scene, const Eigen::Isometry3d& camera_to_map, co
   const float fb = static_cast<float>(sensor.disparity_focal * sensor.baseline);
   const float q = static_cast<float>(sensor.subpixel);
   const float sigma_d = static_cast<float>(sensor.noise_coefficient) * fb;
-  const float sigma_g =
-      sensor.quantise ? std::sqrt(std::max(0.0f, sigma_d * sigma_d - q * q / 12.0f)) : sigma_d;
+  const float sigma_g = sensor.quantise ? std::sqrt(std::max(0.0f, sigma_d * sigma_d - q * q / 12.0f)) : sigma_d;
   const float zmin = static_cast<float>(sensor.min_depth), zmax = static_cast<float>(sensor.max_depth);
   const float edge_thr = static_cast<float>(sensor.edge_threshold);
   const float edge_p = static_cast<float>(sensor.edge_dropout);
@@ -436,8 +435,7 @@ void render_frame(const Scene& scene, const Eigen::Isometry3d& camera_to_map, co
     const double* e = s.irradiance;
     const double lum = 0.2126 * e[0] + 0.7152 * e[1] + 0.0722 * e[2];
     if (sensor.white_balance > 0.0 && e[0] > 0.0 && e[1] > 0.0 && e[2] > 0.0)
-      for (int c = 0; c < 3; ++c)
-        balance[c] = static_cast<float>(std::pow(lum / e[c], sensor.white_balance));
+      for (int c = 0; c < 3; ++c) balance[c] = static_cast<float>(std::pow(lum / e[c], sensor.white_balance));
   }
   // Balanced in the passes that read the radiance, not in a pass of its own.
   double lum_sum = 0.0;
@@ -448,9 +446,8 @@ void render_frame(const Scene& scene, const Eigen::Isometry3d& camera_to_map, co
   }
   const double mean_lum = lum_sum / static_cast<double>(n);
   const float gain = sensor.auto_exposure
-                         ? static_cast<float>(std::clamp(sensor.exposure_target * scene.light.exposure_bias /
-                                                             std::max(mean_lum, 1e-4),
-                                                         0.2, 6.0))
+                         ? static_cast<float>(std::clamp(
+                               sensor.exposure_target * scene.light.exposure_bias / std::max(mean_lum, 1e-4), 0.2, 6.0))
                          : static_cast<float>(sensor.exposure);
   const float cn = static_cast<float>(sensor.colour_noise) * 2.449490f;  // triangular noise of std colour_noise
 
@@ -479,8 +476,9 @@ void render_frame(const Scene& scene, const Eigen::Isometry3d& camera_to_map, co
       std::uint8_t rgb[3];
       for (int c = 0; c < 3; ++c) {
         const std::uint64_t bits = h3 >> (20 * c);
-        const float tri = (static_cast<float>(bits & 0x3ff) + static_cast<float>((bits >> 10) & 0x3ff)) *
-                              (1.0f / 1024.0f) - 1.0f;  // triangular on (-1, 1), std 1/sqrt(6)
+        const float tri =
+            (static_cast<float>(bits & 0x3ff) + static_cast<float>((bits >> 10) & 0x3ff)) * (1.0f / 1024.0f) -
+            1.0f;  // triangular on (-1, 1), std 1/sqrt(6)
         const float val = tone(gain * (balance[c] * s.radiance[3 * idx + c])) + cn * tri;
         rgb[c] = static_cast<std::uint8_t>(std::clamp(val, 0.0f, 255.0f) + 0.5f);
       }

@@ -163,8 +163,8 @@ ObjectModel sofa(int id, const std::string& colour_name, const Vec3& c) {
 }
 
 ObjectModel office_chair(int id, const std::string& colour_name, const Vec3& c) {
-  Builder b(id, colour_name + " office chair", "office chair", colour_name == "black" ? "black" : colour_name + ", black",
-            "fabric noise");
+  Builder b(id, colour_name + " office chair", "office chair",
+            colour_name == "black" ? "black" : colour_name + ", black", "fabric noise");
   const int f = b.mat(fabric(c)), base = b.mat(plastic(kBlack, 0.3f)), steel = b.mat(metal(kLightGrey));
   for (int k = 0; k < 5; ++k) {
     const float a = 2.0f * kPif * k / 5.0f;
@@ -335,9 +335,12 @@ std::vector<ObjectModel> build_library() {
     b.legs(0.34f, 0.37f, 0.1f, 0.05f, leg);
     add(b.done());
   }
-  add(cabinet(7, "wooden cabinet", "wood brown", "wood grain, door panels", 0.45f, 0.9f, 0.8f, wood(kWood), wood(kWood * 1.1f), 2));
-  add(cabinet(8, "tall wooden cabinet", "wood brown", "wood grain, door panels", 0.5f, 0.8f, 1.8f, wood(kWood), wood(kWood * 1.1f), 2));
-  add(cabinet(9, "white cabinet", "white", "matte, door panels", 0.45f, 0.8f, 1.2f, matte(kWhite), matte(kWhite * 0.95f), 2));
+  add(cabinet(7, "wooden cabinet", "wood brown", "wood grain, door panels", 0.45f, 0.9f, 0.8f, wood(kWood),
+              wood(kWood * 1.1f), 2));
+  add(cabinet(8, "tall wooden cabinet", "wood brown", "wood grain, door panels", 0.5f, 0.8f, 1.8f, wood(kWood),
+              wood(kWood * 1.1f), 2));
+  add(cabinet(9, "white cabinet", "white", "matte, door panels", 0.45f, 0.8f, 1.2f, matte(kWhite),
+              matte(kWhite * 0.95f), 2));
   {
     Builder b(10, "grey filing cabinet", "cabinet", "grey", "drawer fronts");
     const int body = b.mat(metal(kGrey)), front = b.mat(plastic(kGrey * 1.1f, 0.2f)), handle = b.mat(metal(kLightGrey));
@@ -472,11 +475,13 @@ std::vector<ObjectModel> build_library() {
     const float zs[] = {0.5f, 0.61f, 0.72f, 0.83f, 0.95f};
     for (float y : {y0, y1}) {
       for (float z : zs) b.box({0, y, z}, {x1 - x0, 0.012f, 0.012f}, steel);
-      for (int k = 0; k < 8; ++k) b.box({x0 + 0.05f + 0.6f * k / 7.0f, y, 0.5f * (z0 + z1)}, {0.012f, 0.012f, z1 - z0}, steel);
+      for (int k = 0; k < 8; ++k)
+        b.box({x0 + 0.05f + 0.6f * k / 7.0f, y, 0.5f * (z0 + z1)}, {0.012f, 0.012f, z1 - z0}, steel);
     }
     for (float x : {x0, x1}) {
       for (float z : zs) b.box({x, 0, z}, {0.012f, y1 - y0, 0.012f}, steel);
-      for (int k = 0; k < 6; ++k) b.box({x, y0 + 0.04f + 0.44f * k / 5.0f, 0.5f * (z0 + z1)}, {0.012f, 0.012f, z1 - z0}, steel);
+      for (int k = 0; k < 6; ++k)
+        b.box({x, y0 + 0.04f + 0.44f * k / 5.0f, 0.5f * (z0 + z1)}, {0.012f, 0.012f, z1 - z0}, steel);
     }
     b.box({0, 0, z0}, {x1 - x0, y1 - y0, 0.01f}, b.mat(stripes(kLightGrey, kDarkGrey, 0.03f, 0)));
     b.cyl({-0.4f, 0, 1.0f}, 0.015f, 0.015f, 0.55f, red, rot_x(kPif / 2));
@@ -578,8 +583,8 @@ std::vector<ObjectModel> build_library() {
     Builder b(48, "water cooler", "water cooler", "white, blue bottle", "glossy");
     Material water = plastic(kBlue * 1.3f, 0.6f);
     water.ir_albedo = 0.04f;  // water absorbs the Kinect's near-infrared
-    const int body = b.mat(plastic(kWhite, 0.2f)), panel = b.mat(plastic(kLightGrey, 0.2f)),
-              bottle = b.mat(water), hot = b.mat(plastic(kRed, 0.3f)), cold = b.mat(plastic(kBlue, 0.3f));
+    const int body = b.mat(plastic(kWhite, 0.2f)), panel = b.mat(plastic(kLightGrey, 0.2f)), bottle = b.mat(water),
+              hot = b.mat(plastic(kRed, 0.3f)), cold = b.mat(plastic(kBlue, 0.3f));
     b.box({0, 0, 0.5f}, {0.32f, 0.32f, 1.0f}, body);
     b.box({0.1625f, 0, 0.75f}, {0.005f, 0.2f, 0.3f}, panel);
     b.box({0.175f, -0.05f, 0.72f}, {0.03f, 0.03f, 0.04f}, hot);
@@ -641,8 +646,8 @@ int find_object(const std::string& name) {
 
 const std::vector<int>& object_selection_order() {
   static const std::vector<int> order = [] {
-    std::vector<int> o = {3,  0,  8,  11, 15, 18, 20, 21, 26, 28, 30, 5,   // small offline set (12)
-                          1,  7,  12, 16, 25, 31, 44, 41, 23, 4,  9};      // ... online room (23)
+    std::vector<int> o = {3, 0, 8,  11, 15, 18, 20, 21, 26, 28, 30, 5,  // small offline set (12)
+                          1, 7, 12, 16, 25, 31, 44, 41, 23, 4,  9};     // ... online room (23)
     std::vector<bool> used(object_library().size(), false);
     for (int id : o) used[static_cast<std::size_t>(id)] = true;
     for (std::size_t id = 0; id < used.size(); ++id)

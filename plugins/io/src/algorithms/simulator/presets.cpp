@@ -56,9 +56,12 @@ Lighting office_light(float x, float y, float jitter) {
 // Sunlight entering through a window of `wall`: elevation and azimuth in radians.
 void add_sun(Lighting& L, const RoomSpec& room, int wall, double elevation, double azimuth, const Vec3& rgb) {
   const WallFrame f = room.wall(wall);
-  const Vec3 horiz = (f.inward * static_cast<float>(std::cos(azimuth)) + f.along * static_cast<float>(std::sin(azimuth)));
+  const Vec3 horiz =
+      (f.inward * static_cast<float>(std::cos(azimuth)) + f.along * static_cast<float>(std::sin(azimuth)));
   L.sun = true;
-  L.sun_direction = (horiz * static_cast<float>(std::cos(elevation)) - Vec3::UnitZ() * static_cast<float>(std::sin(elevation))).normalized();
+  L.sun_direction =
+      (horiz * static_cast<float>(std::cos(elevation)) - Vec3::UnitZ() * static_cast<float>(std::sin(elevation)))
+          .normalized();
   L.sun_rgb = rgb;
 }
 
@@ -107,8 +110,7 @@ SimConfig resolve(SimConfig c) {
     throw config_error("objects must be between 1 and " + std::to_string(library) + ", got " +
                        std::to_string(c.objects))
         .param("objects");
-  if (c.preset == "offline" && c.per_angle < 1)
-    throw config_error("per_angle must be at least 1").param("per_angle");
+  if (c.preset == "offline" && c.per_angle < 1) throw config_error("per_angle must be at least 1").param("per_angle");
   if (c.preset != "offline" && c.frames < 1) throw config_error("frames must be at least 1").param("frames");
   return c;
 }
@@ -148,8 +150,8 @@ Simulation::Simulation(const SimConfig& config) : config_(resolve(config)) {
     const WallFrame f = room.room.wall(w);
     const float along = static_cast<float>(rng.uniform(lane + 0.3, f.length - lane - 0.3));
     const Vec3 a = f.origin + f.along * along + f.inward * 0.03f;
-    room.room.cords.push_back({a, a + f.along * static_cast<float>(rng.uniform(0.6, 1.2)) + f.inward * 0.4f,
-                               Vec3(0.05f, 0.05f, 0.05f)});
+    room.room.cords.push_back(
+        {a, a + f.along * static_cast<float>(rng.uniform(0.6, 1.2)) + f.inward * 0.4f, Vec3(0.05f, 0.05f, 0.05f)});
   }
   // Lighting unlike the offline set: warm sunlight through a window, back-light, dim corners.
   Lighting& L = room.light;
@@ -222,7 +224,8 @@ Simulation::Simulation(const SimConfig& config) : config_(resolve(config)) {
       const int steps = static_cast<int>(std::hypot(b[0] - a[0], b[1] - a[1]) / 0.1);
       for (int s = 0; s <= steps; ++s) {
         const double u = static_cast<double>(s) / steps;
-        if (distance_to(f, static_cast<float>(a[0] + u * (b[0] - a[0])), static_cast<float>(a[1] + u * (b[1] - a[1]))) < 0.55f)
+        if (distance_to(f, static_cast<float>(a[0] + u * (b[0] - a[0])), static_cast<float>(a[1] + u * (b[1] - a[1]))) <
+            0.55f)
           return false;
       }
     }
@@ -341,7 +344,8 @@ SamplePlan Simulation::plan_segmentation(std::size_t index) const {
   std::vector<int> present;
   for (int w = 0; w < 4; ++w)
     if (p.room.walls[w]) present.push_back(w);
-  const WallFrame f = p.room.wall(present[static_cast<std::size_t>(rng.integer(0, static_cast<int>(present.size()) - 1))]);
+  const WallFrame f =
+      p.room.wall(present[static_cast<std::size_t>(rng.integer(0, static_cast<int>(present.size()) - 1))]);
   const double depth_room = (std::abs(f.inward[0]) > 0.5f) ? sx : sy;
   const double back = rng.uniform(2.2, std::max(2.3, std::min(4.0, depth_room - 0.6)));
   const double along = rng.uniform(0.3, 0.7) * f.length;
@@ -424,8 +428,11 @@ Json Simulation::meta(const SamplePlan& p) const {
   }
   int windows = static_cast<int>(p.room.windows.size()), walls = 0;
   for (bool w : p.room.walls) walls += w;
-  m["room"] = {{"size", {p.room.size_x, p.room.size_y}}, {"floor", to_string(p.room.floor)}, {"walls", walls},
-               {"windows", windows}, {"sun", p.light.sun}};
+  m["room"] = {{"size", {p.room.size_x, p.room.size_y}},
+               {"floor", to_string(p.room.floor)},
+               {"walls", walls},
+               {"windows", windows},
+               {"sun", p.light.sun}};
   return m;
 }
 

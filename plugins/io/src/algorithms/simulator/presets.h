@@ -22,10 +22,10 @@ struct SimConfig {
   std::uint64_t seed = 1;
   // Offline and online: the seed of per-view randomness (noise, pose and lamp jitter); -1 = seed.
   long long view_seed = -1;
-  std::string scale = "small";     // small | full
-  int objects = -1;    // offline: objects; online: objects in the room; segmentation: max per scene
-  int per_angle = -1;  // offline: views per viewing angle
-  int frames = -1;     // online: frames; segmentation: scenes
+  std::string scale = "small";  // small | full
+  int objects = -1;             // offline: objects; online: objects in the room; segmentation: max per scene
+  int per_angle = -1;           // offline: views per viewing angle
+  int frames = -1;              // online: frames; segmentation: scenes
   double frame_interval = 0.5;  // online: seconds between frames
   SensorModel sensor;
   CameraMount mount;

@@ -58,8 +58,8 @@ void add_wall(const RoomSpec& room, int w, int material, int sky_material, Scene
     if (u1 - u0 < 1e-3f || z1 - z0 < 1e-3f) return;
     const Vec3 c = f.origin + f.along * (0.5f * (u0 + u1)) - f.inward * (0.5f * kWallThickness) +
                    Vec3::UnitZ() * (0.5f * (z0 + z1));
-    scene.add_primitive(Shape::Box, c, R, Vec3(0.5f * (u1 - u0), 0.5f * kWallThickness, 0.5f * (z1 - z0)), material,
-                        0, kWall);
+    scene.add_primitive(Shape::Box, c, R, Vec3(0.5f * (u1 - u0), 0.5f * kWallThickness, 0.5f * (z1 - z0)), material, 0,
+                        kWall);
   };
   std::vector<RoomSpec::Opening> openings;
   for (const auto& o : room.windows)
@@ -75,8 +75,8 @@ void add_wall(const RoomSpec& room, int w, int material, int sky_material, Scene
     prev = a1;
     // The bright outside, just beyond the opening: never gives depth.
     const Vec3 c = f.origin + f.along * o.along + Vec3::UnitZ() * (0.5f * (z0 + z1)) - f.inward * 0.8f;
-    scene.add_primitive(Shape::Box, c, R, Vec3(0.5f * o.width + 0.6f, 0.02f, 0.5f * (z1 - z0) + 0.6f),
-                        sky_material, 0, kOther);
+    scene.add_primitive(Shape::Box, c, R, Vec3(0.5f * o.width + 0.6f, 0.02f, 0.5f * (z1 - z0) + 0.6f), sky_material, 0,
+                        kOther);
     Window win;
     win.centre = f.origin + f.along * o.along + Vec3::UnitZ() * (0.5f * (z0 + z1));
     win.u = f.along;
@@ -110,8 +110,8 @@ void add_fixture(const RoomSpec& room, const RoomSpec::Fixture& fx, Scene& scene
     scene.add_primitive(Shape::Box, base + f.inward * (0.5f * fx.depth + 0.01f) + Vec3::UnitZ() * (0.5f * fx.height), R,
                         Vec3(0.5f * fx.depth, 0.5f * fx.width, 0.5f * fx.height), mb, 0, kOther);
     for (float s : {-0.25f, 0.25f}) {
-      const Vec3 c = base + f.inward * (fx.depth + 0.02f) - f.along * (s * fx.width) +
-                     Vec3::UnitZ() * (0.5f * fx.height + 0.02f);
+      const Vec3 c =
+          base + f.inward * (fx.depth + 0.02f) - f.along * (s * fx.width) + Vec3::UnitZ() * (0.5f * fx.height + 0.02f);
       scene.add_primitive(Shape::Box, c, R, Vec3(0.01f, 0.25f * fx.width - 0.01f, 0.5f * fx.height - 0.06f), md, 0,
                           kOther);
       scene.add_primitive(Shape::Box, c + f.inward * 0.02f + f.along * (s > 0 ? 0.2f : -0.2f) * fx.width * 0.25f, R,
@@ -134,9 +134,12 @@ void add_fixture(const RoomSpec& room, const RoomSpec::Fixture& fx, Scene& scene
 
 const char* to_string(FloorKind k) {
   switch (k) {
-    case FloorKind::Wood: return "wood";
-    case FloorKind::Tiles: return "tiles";
-    case FloorKind::Carpet: return "carpet";
+    case FloorKind::Wood:
+      return "wood";
+    case FloorKind::Tiles:
+      return "tiles";
+    case FloorKind::Carpet:
+      return "carpet";
   }
   return "?";
 }
@@ -144,10 +147,18 @@ const char* to_string(FloorKind k) {
 WallFrame RoomSpec::wall(int w) const {
   WallFrame f;
   switch (w & 3) {
-    case 0: f = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), size_x}; break;
-    case 1: f = {Vec3(size_x, 0, 0), Vec3(0, 1, 0), Vec3(-1, 0, 0), size_y}; break;
-    case 2: f = {Vec3(size_x, size_y, 0), Vec3(-1, 0, 0), Vec3(0, -1, 0), size_x}; break;
-    default: f = {Vec3(0, size_y, 0), Vec3(0, -1, 0), Vec3(1, 0, 0), size_y}; break;
+    case 0:
+      f = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), size_x};
+      break;
+    case 1:
+      f = {Vec3(size_x, 0, 0), Vec3(0, 1, 0), Vec3(-1, 0, 0), size_y};
+      break;
+    case 2:
+      f = {Vec3(size_x, size_y, 0), Vec3(-1, 0, 0), Vec3(0, -1, 0), size_x};
+      break;
+    default:
+      f = {Vec3(0, size_y, 0), Vec3(0, -1, 0), Vec3(1, 0, 0), size_y};
+      break;
   }
   return f;
 }
@@ -231,7 +242,9 @@ RoomSpec random_room(Rng& rng, float size_x, float size_y, int wall_count, int m
   const Vec3 tiles[] = {{0.7f, 0.7f, 0.68f}, {0.55f, 0.5f, 0.42f}, {0.35f, 0.35f, 0.36f}};
   const Vec3 carpets[] = {{0.3f, 0.3f, 0.32f}, {0.15f, 0.2f, 0.35f}, {0.5f, 0.42f, 0.32f}};
   const int shade = rng.integer(0, 2);
-  r.floor_colour = r.floor == FloorKind::Wood ? woods[shade] : r.floor == FloorKind::Tiles ? tiles[shade] : carpets[shade];
+  r.floor_colour = r.floor == FloorKind::Wood    ? woods[shade]
+                   : r.floor == FloorKind::Tiles ? tiles[shade]
+                                                 : carpets[shade];
   const Vec3 paints[] = {{0.72f, 0.7f, 0.64f}, {0.8f, 0.8f, 0.78f}, {0.62f, 0.66f, 0.6f}, {0.7f, 0.6f, 0.5f}};
   r.wall_colour = paints[rng.integer(0, 3)];
   wall_count = std::clamp(wall_count, 2, 4);
@@ -253,7 +266,8 @@ RoomSpec random_room(Rng& rng, float size_x, float size_y, int wall_count, int m
     for (const auto& o : r.windows)
       if (o.wall == w && std::abs(o.along - along) < 0.5f * (o.width + width) + 0.4f) clash = true;
     if (clash) continue;
-    r.windows.push_back({w, along, width, static_cast<float>(rng.uniform(0.8, 1.0)), static_cast<float>(rng.uniform(1.0, 1.4))});
+    r.windows.push_back(
+        {w, along, width, static_cast<float>(rng.uniform(0.8, 1.0)), static_cast<float>(rng.uniform(1.0, 1.4))});
     ++k;
   }
   if (clutter) {

@@ -15,15 +15,14 @@ void Scene::add_primitive(Shape shape, const Vec3& centre, const Mat3& R, const 
   prims.push_back(p);
 }
 
-void Scene::add_parts(const std::vector<Part>& parts, const std::vector<Material>& mats, double x, double y,
-                      double yaw, std::uint16_t instance, std::uint8_t pixel_class) {
+void Scene::add_parts(const std::vector<Part>& parts, const std::vector<Material>& mats, double x, double y, double yaw,
+                      std::uint16_t instance, std::uint8_t pixel_class) {
   const int base = static_cast<int>(materials.size());
   materials.insert(materials.end(), mats.begin(), mats.end());
   const Mat3 R = rot_z(static_cast<float>(yaw));
   const Vec3 t(static_cast<float>(x), static_cast<float>(y), 0.0f);
   for (const Part& part : parts)
-    add_primitive(part.shape, R * part.centre + t, R * part.R, part.size, base + part.material, instance,
-                  pixel_class);
+    add_primitive(part.shape, R * part.centre + t, R * part.R, part.size, base + part.material, instance, pixel_class);
 }
 
 void Scene::finalize() {

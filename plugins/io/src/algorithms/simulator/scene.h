@@ -13,8 +13,8 @@ namespace homesight::io::sim {
 // sun passes through one of these (cast shadows of objects are not modelled).
 struct Window {
   Vec3 centre;
-  Vec3 u, v;       // unit axes in the wall plane (u horizontal, v up)
-  Vec3 normal;     // unit, pointing into the room
+  Vec3 u, v;                   // unit axes in the wall plane (u horizontal, v up)
+  Vec3 normal;                 // unit, pointing into the room
   float hu = 0.5f, hv = 0.5f;  // half sizes, metres
 };
 
@@ -51,8 +51,8 @@ class Scene {
     return static_cast<int>(materials.size()) - 1;
   }
   // Add parts placed by the planar pose (x, y, yaw) on the floor; materials are appended.
-  void add_parts(const std::vector<Part>& parts, const std::vector<Material>& mats, double x, double y,
-                 double yaw, std::uint16_t instance, std::uint8_t pixel_class);
+  void add_parts(const std::vector<Part>& parts, const std::vector<Material>& mats, double x, double y, double yaw,
+                 std::uint16_t instance, std::uint8_t pixel_class);
   void add_primitive(Shape shape, const Vec3& centre, const Mat3& R, const Vec3& size, int material,
                      std::uint16_t instance, std::uint8_t pixel_class);
   // Build the BVH; call after the last primitive.

@@ -22,10 +22,12 @@ inline std::uint32_t lattice_finalise(std::uint32_t h) {
 // The top 24 bits of a finalised hash as a number in [0, 1).
 inline float lattice_unit(std::uint32_t h) { return static_cast<float>(h >> 8) * (1.0f / 16777216.0f); }
 inline std::uint32_t lattice_hash(int x, int y, int z, std::uint32_t seed) {
-  return lattice_finalise(seed ^ (static_cast<std::uint32_t>(x) * kLatticeX) ^ (static_cast<std::uint32_t>(y) * kLatticeY) ^
-                          (static_cast<std::uint32_t>(z) * kLatticeZ));
+  return lattice_finalise(seed ^ (static_cast<std::uint32_t>(x) * kLatticeX) ^
+                          (static_cast<std::uint32_t>(y) * kLatticeY) ^ (static_cast<std::uint32_t>(z) * kLatticeZ));
 }
-inline float lattice_value(int x, int y, int z, std::uint32_t seed) { return lattice_unit(lattice_hash(x, y, z, seed)); }
+inline float lattice_value(int x, int y, int z, std::uint32_t seed) {
+  return lattice_unit(lattice_hash(x, y, z, seed));
+}
 
 // floor() as an int, without the libm call: exact for |v| < 2^31 (texture coordinates are metres
 // over feature sizes of millimetres at the least).
@@ -44,9 +46,12 @@ inline float value_noise(const Vec3& p, std::uint32_t seed) {
   const int x = floor_int(p[0]), y = floor_int(p[1]), z = floor_int(p[2]);
   const float tx = smoothstep(p[0] - static_cast<float>(x)), ty = smoothstep(p[1] - static_cast<float>(y)),
               tz = smoothstep(p[2] - static_cast<float>(z));
-  const std::uint32_t hx[2] = {static_cast<std::uint32_t>(x) * kLatticeX, static_cast<std::uint32_t>(x + 1) * kLatticeX};
-  const std::uint32_t hy[2] = {static_cast<std::uint32_t>(y) * kLatticeY, static_cast<std::uint32_t>(y + 1) * kLatticeY};
-  const std::uint32_t hz[2] = {static_cast<std::uint32_t>(z) * kLatticeZ, static_cast<std::uint32_t>(z + 1) * kLatticeZ};
+  const std::uint32_t hx[2] = {static_cast<std::uint32_t>(x) * kLatticeX,
+                               static_cast<std::uint32_t>(x + 1) * kLatticeX};
+  const std::uint32_t hy[2] = {static_cast<std::uint32_t>(y) * kLatticeY,
+                               static_cast<std::uint32_t>(y + 1) * kLatticeY};
+  const std::uint32_t hz[2] = {static_cast<std::uint32_t>(z) * kLatticeZ,
+                               static_cast<std::uint32_t>(z + 1) * kLatticeZ};
   float c[8];  // corner (i & 1, i >> 1 & 1, i >> 2)
   for (int i = 0; i < 8; ++i) c[i] = lattice_unit(lattice_finalise(seed ^ hx[i & 1] ^ hy[(i >> 1) & 1] ^ hz[i >> 2]));
   const float c00 = lerp(c[0], c[1], tx), c10 = lerp(c[2], c[3], tx);
@@ -59,8 +64,10 @@ inline float value_noise(const Vec3& p, std::uint32_t seed) {
 inline float value_noise_z0(float px, float py, std::uint32_t seed) {
   const int x = floor_int(px), y = floor_int(py);
   const float tx = smoothstep(px - static_cast<float>(x)), ty = smoothstep(py - static_cast<float>(y));
-  const std::uint32_t hx[2] = {static_cast<std::uint32_t>(x) * kLatticeX, static_cast<std::uint32_t>(x + 1) * kLatticeX};
-  const std::uint32_t hy[2] = {static_cast<std::uint32_t>(y) * kLatticeY, static_cast<std::uint32_t>(y + 1) * kLatticeY};
+  const std::uint32_t hx[2] = {static_cast<std::uint32_t>(x) * kLatticeX,
+                               static_cast<std::uint32_t>(x + 1) * kLatticeX};
+  const std::uint32_t hy[2] = {static_cast<std::uint32_t>(y) * kLatticeY,
+                               static_cast<std::uint32_t>(y + 1) * kLatticeY};
   float c[4];
   for (int i = 0; i < 4; ++i) c[i] = lattice_unit(lattice_finalise(seed ^ hx[i & 1] ^ hy[i >> 1]));
   return lerp(lerp(c[0], c[1], tx), lerp(c[2], c[3], tx), ty);
@@ -68,8 +75,10 @@ inline float value_noise_z0(float px, float py, std::uint32_t seed) {
 
 inline Vec3 texture_albedo(const Material& m, const Vec3& p) {
   switch (m.texture) {
-    case Texture::Uniform: return m.albedo;
-    case Texture::Stripes: return (floor_int(p[m.axis] / m.scale) & 1) ? m.albedo2 : m.albedo;
+    case Texture::Uniform:
+      return m.albedo;
+    case Texture::Stripes:
+      return (floor_int(p[m.axis] / m.scale) & 1) ? m.albedo2 : m.albedo;
     case Texture::Checker: {
       const int s = floor_int(p[0] / m.scale) + floor_int(p[1] / m.scale) + floor_int(p[2] / m.scale);
       return (s & 1) ? m.albedo2 : m.albedo;

@@ -111,13 +111,17 @@ std::vector<BagSample> BagSource::enumerate() {
     throw config_error("set either cloud_topic (PointCloud2) or color_topic and depth_topic (Images), not both")
         .param("cloud_topic");
   if (!cloud_mode && (c.color_topic.empty() || c.depth_topic.empty() || c.info_topic.empty()))
-    throw config_error("set cloud_topic, or color_topic, depth_topic and info_topic (this bag's topics: " + info_.topic_list() +
-                       ")")
-        .param(c.color_topic.empty() ? "color_topic" : c.depth_topic.empty() ? "depth_topic" : "info_topic");
+    throw config_error(
+        "set cloud_topic, or color_topic, depth_topic and info_topic (this bag's topics: " + info_.topic_list() + ")")
+        .param(c.color_topic.empty()   ? "color_topic"
+               : c.depth_topic.empty() ? "depth_topic"
+                                       : "info_topic");
   auto require = [&](const std::string& topic, const std::string& param, const std::string& type) {
     if (topic.empty()) return;
     const TopicInfo* t = info_.find(topic);
-    if (!t) throw config_error("topic " + topic + " is not in " + bag_name() + "; its topics: " + info_.topic_list()).param(param);
+    if (!t)
+      throw config_error("topic " + topic + " is not in " + bag_name() + "; its topics: " + info_.topic_list())
+          .param(param);
     if (t->type != type)
       throw config_error("topic " + topic + " in " + bag_name() + " is " + t->type + ", not " + type).param(param);
     if (t->messages == 0) throw config_error("topic " + topic + " in " + bag_name() + " has no messages").param(param);
@@ -131,10 +135,12 @@ std::vector<BagSample> BagSource::enumerate() {
   std::string pose = c.pose;
   const bool has_tf = info_.find("/tf") || info_.find("/tf_static");
   if (pose == "auto") pose = !c.odom_topic.empty() ? "odometry" : (!c.world_frame.empty() && has_tf) ? "tf" : "none";
-  if (pose == "odometry" && c.odom_topic.empty()) throw config_error("pose: odometry needs odom_topic").param("odom_topic");
+  if (pose == "odometry" && c.odom_topic.empty())
+    throw config_error("pose: odometry needs odom_topic").param("odom_topic");
   if (pose == "tf" && c.world_frame.empty()) throw config_error("pose: tf needs world_frame").param("world_frame");
   if (pose == "tf" && !has_tf)
-    throw config_error("pose: tf but " + bag_name() + " has neither /tf nor /tf_static; its topics: " + info_.topic_list())
+    throw config_error("pose: tf but " + bag_name() +
+                       " has neither /tf nor /tf_static; its topics: " + info_.topic_list())
         .param("pose");
 
   // The window: start and duration count from the bag's first message (receipt time).
@@ -150,7 +156,8 @@ std::vector<BagSample> BagSource::enumerate() {
   // message is what reading its header takes; the bag index has only receipt times.
   auto headers = [&](const std::string& topic, bool whole_bag) {
     std::vector<Stamped> out;
-    rosbag::View v = whole_bag ? rosbag::View(*bag, rosbag::TopicQuery(topic)) : rosbag::View(*bag, rosbag::TopicQuery(topic), b0, b1);
+    rosbag::View v = whole_bag ? rosbag::View(*bag, rosbag::TopicQuery(topic))
+                               : rosbag::View(*bag, rosbag::TopicQuery(topic), b0, b1);
     for (const rosbag::MessageInstance& m : v) {
       Stamped s;
       s.bag_time = m.getTime();
@@ -182,7 +189,8 @@ std::vector<BagSample> BagSource::enumerate() {
       try {
         if (auto ci = m.instantiate<sensor_msgs::CameraInfo>()) infos_.push_back(*ci);
       } catch (const std::exception& e) {
-        throw config_error(where(c.info_topic, m.getTime().sec, m.getTime().nsec) + ": " + e.what()).param("info_topic");
+        throw config_error(where(c.info_topic, m.getTime().sec, m.getTime().nsec) + ": " + e.what())
+            .param("info_topic");
       }
     }
   }
@@ -208,9 +216,11 @@ std::vector<BagSample> BagSource::enumerate() {
   } else if (pose == "odometry") {
     for (const rosbag::MessageInstance& m : rosbag::View(*bag, rosbag::TopicQuery(c.odom_topic))) {
       try {
-        if (auto o = m.instantiate<nav_msgs::Odometry>()) odom.emplace_back(o->header.stamp.toSec(), to_isometry(o->pose.pose));
+        if (auto o = m.instantiate<nav_msgs::Odometry>())
+          odom.emplace_back(o->header.stamp.toSec(), to_isometry(o->pose.pose));
       } catch (const std::exception& e) {
-        throw config_error(where(c.odom_topic, m.getTime().sec, m.getTime().nsec) + ": " + e.what()).param("odom_topic");
+        throw config_error(where(c.odom_topic, m.getTime().sec, m.getTime().nsec) + ": " + e.what())
+            .param("odom_topic");
       }
     }
     std::sort(odom.begin(), odom.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -227,7 +237,8 @@ std::vector<BagSample> BagSource::enumerate() {
     s.id = stamp_id(p.sec, p.nsec);
     if (int n = ++seen[s.id]; n > 1) {
       s.id += "#" + std::to_string(n);
-      s.error = where(cloud_mode ? c.cloud_topic : c.color_topic, p.sec, p.nsec) + ": another message has the same stamp";
+      s.error =
+          where(cloud_mode ? c.cloud_topic : c.color_topic, p.sec, p.nsec) + ": another message has the same stamp";
     }
     s.view = int(out.size());
     s.color_time = p.bag_time;
@@ -239,8 +250,8 @@ std::vector<BagSample> BagSource::enumerate() {
         if (dt <= best_dt) best_dt = dt, best = it;
       }
       if (best == depth.end()) {
-        s.error = where(c.color_topic, p.sec, p.nsec) + ": no depth image on " + c.depth_topic + " within sync_tolerance " +
-                  std::to_string(c.sync_tolerance) + " s";
+        s.error = where(c.color_topic, p.sec, p.nsec) + ": no depth image on " + c.depth_topic +
+                  " within sync_tolerance " + std::to_string(c.sync_tolerance) + " s";
       } else {
         s.depth_time = best->bag_time, s.depth_sec = best->sec, s.depth_nsec = best->nsec;
       }
@@ -265,8 +276,9 @@ std::vector<BagSample> BagSource::enumerate() {
     out.push_back(std::move(s));
   }
   if (out.empty())
-    throw config_error("no messages on " + (cloud_mode ? c.cloud_topic : c.color_topic) + " between " + std::to_string(c.start) +
-                       " s and " + (c.duration > 0 ? std::to_string(c.start + c.duration) + " s" : std::string("the end")) +
+    throw config_error("no messages on " + (cloud_mode ? c.cloud_topic : c.color_topic) + " between " +
+                       std::to_string(c.start) + " s and " +
+                       (c.duration > 0 ? std::to_string(c.start + c.duration) + " s" : std::string("the end")) +
                        " of " + bag_name())
         .param("start");
   std::lock_guard<std::mutex> lock(bag_mutex_);
@@ -275,7 +287,8 @@ std::vector<BagSample> BagSource::enumerate() {
 }
 
 template <class M>
-boost::shared_ptr<M> BagSource::fetch(const std::string& topic, ros::Time bag_time, std::uint32_t sec, std::uint32_t nsec) {
+boost::shared_ptr<M> BagSource::fetch(const std::string& topic, ros::Time bag_time, std::uint32_t sec,
+                                      std::uint32_t nsec) {
   std::lock_guard<std::mutex> lock(bag_mutex_);
   if (!bag_) throw internal_error("ros.bag: read before enumerate");
   rosbag::View v(*bag_, rosbag::TopicQuery(topic), bag_time, bag_time);
@@ -334,7 +347,8 @@ Frame frame_from_messages(const FrameMessages& m, const BagSourceConfig& c, cons
   try {
     intrinsics_from(*m.info);
   } catch (Error& e) {
-    throw data_error(message_place(origin, c.info_topic, m.info->header.stamp.sec, m.info->header.stamp.nsec) + ": " + e.what());
+    throw data_error(message_place(origin, c.info_topic, m.info->header.stamp.sec, m.info->header.stamp.nsec) + ": " +
+                     e.what());
   }
   try {
     f = frame_from_images(*m.color, *m.depth, *m.info, c.depth);

@@ -41,9 +41,9 @@ struct BagSourceConfig {
   // Either a PointCloud2 topic, or colour + depth Image topics with a CameraInfo topic.
   std::string cloud_topic, color_topic, depth_topic, info_topic;
   DepthSettings depth;
-  Intrinsics default_intrinsics;  // for clouds without an info_topic
-  double sync_tolerance = 0.02;   // seconds between a colour image and its depth image
-  std::string pose = "auto";      // auto, none, tf, odometry
+  Intrinsics default_intrinsics;          // for clouds without an info_topic
+  double sync_tolerance = 0.02;           // seconds between a colour image and its depth image
+  std::string pose = "auto";              // auto, none, tf, odometry
   std::string world_frame, camera_frame;  // tf; camera_frame empty = the image's frame_id
   std::string odom_topic;
   Eigen::Isometry3d mounting = Eigen::Isometry3d::Identity();  // base-to-camera (odometry)
@@ -53,8 +53,8 @@ struct BagSourceConfig {
 
 // One sample of the bag, found while enumerating.
 struct BagSample {
-  std::string id;     // the primary message's header stamp
-  double stamp = 0;   // seconds
+  std::string id;    // the primary message's header stamp
+  double stamp = 0;  // seconds
   std::uint32_t sec = 0, nsec = 0;
   int view = 0;
   ros::Time color_time, depth_time;  // bag (receipt) time of the messages to read (cloud: color_time)
@@ -67,8 +67,8 @@ struct BagSample {
 
 // One frame's messages as they came, from a bag or from live topics.
 struct FrameMessages {
-  sensor_msgs::ImageConstPtr color, depth;   // images mode
-  sensor_msgs::PointCloud2ConstPtr cloud;    // cloud mode (config.cloud_topic set)
+  sensor_msgs::ImageConstPtr color, depth;        // images mode
+  sensor_msgs::PointCloud2ConstPtr cloud;         // cloud mode (config.cloud_topic set)
   const sensor_msgs::CameraInfo* info = nullptr;  // required for images, optional for clouds
 };
 // Their Frame (cloud, intrinsics, timestamp; no pose), converted as config `c` says. Data Errors

@@ -15,11 +15,12 @@ namespace {
 // the data actually carried, since a truncated message would otherwise be read past its end.
 cv::Mat wrap(const sensor_msgs::Image& m, int cv_type, const char* what) {
   const std::size_t elem = CV_ELEM_SIZE(cv_type);
-  if (m.width == 0 || m.height == 0) throw data_error(std::string(what) + " image is empty (" + std::to_string(m.width) + "x" +
-                                                      std::to_string(m.height) + ")");
+  if (m.width == 0 || m.height == 0)
+    throw data_error(std::string(what) + " image is empty (" + std::to_string(m.width) + "x" +
+                     std::to_string(m.height) + ")");
   if (m.step < m.width * elem)
-    throw data_error(std::string(what) + " image step " + std::to_string(m.step) + " is less than width x pixel size (" +
-                     std::to_string(m.width * elem) + ")");
+    throw data_error(std::string(what) + " image step " + std::to_string(m.step) +
+                     " is less than width x pixel size (" + std::to_string(m.width * elem) + ")");
   if (m.data.size() < std::size_t(m.step) * m.height)
     throw data_error(std::string(what) + " image carries " + std::to_string(m.data.size()) + " bytes but " +
                      std::to_string(m.width) + "x" + std::to_string(m.height) + " with step " + std::to_string(m.step) +
@@ -64,14 +65,14 @@ Intrinsics intrinsics_from(const sensor_msgs::CameraInfo& info) {
   Intrinsics k;
   k.fx = info.K[0], k.cx = info.K[2], k.fy = info.K[4], k.cy = info.K[5];
   if (!(k.fx > 0) || !(k.fy > 0))
-    throw data_error("CameraInfo has no focal length (K[0] = " + std::to_string(info.K[0]) + ", K[4] = " +
-                     std::to_string(info.K[4]) + ")");
+    throw data_error("CameraInfo has no focal length (K[0] = " + std::to_string(info.K[0]) +
+                     ", K[4] = " + std::to_string(info.K[4]) + ")");
   k.width = int(info.width), k.height = int(info.height);
   return k;
 }
 
-Frame frame_from_images(const sensor_msgs::Image& color, const sensor_msgs::Image& depth, const sensor_msgs::CameraInfo& info,
-                        const DepthSettings& ds) {
+Frame frame_from_images(const sensor_msgs::Image& color, const sensor_msgs::Image& depth,
+                        const sensor_msgs::CameraInfo& info, const DepthSettings& ds) {
   Intrinsics k = intrinsics_from(info);
   const cv::Mat bgr = color_bgr(color);
   cv::Mat d;
@@ -83,14 +84,15 @@ Frame frame_from_images(const sensor_msgs::Image& color, const sensor_msgs::Imag
     d = wrap(depth, CV_32FC1, "depth");
     if (scale <= 0) scale = 1.0;
   } else {
-    throw data_error("depth image encoding '" + depth.encoding + "' is not supported (16UC1 or mono16 in mm, 32FC1 in m)");
+    throw data_error("depth image encoding '" + depth.encoding +
+                     "' is not supported (16UC1 or mono16 in mm, 32FC1 in m)");
   }
   if (bgr.cols != d.cols || bgr.rows != d.rows)
     throw data_error("colour is " + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) + " but depth is " +
                      std::to_string(d.cols) + "x" + std::to_string(d.rows) + " (only registered depth is supported)");
   if ((k.width && k.width != d.cols) || (k.height && k.height != d.rows))
-    throw data_error("CameraInfo is " + std::to_string(k.width) + "x" + std::to_string(k.height) + " but the images are " +
-                     std::to_string(d.cols) + "x" + std::to_string(d.rows));
+    throw data_error("CameraInfo is " + std::to_string(k.width) + "x" + std::to_string(k.height) +
+                     " but the images are " + std::to_string(d.cols) + "x" + std::to_string(d.rows));
   k.width = d.cols, k.height = d.rows;
   io::images::DepthConversion conv;
   conv.scale = scale;
@@ -112,9 +114,11 @@ Frame frame_from_cloud(const sensor_msgs::PointCloud2& msg, const Intrinsics& k)
     if (field.name == "z") z = f32;
   }
   if (!x || !y || !z) throw data_error("PointCloud2 needs float32 fields x, y and z");
-  if (msg.data.size() < std::size_t(msg.row_step) * msg.height || msg.row_step < std::size_t(msg.point_step) * msg.width)
-    throw data_error("PointCloud2 carries " + std::to_string(msg.data.size()) + " bytes but " + std::to_string(msg.width) +
-                     "x" + std::to_string(msg.height) + " points of " + std::to_string(msg.point_step) + " bytes need " +
+  if (msg.data.size() < std::size_t(msg.row_step) * msg.height ||
+      msg.row_step < std::size_t(msg.point_step) * msg.width)
+    throw data_error("PointCloud2 carries " + std::to_string(msg.data.size()) + " bytes but " +
+                     std::to_string(msg.width) + "x" + std::to_string(msg.height) + " points of " +
+                     std::to_string(msg.point_step) + " bytes need " +
                      std::to_string(std::size_t(msg.point_step) * msg.width * msg.height));
   pcl::PCLPointCloud2 pc2;
   pcl_conversions::toPCL(msg, pc2);

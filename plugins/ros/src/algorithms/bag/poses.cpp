@@ -17,8 +17,8 @@ Eigen::Isometry3d to_isometry(const geometry_msgs::Transform& t) {
   return p;
 }
 
-std::string tf_pose(const tf2::BufferCore& tf, const std::string& world, const std::string& camera, const ros::Time& stamp,
-                    Eigen::Isometry3d& pose) {
+std::string tf_pose(const tf2::BufferCore& tf, const std::string& world, const std::string& camera,
+                    const ros::Time& stamp, Eigen::Isometry3d& pose) {
   try {
     // Camera-to-world: maps points in the camera frame into the world frame.
     pose = to_isometry(tf.lookupTransform(world, camera, stamp).transform);
@@ -31,7 +31,8 @@ std::string tf_pose(const tf2::BufferCore& tf, const std::string& world, const s
 std::string odometry_pose(const std::vector<StampedPose>& odom, double stamp, const Eigen::Isometry3d& mounting,
                           double tolerance, Eigen::Isometry3d& pose) {
   if (odom.empty()) return "no odometry messages";
-  auto hi = std::lower_bound(odom.begin(), odom.end(), stamp, [](const StampedPose& a, double t) { return a.first < t; });
+  auto hi =
+      std::lower_bound(odom.begin(), odom.end(), stamp, [](const StampedPose& a, double t) { return a.first < t; });
   if (hi != odom.end() && hi->first == stamp) {
     pose = hi->second * mounting;
   } else if (hi != odom.begin() && hi != odom.end()) {

@@ -16,8 +16,8 @@ Eigen::Isometry3d to_isometry(const geometry_msgs::Transform& t);
 
 // Camera-to-world from `camera` to `world` at `stamp`, interpolated by tf2. Returns "" and sets
 // `pose`, or returns why not (for a data error).
-std::string tf_pose(const tf2::BufferCore& tf, const std::string& world, const std::string& camera, const ros::Time& stamp,
-                    Eigen::Isometry3d& pose);
+std::string tf_pose(const tf2::BufferCore& tf, const std::string& world, const std::string& camera,
+                    const ros::Time& stamp, Eigen::Isometry3d& pose);
 
 // Odometry sorted by stamp, linearly interpolated (slerp) at `stamp`, times `mounting`; beyond
 // either end the nearest within `tolerance`. Returns "" and sets `pose`, or why not.

@@ -10,28 +10,37 @@ namespace homesight::rosio {
 
 LiveFeed* LiveFeed::current = nullptr;
 
-LiveFeed::LiveFeed(ros::NodeHandle& nh, BagSourceConfig config, std::size_t queue, double pose_timeout, std::string sequence)
-    : config_(std::move(config)), queue_(std::max<std::size_t>(1, queue)), pose_timeout_(pose_timeout), sequence_(std::move(sequence)) {
+LiveFeed::LiveFeed(ros::NodeHandle& nh, BagSourceConfig config, std::size_t queue, double pose_timeout,
+                   std::string sequence)
+    : config_(std::move(config)),
+      queue_(std::max<std::size_t>(1, queue)),
+      pose_timeout_(pose_timeout),
+      sequence_(std::move(sequence)) {
   const BagSourceConfig& c = config_;
   const bool cloud_mode = !c.cloud_topic.empty();
   if (cloud_mode && (!c.color_topic.empty() || !c.depth_topic.empty()))
-    throw config_error("set either cloud_topic (PointCloud2) or color_topic and depth_topic (Images), not both").param("cloud_topic");
+    throw config_error("set either cloud_topic (PointCloud2) or color_topic and depth_topic (Images), not both")
+        .param("cloud_topic");
   if (!cloud_mode && (c.color_topic.empty() || c.depth_topic.empty() || c.info_topic.empty()))
     throw config_error("set cloud_topic, or color_topic, depth_topic and info_topic: the topics to subscribe to")
-        .param(c.color_topic.empty() ? "color_topic" : c.depth_topic.empty() ? "depth_topic" : "info_topic");
+        .param(c.color_topic.empty()   ? "color_topic"
+               : c.depth_topic.empty() ? "depth_topic"
+                                       : "info_topic");
   pose_ = c.pose;
   if (pose_ == "auto") pose_ = !c.odom_topic.empty() ? "odometry" : !c.world_frame.empty() ? "tf" : "none";
-  if (pose_ == "odometry" && c.odom_topic.empty()) throw config_error("pose: odometry needs odom_topic").param("odom_topic");
+  if (pose_ == "odometry" && c.odom_topic.empty())
+    throw config_error("pose: odometry needs odom_topic").param("odom_topic");
   if (pose_ == "tf" && c.world_frame.empty()) throw config_error("pose: tf needs world_frame").param("world_frame");
 
   const std::uint32_t depth = std::uint32_t(std::max<std::size_t>(10, 2 * queue_));
   if (cloud_mode) {
     cloud_sub_ = nh.subscribe(c.cloud_topic, depth, &LiveFeed::on_cloud, this);
     if (!c.info_topic.empty())
-      info_sub_ = nh.subscribe<sensor_msgs::CameraInfo>(c.info_topic, 1, [this](const sensor_msgs::CameraInfoConstPtr& i) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        latest_info_ = i;
-      });
+      info_sub_ =
+          nh.subscribe<sensor_msgs::CameraInfo>(c.info_topic, 1, [this](const sensor_msgs::CameraInfoConstPtr& i) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            latest_info_ = i;
+          });
   } else {
     color_sub_ = nh.subscribe(c.color_topic, depth, &LiveFeed::on_color, this);
     depth_sub_ = nh.subscribe(c.depth_topic, depth, &LiveFeed::on_depth, this);
@@ -72,8 +81,10 @@ void LiveFeed::pair_images() {
     const bool info_ready = !infos_.empty() && infos_.back().stamp() >= t;
     if (!depth_ready || !info_ready) {
       // A colour image whose partners never come must not hold up the ones after it.
-      if (colors_.size() > 2 * queue_ + 8) colors_.pop_front(), ++stats_.received, ++stats_.unpaired;
-      else break;
+      if (colors_.size() > 2 * queue_ + 8)
+        colors_.pop_front(), ++stats_.received, ++stats_.unpaired;
+      else
+        break;
       continue;
     }
     const Received<sensor_msgs::Image>* best = nullptr;
@@ -85,9 +96,10 @@ void LiveFeed::pair_images() {
     for (const auto& i : infos_)
       if (const double dt = std::abs(i.stamp() - t); dt < info_dt) info_dt = dt, info = &i;
     if (!best) {
-      ROS_WARN_STREAM("homesight: colour image at stamp " << stamp_id(c.msg->header.stamp.sec, c.msg->header.stamp.nsec) << " on "
-                      << config_.color_topic << " has no depth image on " << config_.depth_topic << " within sync_tolerance "
-                      << tol << " s; skipped");
+      ROS_WARN_STREAM("homesight: colour image at stamp " << stamp_id(c.msg->header.stamp.sec, c.msg->header.stamp.nsec)
+                                                          << " on " << config_.color_topic << " has no depth image on "
+                                                          << config_.depth_topic << " within sync_tolerance " << tol
+                                                          << " s; skipped");
       ++stats_.received, ++stats_.unpaired;
     } else {
       Pending p;

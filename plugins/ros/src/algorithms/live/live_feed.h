@@ -99,8 +99,8 @@ class LiveFeed {
   LiveStats stats_;
   std::deque<Received<sensor_msgs::Image>> colors_, depths_;  // not yet paired / recent
   std::deque<Received<sensor_msgs::CameraInfo>> infos_;       // recent
-  sensor_msgs::CameraInfoConstPtr latest_info_;  // cloud mode
-  std::vector<StampedPose> odom_;                // sorted by stamp, the last few thousand
+  sensor_msgs::CameraInfoConstPtr latest_info_;               // cloud mode
+  std::vector<StampedPose> odom_;                             // sorted by stamp, the last few thousand
 };
 
 // The ros.live source node: ros.bag's parameters, frames from LiveFeed::current.

@@ -18,12 +18,24 @@ std_msgs::ColorRGBA colour_of(const std::string& key) {
   const double x = 1.0 - std::abs(std::fmod(h, 2.0) - 1.0);
   double r = 0, g = 0, b = 0;
   switch (int(h)) {
-    case 0: r = 1, g = x; break;
-    case 1: r = x, g = 1; break;
-    case 2: g = 1, b = x; break;
-    case 3: g = x, b = 1; break;
-    case 4: r = x, b = 1; break;
-    default: r = 1, b = x; break;
+    case 0:
+      r = 1, g = x;
+      break;
+    case 1:
+      r = x, g = 1;
+      break;
+    case 2:
+      g = 1, b = x;
+      break;
+    case 3:
+      g = x, b = 1;
+      break;
+    case 4:
+      r = x, b = 1;
+      break;
+    default:
+      r = 1, b = x;
+      break;
   }
   std_msgs::ColorRGBA c;
   c.r = float(0.2 + 0.8 * r), c.g = float(0.2 + 0.8 * g), c.b = float(0.2 + 0.8 * b), c.a = 1.0f;
@@ -54,8 +66,8 @@ std::string colour_key(const Detection* d, std::size_t k) {
 
 std::string shown_label(const std::string& label) { return label.empty() ? "unknown" : label; }
 
-visualization_msgs::MarkerArray object_markers(const Frame& frame, const Segments& segments, const Detections* detections,
-                                               const std_msgs::Header& camera) {
+visualization_msgs::MarkerArray object_markers(const Frame& frame, const Segments& segments,
+                                               const Detections* detections, const std_msgs::Header& camera) {
   visualization_msgs::MarkerArray out;
   out.markers.push_back(delete_all(camera, kObjectBoxes));
   for (std::size_t k = 0; k < segments.size(); ++k) {

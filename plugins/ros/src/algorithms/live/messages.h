@@ -28,8 +28,8 @@ std::string shown_label(const std::string& label);
 // TEXT_VIEW_FACING (ns homesight/object_labels, id k: position = the centroid, text = "LABEL
 // SCORE" with the score to 3 decimals). Header: the camera frame at the frame's stamp.
 // Label and score from the detection of segment k when `detections` has one, else unknown 0.
-visualization_msgs::MarkerArray object_markers(const Frame& frame, const Segments& segments, const Detections* detections,
-                                               const std_msgs::Header& camera);
+visualization_msgs::MarkerArray object_markers(const Frame& frame, const Segments& segments,
+                                               const Detections* detections, const std_msgs::Header& camera);
 
 // /homesight/markers: a DELETEALL marker, then per map object a SPHERE (ns homesight/map, id =
 // the object's id, position in the map frame) and a TEXT_VIEW_FACING above it (ns
