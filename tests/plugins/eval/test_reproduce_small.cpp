@@ -122,8 +122,12 @@ TEST_CASE("scripts/reproduce.sh --scale tiny writes every thesis table") {
   CHECK(t63.find("| 13 of 20 | 65 % |") != std::string::npos);
   CHECK(read_file(out + "/summary.md").find("### Beyond the thesis") != std::string::npos);
   auto t42 = lines_of(out + "/table_4_2.csv");
-  REQUIRE(t42.size() == 7);  // ours: geometric and two baselines; the thesis' three MRF rows, not run
+  // Ours: geometric by the in-range measure (beside the thesis), by the strict one, and two
+  // baselines; the thesis' three MRF rows, not run.
+  REQUIRE(t42.size() == 8);
   CHECK(t42[1].rfind("Geometric,", 0) == 0);
+  CHECK(t42[1].find(",paired,") != std::string::npos);
+  CHECK(t42[2].rfind("\"Geometric, strict\",", 0) == 0);
   for (int i = 1; i <= 12; ++i) {
     const std::string tid = "A_" + std::to_string(i);
     auto rows = lines_of(out + "/table_" + tid + ".csv");
