@@ -47,14 +47,6 @@ std::size_t count_inliers_reference(const float* x, const float* y, const float*
   return c;
 }
 
-void add_inliers(const float* x, const float* y, const float* z, std::size_t n, const PlaneF& pl, float threshold,
-                 PlaneAccumulator& sums) {
-  PlaneAccumulator a = sums;  // a local copy the compiler keeps in registers
-  for (std::size_t k = 0; k < n; ++k)
-    if (is_inlier(pl, x[k], y[k], z[k], threshold)) a.add(x[k], y[k], z[k]);
-  sums = a;
-}
-
 void add_inliers_reference(const float* x, const float* y, const float* z, std::size_t n, const PlaneF& pl,
                            float threshold, PlaneAccumulator& sums) {
   for (std::size_t k = 0; k < n; ++k) {

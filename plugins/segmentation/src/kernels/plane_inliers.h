@@ -24,9 +24,15 @@ std::size_t count_inliers(const float* x, const float* y, const float* z, std::s
 std::size_t count_inliers_reference(const float* x, const float* y, const float* z, std::size_t n, const PlaneF& pl,
                                     float threshold);
 
-// Adds the inliers among points [0, n) to `sums`, in order.
-void add_inliers(const float* x, const float* y, const float* z, std::size_t n, const PlaneF& pl, float threshold,
-                 PlaneAccumulator& sums);
+// Adds the inliers among points [0, n) to `sums`, in order. Inline: RANSAC's refit runs it once
+// per plane, and inside ransac_plane the sums stay in registers.
+inline void add_inliers(const float* x, const float* y, const float* z, std::size_t n, const PlaneF& pl,
+                        float threshold, PlaneAccumulator& sums) {
+  PlaneAccumulator a = sums;
+  for (std::size_t k = 0; k < n; ++k)
+    if (is_inlier(pl, x[k], y[k], z[k], threshold)) a.add(x[k], y[k], z[k]);
+  sums = a;
+}
 void add_inliers_reference(const float* x, const float* y, const float* z, std::size_t n, const PlaneF& pl,
                            float threshold, PlaneAccumulator& sums);
 
