@@ -291,7 +291,15 @@ StreamOutcome Executor::execute_pass(const PhasePlan& plan, Instance& source, co
     if (live) return live_sample(i);
     return i < samples.size() ? &samples[i] : nullptr;
   };
-  StreamOutcome outcome = stream_samples(sample_at, threads_, options_.stop, shared.abort, evaluate, complete, enough);
+  // A fit pass whose every target fits on every Nth sample does real work on those alone.
+  std::size_t spacing = 0;
+  for (std::size_t u : plan.fit_targets) {
+    const NodeConfig* cfg = plan.units[u].inst->config;
+    const std::size_t every = cfg && cfg->fit_every > 1 ? std::size_t(cfg->fit_every) : 1;
+    spacing = spacing ? std::min(spacing, every) : every;
+  }
+  StreamOutcome outcome = stream_samples(sample_at, threads_, options_.stop, shared.abort, evaluate, complete, enough,
+                                         std::max<std::size_t>(spacing, 1));
   outcome.completed = ran;  // not those an abort skipped
   bar.finish();
   if (outcome.interrupted) interrupted_ = true;

@@ -1,5 +1,6 @@
 #include "executor/sample_stream.h"
 
+#include <algorithm>
 #include <condition_variable>
 #include <exception>
 #include <map>
@@ -71,7 +72,7 @@ class Reorderer {
 
 StreamOutcome stream_samples(const SampleAtFn& sample_at, std::size_t threads, const std::atomic<bool>* stop,
                              const std::atomic<bool>& abort, const EvaluateFn& evaluate, const CompleteFn& complete,
-                             const std::atomic<bool>* enough) {
+                             const std::atomic<bool>* enough, std::size_t spacing) {
   StreamOutcome outcome;
   if (threads <= 1) {
     SampleResult r;
@@ -91,7 +92,7 @@ StreamOutcome stream_samples(const SampleAtFn& sample_at, std::size_t threads, c
     return outcome;
   }
 
-  Reorderer order(4 * threads, complete);
+  Reorderer order(4 * threads * std::max<std::size_t>(spacing, 1), complete);
   std::atomic<std::size_t> next{0};
   std::atomic<bool> interrupted{false}, exhausted{false};
   std::exception_ptr worker_error;
