@@ -1,4 +1,5 @@
 // The SPRH object size: two farthest-point sweeps bound the diameter (plugins/features/src/algorithms/object_size.h).
+#include <cstring>
 #include <random>
 
 #include "algorithms/object_size.h"
@@ -24,6 +25,20 @@ TEST_CASE("the sweep bound lies between half the diameter and the diameter") {
     const float d = exact_diameter(p), s = object_size(p);
     CHECK(s <= d + 1e-5f);
     CHECK(s >= 0.5f * d);
+  }
+}
+
+TEST_CASE("the coordinate-array sweeps give the generic sweeps' size bit for bit") {
+  std::mt19937 gen(3);
+  std::normal_distribution<float> g(0.0f, 1.0f);
+  for (const Eigen::Index n : {2, 5, 63, 64, 65, 1000, 4099}) {
+    Eigen::Matrix3Xf p(3, n);
+    for (Eigen::Index i = 0; i < n; ++i) p.col(i) = Eigen::Vector3f(g(gen), 0.3f * g(gen), 2.0f * g(gen));
+    // Near-ties of distance too: copies of points.
+    for (Eigen::Index i = 3; i < n; i += 7) p.col(i) = p.col(i / 2);
+    const Eigen::VectorXf x = p.row(0).transpose(), y = p.row(1).transpose(), z = p.row(2).transpose();
+    const float a = object_size(p), b = object_size(x.data(), y.data(), z.data(), std::size_t(n));
+    CHECK(std::memcmp(&a, &b, sizeof a) == 0);
   }
 }
 

@@ -136,3 +136,27 @@ TEST_CASE("hand-computed: perpendicular normals across the line") {
   CHECK(rel->cos_phi[0] == doctest::Approx(0.0));
   CHECK(rel->cos_theta[0] == doctest::Approx(1.0));
 }
+
+TEST_CASE("batched pair sampling equals drawing the pairs one call at a time") {
+  // The reference: the loop SPRH had before the kernel.
+  auto reference = [](Rng& rng, std::uint32_t n, std::size_t count, std::vector<std::uint32_t>& first,
+                      std::vector<std::uint32_t>& second) {
+    for (std::size_t k = 0; k < count; ++k) {
+      first[k] = rng.below(n);
+      second[k] = rng.below(n - 1);
+      second[k] += second[k] >= first[k];
+    }
+  };
+  for (const std::uint32_t n : {2u, 3u, 17u, 1000u, 123457u, 4000000000u})
+    for (const std::size_t count : {std::size_t(1), std::size_t(7), std::size_t(256), std::size_t(10001)}) {
+      INFO("n " << n << ", count " << count);
+      Rng a = Rng::derive(5, n, count), b = a;
+      std::vector<std::uint32_t> f1(count), s1(count), f2(count), s2(count);
+      reference(a, n, count, f1, s1);
+      sample_surflet_pairs(b, n, count, f2.data(), s2.data());
+      CHECK(f1 == f2);
+      CHECK(s1 == s2);
+      CHECK(a.next() == b.next());  // both streams left at the same place
+      for (std::size_t k = 0; k < count; ++k) REQUIRE((f2[k] < n && s2[k] < n && f2[k] != s2[k]));
+    }
+}

@@ -8,6 +8,7 @@
 // distance, so every normalised distance lies in [0, 1].
 #include <Eigen/Core>
 #include <cmath>
+#include <cstddef>
 
 namespace homesight::features {
 
@@ -32,34 +33,9 @@ float object_size(Eigen::Index n, PointAt point) {
 
 // The same sweeps over points given as coordinate arrays (SPRH's surflets), 64 points at a time:
 // a block's squared distances vectorise, and only a block holding a farther point than any so far
-// is searched for it, in order — so the result is the loop's above, bit for bit.
-inline float object_size(const float* x, const float* y, const float* z, std::size_t n) {
-  if (n < 2) return 0.0f;
-  constexpr std::size_t kBlock = 64;
-  auto farthest = [&](std::size_t from, float& squared) {
-    const float fx = x[from], fy = y[from], fz = z[from];
-    std::size_t best = 0;
-    squared = -1.0f;
-    float d[kBlock];
-    for (std::size_t b = 0; b < n; b += kBlock) {
-      const std::size_t m = n - b < kBlock ? n - b : kBlock;
-      float top = -1.0f;
-      for (std::size_t k = 0; k < m; ++k) {
-        const float dx = x[b + k] - fx, dy = y[b + k] - fy, dz = z[b + k] - fz;
-        d[k] = dx * dx + (dy * dy + dz * dz);  // Eigen's squaredNorm order
-        top = d[k] > top ? d[k] : top;
-      }
-      if (!(top > squared)) continue;
-      for (std::size_t k = 0; k < m; ++k)
-        if (d[k] > squared) squared = d[k], best = b + k;
-    }
-    return best;
-  };
-  float squared = 0.0f;
-  const std::size_t a = farthest(0, squared);
-  farthest(a, squared);
-  return std::sqrt(squared);
-}
+// is searched for it, in order — so the result is the loop's above, bit for bit
+// (object_size.cpp).
+float object_size(const float* x, const float* y, const float* z, std::size_t n);
 
 inline float object_size(const Eigen::Matrix3Xf& points) {
   return object_size(points.cols(), [&](Eigen::Index i) { return Eigen::Vector3f(points.col(i)); });

@@ -20,7 +20,7 @@ class Rng {
   }
 
   std::uint64_t next() {
-    state_ += 0x9e3779b97f4a7c15ull;
+    state_ += kGamma;
     return mix(state_);
   }
   // Uniform in [0, n) for n < 2^32 (Lemire's multiply-shift; the bias is below 2^-32 · n).
@@ -30,12 +30,18 @@ class Rng {
   // Uniform in [0, 1).
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
- private:
+  // Output k of the stream (counting from 0) is mix(state() + (k + 1) · kGamma): kernels that
+  // draw many numbers at once compute them so, then skip() the stream past them.
+  static constexpr std::uint64_t kGamma = 0x9e3779b97f4a7c15ull;
+  std::uint64_t state() const { return state_; }
+  void skip(std::uint64_t count) { state_ += count * kGamma; }
   static std::uint64_t mix(std::uint64_t z) {
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
     return z ^ (z >> 31);
   }
+
+ private:
   std::uint64_t state_;
 };
 

@@ -2,13 +2,20 @@
 
 #include "algorithms/surface.h"
 
+#include <cstdint>
+
 namespace homesight::features {
 
 void Surflets::allocate(std::size_t capacity, std::vector<float>& storage) {
-  if (storage.size() < 6 * capacity) storage.resize(6 * capacity);
+  // Three coordinate arrays, then the records from a 64-byte boundary (a record never straddles
+  // two cache lines).
+  constexpr std::size_t kAlign = 64 / sizeof(float);
+  const std::size_t size = 3 * capacity + kAlign + kRecord * capacity;
+  if (storage.size() < size) storage.resize(size);
   float* p = storage.data();
-  x_ = p, y_ = p + capacity, z_ = p + 2 * capacity, nx_ = p + 3 * capacity, ny_ = p + 4 * capacity,
-  nz_ = p + 5 * capacity;
+  x_ = p, y_ = p + capacity, z_ = p + 2 * capacity;
+  const auto after = reinterpret_cast<std::uintptr_t>(p + 3 * capacity);
+  records_ = reinterpret_cast<float*>((after + 63) & ~std::uintptr_t(63));
 }
 
 Surflets::Surflets(const SegmentView& s, double normal_radius, std::vector<float>& storage) {

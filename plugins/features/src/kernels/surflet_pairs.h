@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "algorithms/rng.h"
+
 namespace homesight::features {
 
 // A batch of surflet pairs: point and unit normal of the first (p1, n1) and second (p2, n2)
@@ -37,5 +39,12 @@ struct SurfletRelations {
 // or the normal lies along the line. Sums run a0 + (a1 + a2), as Eigen's dot and norm of a
 // 3-vector do. The first `count` pairs of the batch.
 void relate_surflet_pairs(const SurfletPairBatch& in, std::size_t count, const SurfletRelations& out);
+
+// SPRH's random pairs (thesis §5.3.4): pair k joins surflet first[k] = rng.below(n) and a
+// different one, second[k] = rng.below(n − 1) skipping first[k], drawn in that order (the
+// scalar reference in tests/plugins/features/test_surflet_pairs.cpp). The stream's outputs are
+// computed from their position in it (Rng::state), not one after the other, so the pairs
+// vectorise; `rng` is left where those calls would leave it. n ≥ 2.
+void sample_surflet_pairs(Rng& rng, std::uint32_t n, std::size_t count, std::uint32_t* first, std::uint32_t* second);
 
 }  // namespace homesight::features

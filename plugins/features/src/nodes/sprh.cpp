@@ -79,11 +79,7 @@ class Sprh : public FeatureNode {
     if (scratch.pairs.size() < 2 * P) scratch.pairs.resize(2 * P);
     std::uint32_t *first = scratch.pairs.data(), *second = first + P;
     Rng rng = Rng::derive(seed_, s.sample_index, s.segment_index);
-    for (std::size_t k = 0; k < P; ++k) {
-      first[k] = rng.below(n);
-      second[k] = rng.below(n - 1);
-      second[k] += second[k] >= first[k];
-    }
+    sample_surflet_pairs(rng, n, P, first, second);
     if (scratch.relations.size() < 4 * P) scratch.relations.resize(4 * P), scratch.ok.resize(P);
     float* r = scratch.relations.data();
     const SurfletRelations rel{r, r + P, r + 2 * P, r + 3 * P, scratch.ok.data()};
@@ -101,7 +97,8 @@ class Sprh : public FeatureNode {
       normalise_l1(h.bins);
       return h;
     }
-    // The pairs that have a relation, binned in order.
+    // The pairs that have a relation, binned in order. Every pair's row is written, the next
+    // one over it unless the pair has a relation: no branch to mispredict on the few without.
     HistogramSpreading::Positions pos(static_cast<Eigen::Index>(kBatch), 4);
     const BinGrid grid{h.layout, {true, false, false, false}};
     const float alpha_scale = static_cast<float>(A) / (2.0f * kPi), cos_scale = 0.5f * static_cast<float>(A),
@@ -110,12 +107,12 @@ class Sprh : public FeatureNode {
       const std::size_t end = std::min(P, b + kBatch);
       Eigen::Index rows = 0;
       for (std::size_t k = b; k < end; ++k) {
-        if (!rel.ok[k]) continue;
-        pos(rows, 0) = (rel.alpha[k] + kPi) * alpha_scale;
-        pos(rows, 1) = (rel.cos_phi[k] + 1.0f) * cos_scale;
-        pos(rows, 2) = (rel.cos_theta[k] + 1.0f) * cos_scale;
-        pos(rows, 3) = rel.distance[k] * d_scale;
-        ++rows;
+        float* row = pos.data() + 4 * rows;
+        row[0] = (rel.alpha[k] + kPi) * alpha_scale;
+        row[1] = (rel.cos_phi[k] + 1.0f) * cos_scale;
+        row[2] = (rel.cos_theta[k] + 1.0f) * cos_scale;
+        row[3] = rel.distance[k] * d_scale;
+        rows += rel.ok[k];
       }
       if (rows > 0) spreading().accumulate(grid, pos.topRows(rows), Eigen::VectorXf(), h.bins);
     }
