@@ -1,4 +1,7 @@
 // Histogram spreading (thesis §2.4.2): the components and their use by a feature.
+#include <limits>
+#include <random>
+
 #include "feature_fixtures.h"
 #include "homesight/components/spreading.h"
 
@@ -38,6 +41,31 @@ TEST_CASE("the §2.4.2 example: 1.25 in [0, 3) with width-1 bins adds 0.75, 1, 0
   CHECK(plain[0] == 0.0f);
   CHECK(plain[1] == 1.0f);
   CHECK(plain[2] == 0.0f);
+}
+
+TEST_CASE("4-D samples, binned four coordinates at once, fall where the per-coordinate loop puts them") {
+  // The same samples on a 5-D grid with a one-bin last dimension take the general loop (one
+  // coordinate at a time) and index the same bins; out-of-range, NaN and infinite coordinates
+  // among them.
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<float> u(-1.0f, 7.0f);
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  const int rows = 3000;
+  HistogramSpreading::Positions four(rows, 4), five(rows, 5);
+  Eigen::VectorXf weights(rows);
+  for (int i = 0; i < rows; ++i) {
+    for (int d = 0; d < 4; ++d) four(i, d) = u(gen);
+    if (i % 17 == 0) four(i, i % 4) = nan;
+    if (i % 23 == 0) four(i, (i + 1) % 4) = i % 2 ? inf : -inf;
+    if (i % 29 == 0) four(i, (i + 2) % 4) = 6.0f;  // the upper end of the range
+    five.row(i) << four.row(i), 0.5f;
+    weights[i] = 0.25f + static_cast<float>(i % 5);
+  }
+  const BinGrid grid4{{6, 5, 5, 6}, {true, false, false, false}}, grid5{{6, 5, 5, 6, 1}, {}};
+  const Eigen::VectorXf a = spread("none", grid4, four), b = spread("none", grid5, five);
+  CHECK(a == b);
+  CHECK(a.sum() > 0.5f * rows);
+  CHECK(spread("none", grid4, four, weights) == spread("none", grid5, five, weights));
 }
 
 TEST_CASE("linear spreading adds 2^dim per sample, edges and circular dimensions included") {

@@ -23,7 +23,17 @@ Surflets::Surflets(const SegmentView& s, double normal_radius, std::vector<float
     const auto& points = *s.frame.cloud;
     const auto& normals = *s.normals->normals;
     allocate(s.points.size(), storage);
-    for (int i : s.points) {
+    // The normals and points are asked for a few points ahead, as FeatureNode::view does: a
+    // segment's rows lie apart in the frame, which the hardware prefetcher does not follow.
+    const int* idx = s.points.data();
+    const std::size_t count = s.points.size();
+    constexpr std::size_t kAhead = 16;
+    for (std::size_t k = 0; k < count; ++k) {
+      if (k + kAhead < count) {
+        __builtin_prefetch(&normals[static_cast<std::size_t>(idx[k + kAhead])]);
+        __builtin_prefetch(&points[static_cast<std::size_t>(idx[k + kAhead])]);
+      }
+      const int i = idx[k];
       const pcl::Normal& nn = normals[static_cast<std::size_t>(i)];
       if (!SurfacePoints::usable(nn)) continue;
       put(n_++, points[static_cast<std::size_t>(i)].getVector3fMap(), SurfacePoints::unit_normal(nn));

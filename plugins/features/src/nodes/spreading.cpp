@@ -45,6 +45,13 @@ inline int bin_of(float x, int n) {
   x = x < top ? x : top;
   return static_cast<int>(x);
 }
+// The same for the four coordinates of a sample at once: lane d is bin_of(x[d], top[d] + 1).
+inline kernels::Int4 bin_of(kernels::Float4 x, kernels::Float4 top) {
+  const kernels::Float4 zero = {0.0f, 0.0f, 0.0f, 0.0f};
+  x = kernels::select(x > zero, x, zero);
+  x = kernels::select(x < top, x, top);
+  return __builtin_convertvector(x, kernels::Int4);
+}
 
 // Each sample adds its weight to the one bin it falls in. The features call this for every
 // point or pair (hundreds of thousands a frame), so the common grids of 1 to 4 dimensions have a
@@ -91,6 +98,21 @@ class NoSpreading : public HistogramSpreading {
     const Eigen::Index row_step = pos.outerStride(), rows = pos.rows();
     const float* weight = w.size() ? w.data() : nullptr;
     float* out = bins.data();
+    if constexpr (Dims == 4) {
+      // A sample's four coordinates side by side (SPRH's pairs, 10,000 a segment): one vector
+      // each for the finite test and the bins.
+      if (row_step == 4) {
+        const kernels::Float4 top = {float(n[0] - 1), float(n[1] - 1), float(n[2] - 1), float(n[3] - 1)};
+        const kernels::Int4 steps = {step[0], step[1], step[2], step[3]};
+        for (Eigen::Index i = 0; i < rows; ++i, row += 4) {
+          const kernels::Float4 x = kernels::load4(row);
+          const kernels::Int4 finite = kernels::finite(x), b = bin_of(x, top) * steps;
+          if (finite[0] & finite[1] & finite[2] & finite[3])
+            out[b[0] + b[1] + b[2] + b[3]] += weight ? weight[i] : 1.0f;
+        }
+        return;
+      }
+    }
     for (Eigen::Index i = 0; i < rows; ++i, row += row_step) {
       int idx = 0;
       bool finite = true;

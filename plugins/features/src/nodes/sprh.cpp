@@ -9,6 +9,7 @@
 #include "algorithms/rng.h"
 #include "algorithms/surface.h"
 #include "algorithms/surflets.h"
+#include "homesight/kernels/simd.h"
 #include "homesight/registry.h"
 #include "kernels/surflet_pairs.h"
 #include "nodes/feature_node.h"
@@ -99,19 +100,19 @@ class Sprh : public FeatureNode {
     }
     // The pairs that have a relation, binned in order. Every pair's row is written, the next
     // one over it unless the pair has a relation: no branch to mispredict on the few without.
+    // A row is (α + π, cos φ + 1, cos θ + 1, d + 0) times the bins per unit of each, one vector
+    // operation each (d ≥ 0, so d + 0 is d).
     HistogramSpreading::Positions pos(static_cast<Eigen::Index>(kBatch), 4);
     const BinGrid grid{h.layout, {true, false, false, false}};
     const float alpha_scale = static_cast<float>(A) / (2.0f * kPi), cos_scale = 0.5f * static_cast<float>(A),
                 d_scale = static_cast<float>(D) / size;
+    const kernels::Float4 offset = {kPi, 1.0f, 1.0f, 0.0f}, scale = {alpha_scale, cos_scale, cos_scale, d_scale};
     for (std::size_t b = 0; b < P; b += kBatch) {
       const std::size_t end = std::min(P, b + kBatch);
       Eigen::Index rows = 0;
       for (std::size_t k = b; k < end; ++k) {
-        float* row = pos.data() + 4 * rows;
-        row[0] = (rel.alpha[k] + kPi) * alpha_scale;
-        row[1] = (rel.cos_phi[k] + 1.0f) * cos_scale;
-        row[2] = (rel.cos_theta[k] + 1.0f) * cos_scale;
-        row[3] = rel.distance[k] * d_scale;
+        const kernels::Float4 r = {rel.alpha[k], rel.cos_phi[k], rel.cos_theta[k], rel.distance[k]};
+        kernels::store4(pos.data() + 4 * rows, (r + offset) * scale);
         rows += rel.ok[k];
       }
       if (rows > 0) spreading().accumulate(grid, pos.topRows(rows), Eigen::VectorXf(), h.bins);
