@@ -1,8 +1,8 @@
 #include "algorithms/surflets.h"
 
-#include "algorithms/surface.h"
-
 #include <cstdint>
+
+#include "algorithms/surface.h"
 
 namespace homesight::features {
 
