@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -32,10 +33,19 @@ constexpr int kTile = 16;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // Per-frame ray set-up of one primitive: its local ray is o + t·(M·(xn, yn, 1)).
+// lo and hi are a box's slab bounds relative to the origin, the terms of intersect_box's
+// (-h - o) and (h - o), computed once a frame.
 struct PrimRay {
   Mat3 M;
   Vec3 o;
+  Vec3 lo, hi;
 };
+
+// Eight pixels of a row side by side (two SSE registers on the baseline, one AVX register in
+// the AVX2 clone): lane by lane IEEE, in the scalar code's order, so every lane has its bits.
+typedef float Float8 __attribute__((vector_size(32)));
+typedef std::int32_t Int8 __attribute__((vector_size(32)));
+constexpr int kLanes = 8;
 
 // What pass 1 leaves per pixel.
 struct Scratch {
@@ -49,6 +59,7 @@ struct Scratch {
   std::vector<std::uint8_t> shadowed;  // projector shadow mask
   std::vector<PrimRay> rays;
   std::vector<Candidate> cands;
+  std::vector<float> xn;             // (u - cx) / fx per column, and a lane group's worth of padding
   double irradiance[3] = {0, 0, 0};  // summed over the surface pixels, for white balance
 };
 
@@ -76,6 +87,7 @@ void setup_rays(const Scene& scene, const Mat3& Rc, const Vec3& oc, std::vector<
         r.o[k] /= p.size[k];
       }
     }
+    for (int k = 0; k < 3; ++k) r.lo[k] = -p.size[k] - r.o[k], r.hi[k] = p.size[k] - r.o[k];
   }
 }
 
@@ -193,7 +205,34 @@ Shading shade(const Scene& scene, const SensorModel& sensor, const Primitive& pr
   return out;
 }
 
-// Pass 1: nearest hit per pixel, tile by tile (frustum-culled BVH candidates, nearest first).
+// Box slab tests of eight rays at once, intersect_box's operations lane by lane: a lane whose
+// slabs cross at any axis misses (t0 only grows and t1 only shrinks, so that is the scalar
+// code's early return). t is the hit, or -1 in the lanes that miss (by reference: a vector
+// return value would be ABI-dependent on the baseline).
+inline __attribute__((always_inline)) void intersect_box8(const PrimRay& r, const Float8 (&d)[3], float tmin,
+                                                          const Float8& tmax, Float8& t) {
+  Float8 t0 = tmin - Float8{}, t1 = tmax;
+  Int8 miss = {};
+  for (int i = 0; i < 3; ++i) {
+    const Float8 inv = 1.0f / d[i];
+    const Float8 a = r.lo[i] * inv, b = r.hi[i] * inv;
+    const Int8 swap = a > b;
+    const Float8 lo = Float8((Int8(b) & swap) | (Int8(a) & ~swap));
+    const Float8 hi = Float8((Int8(a) & swap) | (Int8(b) & ~swap));
+    const Int8 up = lo > t0, down = hi < t1;
+    t0 = Float8((Int8(lo) & up) | (Int8(t0) & ~up));
+    t1 = Float8((Int8(hi) & down) | (Int8(t1) & ~down));
+    miss |= t0 > t1;
+  }
+  const Int8 hit = ~miss & (t0 > tmin);
+  const Float8 none = -1.0f - Float8{};
+  t = Float8((Int8(t0) & hit) | (Int8(none) & ~hit));
+}
+
+// Pass 1: nearest hit per pixel, tile by tile (frustum-culled BVH candidates, nearest first),
+// eight pixels of a tile row at a time: each lane tests the candidates the scalar loop would
+// (a lane stops at the first candidate beyond its best hit, as the scalar loop breaks), boxes
+// eight lanes at once, other shapes lane by lane; then each pixel is shaded in turn.
 template <bool kShade>
 void trace(const Scene& scene, const Mat3& Rc, const Vec3& oc, const Intrinsics& K, const SensorModel* sensor,
            float z_far, Scratch& s) {
@@ -201,6 +240,31 @@ void trace(const Scene& scene, const Mat3& Rc, const Vec3& oc, const Intrinsics&
   setup_rays(scene, Rc, oc, s.rays);
   const float fx = static_cast<float>(K.fx), fy = static_cast<float>(K.fy);
   const float cx = static_cast<float>(K.cx), cy = static_cast<float>(K.cy);
+  s.xn.resize(static_cast<std::size_t>(W) + kLanes);
+  for (int u = 0; u < W; ++u) s.xn[u] = (u - cx) / fx;
+  // Summed here, not in Scratch, so the sums stay in registers (the same additions in the same order).
+  double e0 = 0.0, e1 = 0.0, e2 = 0.0;
+  // A pixel's shading, from its ray (xn, yn, 1) of length dn and nearest hit (best, bi).
+  auto shade_pixel = [&](int idx, float xn, float yn, float dn, float best, int bi) {
+    float* rad = &s.radiance[3 * idx];
+    if (bi < 0) {
+      rad[0] = scene.background[0], rad[1] = scene.background[1], rad[2] = scene.background[2];
+      s.pdrop[idx] = 1.0f;
+      return;
+    }
+    const Vec3 dc(xn, yn, 1.0f);
+    const Primitive& p = scene.prims[bi];
+    const PrimRay& r = s.rays[bi];
+    Vec3 local = r.o + best * (r.M * dc);
+    if (p.shape == Shape::Ellipsoid) local = local.cwiseProduct(p.size);
+    const Vec3 dw = Rc * dc;
+    const Vec3 world = oc + best * dw;
+    const Vec3 normal = p.R * local_normal(p.shape, p.size, local);
+    const Shading sh = shade(scene, *sensor, p, local, world, normal, -dw / dn, best, z_far);
+    rad[0] = sh.radiance[0], rad[1] = sh.radiance[1], rad[2] = sh.radiance[2];
+    e0 += sh.irradiance[0], e1 += sh.irradiance[1], e2 += sh.irradiance[2];
+    s.pdrop[idx] = sh.pdrop;
+  };
   for (int ty = 0; ty < H; ty += kTile) {
     for (int tx = 0; tx < W; tx += kTile) {
       const int u1 = std::min(W, tx + kTile), v1 = std::min(H, ty + kTile);
@@ -209,47 +273,54 @@ void trace(const Scene& scene, const Mat3& Rc, const Vec3& oc, const Intrinsics&
       scene.bvh().query(f, s.cands);
       for (int v = ty; v < v1; ++v) {
         const float yn = (v - cy) / fy;
-        for (int u = tx; u < u1; ++u) {
-          const float xn = (u - cx) / fx;
-          const Vec3 dc(xn, yn, 1.0f);
-          const float dn = std::sqrt(xn * xn + yn * yn + 1.0f);
-          float best = kInf;
-          int bi = -1;
+        const float yy = yn * yn;
+        for (int u0 = tx; u0 < u1; u0 += kLanes) {
+          const int lanes = std::min(kLanes, u1 - u0);
+          Float8 xn;
+          std::memcpy(&xn, &s.xn[u0], sizeof xn);
+          Float8 dn = xn * xn + yy + 1.0f;
+          for (int l = 0; l < kLanes; ++l) dn[l] = std::sqrt(dn[l]);
+          Float8 best = kInf - Float8{};
+          Int8 bi = -1 - Int8{};
+          Int8 live = {};
+          for (int l = 0; l < lanes; ++l) live[l] = -1;
           for (const Candidate& c : s.cands) {
-            if (c.near > best * dn) break;  // every later candidate is farther still
+            live &= ~(c.near > best * dn);  // every later candidate is farther still
+            std::uint64_t w[4];
+            std::memcpy(w, &live, sizeof w);
+            if (!(w[0] | w[1] | w[2] | w[3])) break;
             const PrimRay& r = s.rays[c.prim];
             const Primitive& p = scene.prims[c.prim];
-            const Vec3 dl = r.M * dc;
-            const float t = intersect_local(p.shape, p.size, r.o, dl, 1e-4f, best);
-            if (t > 0.0f && t < best) best = t, bi = c.prim;
-          }
-          const int idx = v * W + u;
-          s.z[idx] = best;
-          s.prim[idx] = bi;
-          if constexpr (kShade) {
-            float* rad = &s.radiance[3 * idx];
-            if (bi < 0) {
-              rad[0] = scene.background[0], rad[1] = scene.background[1], rad[2] = scene.background[2];
-              s.pdrop[idx] = 1.0f;
-              continue;
+            Float8 t;
+            if (p.shape == Shape::Box) {
+              // (M·(xn, yn, 1))_k as Eigen sums it: M(k,0)·xn + (M(k,1)·yn + M(k,2)).
+              const Float8 d[3] = {r.M(0, 0) * xn + (r.M(0, 1) * yn + r.M(0, 2)),
+                                   r.M(1, 0) * xn + (r.M(1, 1) * yn + r.M(1, 2)),
+                                   r.M(2, 0) * xn + (r.M(2, 1) * yn + r.M(2, 2))};
+              intersect_box8(r, d, 1e-4f, best, t);
+            } else {
+              t = -1.0f - Float8{};
+              for (int l = 0; l < lanes; ++l) {
+                if (!live[l]) continue;
+                const Vec3 dl = r.M * Vec3(xn[l], yn, 1.0f);
+                t[l] = intersect_local(p.shape, p.size, r.o, dl, 1e-4f, best[l]);
+              }
             }
-            const Primitive& p = scene.prims[bi];
-            const PrimRay& r = s.rays[bi];
-            Vec3 local = r.o + best * (r.M * dc);
-            if (p.shape == Shape::Ellipsoid) local = local.cwiseProduct(p.size);
-            const Vec3 dw = Rc * dc;
-            const Vec3 world = oc + best * dw;
-            const Vec3 normal = p.R * local_normal(p.shape, p.size, local);
-            const Shading sh = shade(scene, *sensor, p, local, world, normal, -dw / dn, best, z_far);
-            rad[0] = sh.radiance[0], rad[1] = sh.radiance[1], rad[2] = sh.radiance[2];
-            s.irradiance[0] += sh.irradiance[0], s.irradiance[1] += sh.irradiance[1],
-                s.irradiance[2] += sh.irradiance[2];
-            s.pdrop[idx] = sh.pdrop;
+            const Int8 closer = live & (t > 0.0f) & (t < best);
+            best = Float8((Int8(t) & closer) | (Int8(best) & ~closer));
+            bi = (c.prim & closer) | (bi & ~closer);
+          }
+          for (int l = 0; l < lanes; ++l) {
+            const int idx = v * W + u0 + l;
+            s.z[idx] = best[l];
+            s.prim[idx] = bi[l];
+            if constexpr (kShade) shade_pixel(idx, xn[l], yn, dn[l], best[l], bi[l]);
           }
         }
       }
     }
   }
+  s.irradiance[0] = e0, s.irradiance[1] = e1, s.irradiance[2] = e2;
 }
 
 // Pass 1 with shading, for AVX2 and for the baseline (kernels/simd.h): most of its time is the
@@ -319,7 +390,6 @@ void render_frame(const Scene& scene, const Eigen::Isometry3d& camera_to_map, co
   const Vec3 oc = camera_to_map.translation().cast<float>();
 
   // ---- Pass 1: geometry and shading.
-  s.irradiance[0] = s.irradiance[1] = s.irradiance[2] = 0.0;
   const float z_far = beyond_range_depth(sensor);
   trace_shaded(scene, Rc, oc, K, sensor, z_far, s);
 
