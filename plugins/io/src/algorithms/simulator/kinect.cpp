@@ -59,8 +59,9 @@ struct Scratch {
   std::vector<std::uint8_t> shadowed;  // projector shadow mask
   std::vector<PrimRay> rays;
   std::vector<Candidate> cands;
-  std::vector<float> xn;             // (u - cx) / fx per column, and a lane group's worth of padding
-  double irradiance[3] = {0, 0, 0};  // summed over the surface pixels, for white balance
+  std::vector<std::uint64_t> h1, h2, h3;  // a row's random streams
+  std::vector<float> xn;                  // (u - cx) / fx per column, and a lane group's worth of padding
+  double irradiance[3] = {0, 0, 0};       // summed over the surface pixels, for white balance
 };
 
 // Not inlined: with the thread_local's address in hand GCC rematerialised it in the pixel
@@ -350,6 +351,34 @@ inline std::uint64_t pixel_key(std::uint64_t seed, int idx) {
 }
 inline std::uint64_t stream(std::uint64_t key, std::uint64_t s) { return mix64(key + s * 0xd1b54a32d192ed03ULL); }
 
+// Streams 1 and 2 (depth noise, dropout) and stream 3 (colour noise) of a row's pixels idx0 ..
+// idx0 + n - 1, in loops GCC vectorises with AVX-512's 64-bit multiplies, eight pixels an
+// instruction (integers: the same bits). Without AVX-512DQ the passes hash pixel by pixel: a
+// 64-bit multiply built from 32-bit ones (AVX2) is slower than the scalar one.
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("arch=x86-64-v4"))) HOMESIGHT_KERNEL void depth_streams(std::uint64_t seed, int idx0, int n,
+                                                                              std::uint64_t* __restrict h1,
+                                                                              std::uint64_t* __restrict h2) {
+  for (int i = 0; i < n; ++i) {
+    const std::uint64_t key = pixel_key(seed, idx0 + i);
+    h1[i] = stream(key, 1);
+    h2[i] = stream(key, 2);
+  }
+}
+__attribute__((target("arch=x86-64-v4"))) HOMESIGHT_KERNEL void colour_streams(std::uint64_t seed, int idx0, int n,
+                                                                               std::uint64_t* __restrict h3) {
+  for (int i = 0; i < n; ++i) h3[i] = stream(pixel_key(seed, idx0 + i), 3);
+}
+bool wide_hashes() {
+  static const bool wide = __builtin_cpu_supports("avx512dq");
+  return wide;
+}
+#else
+void depth_streams(std::uint64_t, int, int, std::uint64_t*, std::uint64_t*) {}
+void colour_streams(std::uint64_t, int, int, std::uint64_t*) {}
+bool wide_hashes() { return false; }
+#endif
+
 // CDF of A + B with A ~ U(0, a), B ~ U(0, b), a >= b: maps the blended dropout noise back to ~U(0, 1).
 inline float trapezoid_cdf(float x, float a, float b) {
   if (x <= 0.0f) return 0.0f;
@@ -357,6 +386,104 @@ inline float trapezoid_cdf(float x, float a, float b) {
   if (x < a) return (x - 0.5f * b) / a;
   if (x < a + b) return 1.0f - (a + b - x) * (a + b - x) / (2 * a * b);
   return 1.0f;
+}
+
+// Pass 2's per-pixel depth model (axial noise, quantisation, edge and dropout holes), for AVX2
+// and the baseline as pass 1 (no FMA: the same bits).
+HOMESIGHT_AVX2_CLONES void depth_pass(const SensorModel& sensor, int W, int H, std::uint64_t seed, float z_far, int gw,
+                                      Scratch& s) {
+  constexpr int kCell = 5;
+  const float fb = static_cast<float>(sensor.disparity_focal * sensor.baseline);
+  const float q = static_cast<float>(sensor.subpixel);
+  const float sigma_d = static_cast<float>(sensor.noise_coefficient) * fb;
+  const float sigma_g = sensor.quantise ? std::sqrt(std::max(0.0f, sigma_d * sigma_d - q * q / 12.0f)) : sigma_d;
+  const float zmin = static_cast<float>(sensor.min_depth), zmax = static_cast<float>(sensor.max_depth);
+  const float edge_thr = static_cast<float>(sensor.edge_threshold);
+  const float edge_p = static_cast<float>(sensor.edge_dropout);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const bool wide = wide_hashes();
+  s.h1.resize(W), s.h2.resize(W);
+  const std::uint8_t* shadowed = s.shadowed.data();
+  for (int v = 0; v < H; ++v) {
+    if (wide) depth_streams(seed, v * W, W, s.h1.data(), s.h2.data());
+    for (int u = 0; u < W; ++u) {
+      const int idx = v * W + u;
+      const float z = s.z[idx];
+      s.znoisy[idx] = nan;
+      if (s.prim[idx] < 0 || shadowed[idx] || z > z_far) continue;
+      std::uint64_t key = 0;
+      if (!wide) key = pixel_key(seed, idx);
+      const std::uint64_t h2 = wide ? s.h2[u] : stream(key, 2);
+      // Discontinuity: a 4-neighbour more than edge_thr·z away (or a miss).
+      bool edge = false;
+      if (u > 0) edge |= std::abs(s.z[idx - 1] - z) > edge_thr * z;
+      if (u + 1 < W) edge |= std::abs(s.z[idx + 1] - z) > edge_thr * z;
+      if (v > 0) edge |= std::abs(s.z[idx - W] - z) > edge_thr * z;
+      if (v + 1 < H) edge |= std::abs(s.z[idx + W] - z) > edge_thr * z;
+      if (edge && unit_float(h2 << 24) < edge_p) continue;
+      const float p = s.pdrop[idx];
+      if (p > 0.0f) {
+        const float gx = static_cast<float>(u) / kCell, gy = static_cast<float>(v) / kCell;
+        const int ix = static_cast<int>(gx), iy = static_cast<int>(gy);
+        const float ax = gx - ix, ay = gy - iy;
+        const float* f0 = &s.field[iy * gw + ix];
+        const float* f1 = f0 + gw;
+        const float coarse = (f0[0] * (1 - ax) + f0[1] * ax) * (1 - ay) + (f1[0] * (1 - ax) + f1[1] * ax) * ay;
+        const float r = trapezoid_cdf(0.6f * coarse + 0.4f * unit_float(h2), 0.6f, 0.4f);
+        if (r < p) continue;
+      }
+      // Axial noise in disparity space, then quantisation to 1/8 pixel.
+      float d = fb / z + sigma_g * gauss_from_hash(wide ? s.h1[u] : stream(key, 1));
+      if (sensor.quantise) d = std::round(d / q) * q;
+      if (d <= 0.0f) continue;
+      const float zm = fb / d;
+      if (zm < zmin || zm > zmax) continue;
+      s.znoisy[idx] = zm;
+    }
+  }
+}
+
+// Pass 3's colour and cloud output, for AVX2 and the baseline as pass 1 (no FMA: the same bits).
+HOMESIGHT_AVX2_CLONES void colour_pass(const Scene& scene, const Intrinsics& K, std::uint64_t seed, float gain,
+                                       const float (&balance)[3], float cn, const ToneTable& tone, Scratch& s,
+                                       Frame::Cloud& cloud, Frame& out) {
+  const int W = K.width, H = K.height;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float icx = static_cast<float>(K.cx), icy = static_cast<float>(K.cy);
+  const float ifx = 1.0f / static_cast<float>(K.fx), ify = 1.0f / static_cast<float>(K.fy);
+  const bool wide = wide_hashes();
+  s.h3.resize(W);
+  for (int v = 0; v < H; ++v) {
+    if (wide) colour_streams(seed, v * W, W, s.h3.data());
+    for (int u = 0; u < W; ++u) {
+      const std::size_t idx = static_cast<std::size_t>(v) * W + u;
+      pcl::PointXYZRGBA& pt = cloud.points.emplace_back();
+      const float z = s.znoisy[idx];
+      if (std::isnan(z)) {
+        pt.x = pt.y = pt.z = nan;
+      } else {
+        pt.x = (u - icx) * ifx * z;
+        pt.y = (v - icy) * ify * z;
+        pt.z = z;
+      }
+      const std::uint64_t h3 = wide ? s.h3[u] : stream(pixel_key(seed, static_cast<int>(idx)), 3);
+      std::uint8_t rgb[3];
+      for (int c = 0; c < 3; ++c) {
+        const std::uint64_t bits = h3 >> (20 * c);
+        const float tri =
+            (static_cast<float>(bits & 0x3ff) + static_cast<float>((bits >> 10) & 0x3ff)) * (1.0f / 1024.0f) -
+            1.0f;  // triangular on (-1, 1), std 1/sqrt(6)
+        const float val = tone(gain * (balance[c] * s.radiance[3 * idx + c])) + cn * tri;
+        rgb[c] = static_cast<std::uint8_t>(std::clamp(val, 0.0f, 255.0f) + 0.5f);
+      }
+      pt.r = rgb[0], pt.g = rgb[1], pt.b = rgb[2], pt.a = 255;
+      const int prim = s.prim[idx];
+      if (prim >= 0) {
+        out.instance_labels[idx] = scene.prims[prim].instance;
+        if (!std::isnan(z)) out.class_labels[idx] = scene.prims[prim].pixel_class;
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -422,49 +549,9 @@ void render_frame(const Scene& scene, const Eigen::Isometry3d& camera_to_map, co
     }
   }
 
-  const float fb = static_cast<float>(sensor.disparity_focal * sensor.baseline);
-  const float q = static_cast<float>(sensor.subpixel);
-  const float sigma_d = static_cast<float>(sensor.noise_coefficient) * fb;
-  const float sigma_g = sensor.quantise ? std::sqrt(std::max(0.0f, sigma_d * sigma_d - q * q / 12.0f)) : sigma_d;
-  const float zmin = static_cast<float>(sensor.min_depth), zmax = static_cast<float>(sensor.max_depth);
+  depth_pass(sensor, W, H, seed, z_far, gw, s);
   const float edge_thr = static_cast<float>(sensor.edge_threshold);
-  const float edge_p = static_cast<float>(sensor.edge_dropout);
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      const int idx = v * W + u;
-      const float z = s.z[idx];
-      s.znoisy[idx] = nan;
-      if (s.prim[idx] < 0 || shadowed[idx] || z > z_far) continue;
-      const std::uint64_t key = pixel_key(seed, idx);
-      const std::uint64_t h2 = stream(key, 2);
-      // Discontinuity: a 4-neighbour more than edge_thr·z away (or a miss).
-      bool edge = false;
-      if (u > 0) edge |= std::abs(s.z[idx - 1] - z) > edge_thr * z;
-      if (u + 1 < W) edge |= std::abs(s.z[idx + 1] - z) > edge_thr * z;
-      if (v > 0) edge |= std::abs(s.z[idx - W] - z) > edge_thr * z;
-      if (v + 1 < H) edge |= std::abs(s.z[idx + W] - z) > edge_thr * z;
-      if (edge && unit_float(h2 << 24) < edge_p) continue;
-      const float p = s.pdrop[idx];
-      if (p > 0.0f) {
-        const float gx = static_cast<float>(u) / kCell, gy = static_cast<float>(v) / kCell;
-        const int ix = static_cast<int>(gx), iy = static_cast<int>(gy);
-        const float ax = gx - ix, ay = gy - iy;
-        const float* f0 = &s.field[iy * gw + ix];
-        const float* f1 = f0 + gw;
-        const float coarse = (f0[0] * (1 - ax) + f0[1] * ax) * (1 - ay) + (f1[0] * (1 - ax) + f1[1] * ax) * ay;
-        const float r = trapezoid_cdf(0.6f * coarse + 0.4f * unit_float(h2), 0.6f, 0.4f);
-        if (r < p) continue;
-      }
-      // Axial noise in disparity space, then quantisation to 1/8 pixel.
-      float d = fb / z + sigma_g * gauss_from_hash(stream(key, 1));
-      if (sensor.quantise) d = std::round(d / q) * q;
-      if (d <= 0.0f) continue;
-      const float zm = fb / d;
-      if (zm < zmin || zm > zmax) continue;
-      s.znoisy[idx] = zm;
-    }
-  }
 
   // ---- Motion blur (rotation about the vertical axis smears the image horizontally).
   const float blur_px = static_cast<float>(std::abs(request.yaw_rate) * sensor.exposure_time) * fx;
@@ -528,38 +615,7 @@ void render_frame(const Scene& scene, const Eigen::Isometry3d& camera_to_map, co
   cloud->points.reserve(n);
   out.instance_labels.assign(n, 0);
   out.class_labels.assign(n, 0);
-  const float icx = static_cast<float>(K.cx), icy = static_cast<float>(K.cy);
-  const float ifx = 1.0f / static_cast<float>(K.fx), ify = 1.0f / static_cast<float>(K.fy);
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      const std::size_t idx = static_cast<std::size_t>(v) * W + u;
-      pcl::PointXYZRGBA& pt = cloud->points.emplace_back();
-      const float z = s.znoisy[idx];
-      if (std::isnan(z)) {
-        pt.x = pt.y = pt.z = nan;
-      } else {
-        pt.x = (u - icx) * ifx * z;
-        pt.y = (v - icy) * ify * z;
-        pt.z = z;
-      }
-      const std::uint64_t h3 = stream(pixel_key(seed, static_cast<int>(idx)), 3);
-      std::uint8_t rgb[3];
-      for (int c = 0; c < 3; ++c) {
-        const std::uint64_t bits = h3 >> (20 * c);
-        const float tri =
-            (static_cast<float>(bits & 0x3ff) + static_cast<float>((bits >> 10) & 0x3ff)) * (1.0f / 1024.0f) -
-            1.0f;  // triangular on (-1, 1), std 1/sqrt(6)
-        const float val = tone(gain * (balance[c] * s.radiance[3 * idx + c])) + cn * tri;
-        rgb[c] = static_cast<std::uint8_t>(std::clamp(val, 0.0f, 255.0f) + 0.5f);
-      }
-      pt.r = rgb[0], pt.g = rgb[1], pt.b = rgb[2], pt.a = 255;
-      const int prim = s.prim[idx];
-      if (prim >= 0) {
-        out.instance_labels[idx] = scene.prims[prim].instance;
-        if (!std::isnan(z)) out.class_labels[idx] = scene.prims[prim].pixel_class;
-      }
-    }
-  }
+  colour_pass(scene, K, seed, gain, balance, cn, tone, s, *cloud, out);
   out.cloud = cloud;
   out.intrinsics = K;
   out.camera_pose = camera_to_map;
