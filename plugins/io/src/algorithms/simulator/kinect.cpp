@@ -379,13 +379,30 @@ void colour_streams(std::uint64_t, int, int, std::uint64_t*) {}
 bool wide_hashes() { return false; }
 #endif
 
+// c ? a : b by bits, without a branch.
+inline float pick(bool c, float a, float b) {
+  std::uint32_t ia, ib;
+  std::memcpy(&ia, &a, sizeof ia);
+  std::memcpy(&ib, &b, sizeof ib);
+  const std::uint32_t m = 0u - static_cast<std::uint32_t>(c);
+  const std::uint32_t r = (ia & m) | (ib & ~m);
+  float out;
+  std::memcpy(&out, &r, sizeof out);
+  return out;
+}
+
 // CDF of A + B with A ~ U(0, a), B ~ U(0, b), a >= b: maps the blended dropout noise back to ~U(0, 1).
+// x is noise, so a branch per piece mispredicts; the three pieces' quotients are one packed
+// division instead (each lane rounds as the scalar division would) and the piece is selected.
 inline float trapezoid_cdf(float x, float a, float b) {
-  if (x <= 0.0f) return 0.0f;
-  if (x < b) return x * x / (2 * a * b);
-  if (x < a) return (x - 0.5f * b) / a;
-  if (x < a + b) return 1.0f - (a + b - x) * (a + b - x) / (2 * a * b);
-  return 1.0f;
+  const float ab2 = 2 * a * b, c = a + b - x;
+  const kernels::Float4 q = kernels::Float4{x * x, x - 0.5f * b, c * c, 0.0f} / kernels::Float4{ab2, a, ab2, 1.0f};
+  const float rise = q[0], middle = q[1], fall = 1.0f - q[2];
+  float r = 1.0f;
+  r = x < a + b ? fall : r;
+  r = x < a ? middle : r;
+  r = x < b ? rise : r;
+  return x <= 0.0f ? 0.0f : r;
 }
 
 // Pass 2's per-pixel depth model (axial noise, quantisation, edge and dropout holes), for AVX2
@@ -420,7 +437,8 @@ HOMESIGHT_AVX2_CLONES void depth_pass(const SensorModel& sensor, int W, int H, s
       if (u + 1 < W) edge |= std::abs(s.z[idx + 1] - z) > edge_thr * z;
       if (v > 0) edge |= std::abs(s.z[idx - W] - z) > edge_thr * z;
       if (v + 1 < H) edge |= std::abs(s.z[idx + W] - z) > edge_thr * z;
-      if (edge && unit_float(h2 << 24) < edge_p) continue;
+      // Which test drops a pixel is noise: the tests are or'ed, not branched on.
+      bool drop = edge && unit_float(h2 << 24) < edge_p;
       const float p = s.pdrop[idx];
       if (p > 0.0f) {
         const float gx = static_cast<float>(u) / kCell, gy = static_cast<float>(v) / kCell;
@@ -430,15 +448,14 @@ HOMESIGHT_AVX2_CLONES void depth_pass(const SensorModel& sensor, int W, int H, s
         const float* f1 = f0 + gw;
         const float coarse = (f0[0] * (1 - ax) + f0[1] * ax) * (1 - ay) + (f1[0] * (1 - ax) + f1[1] * ax) * ay;
         const float r = trapezoid_cdf(0.6f * coarse + 0.4f * unit_float(h2), 0.6f, 0.4f);
-        if (r < p) continue;
+        drop |= r < p;
       }
       // Axial noise in disparity space, then quantisation to 1/8 pixel.
       float d = fb / z + sigma_g * gauss_from_hash(wide ? s.h1[u] : stream(key, 1));
       if (sensor.quantise) d = std::round(d / q) * q;
-      if (d <= 0.0f) continue;
       const float zm = fb / d;
-      if (zm < zmin || zm > zmax) continue;
-      s.znoisy[idx] = zm;
+      drop |= d <= 0.0f || zm < zmin || zm > zmax;
+      s.znoisy[idx] = pick(drop, nan, zm);
     }
   }
 }
@@ -459,13 +476,10 @@ HOMESIGHT_AVX2_CLONES void colour_pass(const Scene& scene, const Intrinsics& K, 
       const std::size_t idx = static_cast<std::size_t>(v) * W + u;
       pcl::PointXYZRGBA& pt = cloud.points.emplace_back();
       const float z = s.znoisy[idx];
-      if (std::isnan(z)) {
-        pt.x = pt.y = pt.z = nan;
-      } else {
-        pt.x = (u - icx) * ifx * z;
-        pt.y = (v - icy) * ify * z;
-        pt.z = z;
-      }
+      const bool hole = std::isnan(z);  // holes are noise: selected, not branched on
+      pt.x = pick(hole, nan, (u - icx) * ifx * z);
+      pt.y = pick(hole, nan, (v - icy) * ify * z);
+      pt.z = pick(hole, nan, z);
       const std::uint64_t h3 = wide ? s.h3[u] : stream(pixel_key(seed, static_cast<int>(idx)), 3);
       std::uint8_t rgb[3];
       for (int c = 0; c < 3; ++c) {
@@ -474,13 +488,14 @@ HOMESIGHT_AVX2_CLONES void colour_pass(const Scene& scene, const Intrinsics& K, 
             (static_cast<float>(bits & 0x3ff) + static_cast<float>((bits >> 10) & 0x3ff)) * (1.0f / 1024.0f) -
             1.0f;  // triangular on (-1, 1), std 1/sqrt(6)
         const float val = tone(gain * (balance[c] * s.radiance[3 * idx + c])) + cn * tri;
-        rgb[c] = static_cast<std::uint8_t>(std::clamp(val, 0.0f, 255.0f) + 0.5f);
+        // std::clamp's value, as minss/maxss rather than branches on noisy values
+        rgb[c] = static_cast<std::uint8_t>(std::min(std::max(val, 0.0f), 255.0f) + 0.5f);
       }
       pt.r = rgb[0], pt.g = rgb[1], pt.b = rgb[2], pt.a = 255;
       const int prim = s.prim[idx];
       if (prim >= 0) {
         out.instance_labels[idx] = scene.prims[prim].instance;
-        if (!std::isnan(z)) out.class_labels[idx] = scene.prims[prim].pixel_class;
+        out.class_labels[idx] = hole ? 0 : scene.prims[prim].pixel_class;
       }
     }
   }
