@@ -1,5 +1,5 @@
-// Solid textures: the fast integer floor and the four-hash noise for z = 0 give exactly the
-// numbers of their plain definitions (simulated frames must not change with the speed-ups).
+// Solid textures: the fast integer floor, the vector corner hashes and the four-hash noise for
+// z = 0 give exactly the numbers of their plain definitions (simulated frames must not change with the speed-ups).
 #include <cmath>
 #include <cstring>
 
@@ -25,6 +25,16 @@ TEST_CASE("value_noise_z0 is value_noise at z = 0, bit for bit") {
   for (int i = 0; i < 100000; ++i) {
     const float x = static_cast<float>(rng.uniform(-500.0, 500.0)), y = static_cast<float>(rng.uniform(-500.0, 500.0));
     const float a = value_noise(Vec3(x, y, 0.0f), 9u), b = value_noise_z0(x, y, 9u);
+    REQUIRE(std::memcmp(&a, &b, sizeof a) == 0);
+  }
+}
+
+TEST_CASE("value_noise's vector corners give the scalar reference's number, bit for bit") {
+  Rng rng(11);
+  for (int i = 0; i < 100000; ++i) {
+    const Vec3 p(static_cast<float>(rng.uniform(-3000.0, 3000.0)), static_cast<float>(rng.uniform(-3000.0, 3000.0)),
+                 static_cast<float>(rng.uniform(-3000.0, 3000.0)));
+    const float a = value_noise(p, 23u), b = value_noise_scalar(p, 23u);
     REQUIRE(std::memcmp(&a, &b, sizeof a) == 0);
   }
 }

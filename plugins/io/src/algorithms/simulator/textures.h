@@ -40,9 +40,39 @@ inline float smoothstep(float t) { return t * t * (3 - 2 * t); }
 inline float lerp(float a, float b, float t) { return a + (b - a) * t; }
 
 // Smooth value noise in [0, 1) with unit feature size (trilinear, smoothstep-weighted). The eight
-// corner hashes are computed side by side (the xor of the axes' products is the lattice hash), so
-// the compiler can vectorise them.
+// corner hashes are computed side by side as one vector (the xor of the axes' products is the
+// lattice hash): GCC left the scalar loop unvectorised. Integers, and the top 24 bits convert to
+// float exactly as signed, so every corner is lattice_value's number.
 inline float value_noise(const Vec3& p, std::uint32_t seed) {
+  typedef std::uint32_t U8 __attribute__((vector_size(32)));
+  typedef std::int32_t I8 __attribute__((vector_size(32)));
+  typedef float F8 __attribute__((vector_size(32)));
+  typedef float F4 __attribute__((vector_size(16)));
+  const int x = floor_int(p[0]), y = floor_int(p[1]), z = floor_int(p[2]);
+  const float tx = smoothstep(p[0] - static_cast<float>(x)), ty = smoothstep(p[1] - static_cast<float>(y)),
+              tz = smoothstep(p[2] - static_cast<float>(z));
+  const std::uint32_t x0 = static_cast<std::uint32_t>(x) * kLatticeX,
+                      x1 = static_cast<std::uint32_t>(x + 1) * kLatticeX;
+  const std::uint32_t y0 = static_cast<std::uint32_t>(y) * kLatticeY,
+                      y1 = static_cast<std::uint32_t>(y + 1) * kLatticeY;
+  const std::uint32_t z0 = static_cast<std::uint32_t>(z) * kLatticeZ,
+                      z1 = static_cast<std::uint32_t>(z + 1) * kLatticeZ;
+  U8 h = seed ^ U8 { x0, x1, x0, x1, x0, x1, x0, x1 } ^ U8 { y0, y0, y1, y1, y0, y0, y1, y1 } ^
+         U8 { z0, z0, z0, z0, z1, z1, z1, z1 };
+  h ^= h >> 16;
+  h *= 0x7feb352du;
+  h ^= h >> 15;
+  h *= 0x846ca68bu;
+  h ^= h >> 16;
+  const F8 c = __builtin_convertvector(I8(h >> 8), F8) * (1.0f / 16777216.0f);  // corner (i & 1, i >> 1 & 1, i >> 2)
+  // The four lerps along x side by side: a + (b - a)·t lane by lane.
+  const F4 a = {c[0], c[2], c[4], c[6]}, b = {c[1], c[3], c[5], c[7]};
+  const F4 cx = a + (b - a) * tx;
+  return lerp(lerp(cx[0], cx[1], ty), lerp(cx[2], cx[3], ty), tz);
+}
+
+// The scalar reference of value_noise (tests compare the two).
+inline float value_noise_scalar(const Vec3& p, std::uint32_t seed) {
   const int x = floor_int(p[0]), y = floor_int(p[1]), z = floor_int(p[2]);
   const float tx = smoothstep(p[0] - static_cast<float>(x)), ty = smoothstep(p[1] - static_cast<float>(y)),
               tz = smoothstep(p[2] - static_cast<float>(z));
@@ -68,8 +98,17 @@ inline float value_noise_z0(float px, float py, std::uint32_t seed) {
                                static_cast<std::uint32_t>(x + 1) * kLatticeX};
   const std::uint32_t hy[2] = {static_cast<std::uint32_t>(y) * kLatticeY,
                                static_cast<std::uint32_t>(y + 1) * kLatticeY};
-  float c[4];
-  for (int i = 0; i < 4; ++i) c[i] = lattice_unit(lattice_finalise(seed ^ hx[i & 1] ^ hy[i >> 1]));
+  // The four corners as one vector, as in value_noise.
+  typedef std::uint32_t U4 __attribute__((vector_size(16)));
+  typedef std::int32_t I4 __attribute__((vector_size(16)));
+  typedef float F4 __attribute__((vector_size(16)));
+  U4 h = seed ^ U4 { hx[0], hx[1], hx[0], hx[1] } ^ U4 { hy[0], hy[0], hy[1], hy[1] };
+  h ^= h >> 16;
+  h *= 0x7feb352du;
+  h ^= h >> 15;
+  h *= 0x846ca68bu;
+  h ^= h >> 16;
+  const F4 c = __builtin_convertvector(I4(h >> 8), F4) * (1.0f / 16777216.0f);
   return lerp(lerp(c[0], c[1], tx), lerp(c[2], c[3], tx), ty);
 }
 
