@@ -124,6 +124,18 @@ float beyond_range_depth(const SensorModel& sensor) {
   return static_cast<float>(static_cast<double>(fb) / d_max);
 }
 
+// c ? a : b by bits, without a branch.
+inline float pick(bool c, float a, float b) {
+  std::uint32_t ia, ib;
+  std::memcpy(&ia, &a, sizeof ia);
+  std::memcpy(&ib, &b, sizeof ib);
+  const std::uint32_t m = 0u - static_cast<std::uint32_t>(c);
+  const std::uint32_t r = (ia & m) | (ib & ~m);
+  float out;
+  std::memcpy(&out, &r, sizeof out);
+  return out;
+}
+
 // Irradiance, highlights and dropout probability at a visible surface point.
 struct Shading {
   Vec3 radiance;
@@ -190,12 +202,11 @@ Shading shade(const Scene& scene, const SensorModel& sensor, const Primitive& pr
   // strongest channel; black (carbon) absorbs it.
   const float rho = m.ir_albedo >= 0.0f ? m.ir_albedo : 0.5f * (albedo.mean() + albedo.maxCoeff());
   const float signal = rho * (0.35f + 0.65f * cos_i) * std::min(1.0f, static_cast<float>(sensor.range_ref) / z);
-  float keep = 1.0f;
+  // Whether a surface is dark follows the texture's noise, and the test waits on two divisions:
+  // the factor is selected, not branched on (1 · x = x, so keep is the same number).
   const float dark = static_cast<float>(sensor.dark_albedo);
-  if (signal < dark) {
-    const float f = 1.0f - signal / dark;
-    keep *= 1.0f - static_cast<float>(sensor.dark_dropout) * f * std::sqrt(f);
-  }
+  const float f = 1.0f - signal / dark;
+  float keep = pick(signal < dark, 1.0f - static_cast<float>(sensor.dark_dropout) * f * std::sqrt(f), 1.0f);
   if (m.specular > 0.0f)
     keep *= 1.0f - static_cast<float>(sensor.specular_dropout) * m.specular * std::min(1.0f, (1.0f - cos_i) / 0.7f);
   const float graze = static_cast<float>(sensor.grazing_cos);
@@ -378,18 +389,6 @@ void depth_streams(std::uint64_t, int, int, std::uint64_t*, std::uint64_t*) {}
 void colour_streams(std::uint64_t, int, int, std::uint64_t*) {}
 bool wide_hashes() { return false; }
 #endif
-
-// c ? a : b by bits, without a branch.
-inline float pick(bool c, float a, float b) {
-  std::uint32_t ia, ib;
-  std::memcpy(&ia, &a, sizeof ia);
-  std::memcpy(&ib, &b, sizeof ib);
-  const std::uint32_t m = 0u - static_cast<std::uint32_t>(c);
-  const std::uint32_t r = (ia & m) | (ib & ~m);
-  float out;
-  std::memcpy(&out, &r, sizeof out);
-  return out;
-}
 
 // CDF of A + B with A ~ U(0, a), B ~ U(0, b), a >= b: maps the blended dropout noise back to ~U(0, 1).
 // x is noise, so a branch per piece mispredicts; the three pieces' quotients are one packed
