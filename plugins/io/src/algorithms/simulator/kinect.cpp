@@ -417,6 +417,11 @@ HOMESIGHT_AVX2_CLONES void depth_pass(const SensorModel& sensor, int W, int H, s
   const float edge_thr = static_cast<float>(sensor.edge_threshold);
   const float edge_p = static_cast<float>(sensor.edge_dropout);
   const float nan = std::numeric_limits<float>::quiet_NaN();
+  // Dividing by a power of two is multiplying by its exact reciprocal (the Kinect's 1/8 pixel):
+  // the same number, without a division per pixel.
+  int q_exp = 0;
+  const bool q_pow2 = std::frexp(q, &q_exp) == 0.5f && std::isfinite(1.0f / q) && std::isnormal(1.0f / q);
+  const float inv_q = 1.0f / q;
   const bool wide = wide_hashes();
   s.h1.resize(W), s.h2.resize(W);
   const std::uint8_t* shadowed = s.shadowed.data();
@@ -451,7 +456,7 @@ HOMESIGHT_AVX2_CLONES void depth_pass(const SensorModel& sensor, int W, int H, s
       }
       // Axial noise in disparity space, then quantisation to 1/8 pixel.
       float d = fb / z + sigma_g * gauss_from_hash(wide ? s.h1[u] : stream(key, 1));
-      if (sensor.quantise) d = std::round(d / q) * q;
+      if (sensor.quantise) d = std::round(q_pow2 ? d * inv_q : d / q) * q;
       const float zm = fb / d;
       drop |= d <= 0.0f || zm < zmin || zm > zmax;
       s.znoisy[idx] = pick(drop, nan, zm);
