@@ -3,7 +3,8 @@
 // the full sensor model (ray cast, shading, noise, dropout, colour) for each preset, on one
 // thread and on two (parallel samples, as `homesight simulate --threads 2` renders them).
 //
-//   build-sim/bench/bench_simulator --benchmark_counters_tabular=true
+//   build-bench/bin/bench_simulator --benchmark_counters_tabular=true
+//   build-bench/bin/bench_simulator --benchmark_filter=BM_Full   # full scale, CPU time per frame
 //
 // The renderer is internal to the io plugin: this links its homesight_io_internals library.
 #include <benchmark/benchmark.h>
@@ -66,8 +67,35 @@ void BM_RayCastOnly(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// The full-scale presets as the thesis reproduction renders them (offline: 52 objects, one view
+// per viewing angle, 312 frames; online 150; segmentation 70), one thread, every 11th sample in
+// turn. Measured in thread CPU time (no UseRealTime): other builds on the machine barely move it.
+void BM_Full(benchmark::State& state, const std::string& preset) {
+  static std::map<std::string, std::unique_ptr<Simulation>> sims;
+  auto& sim = sims[preset];
+  if (!sim) {
+    SimConfig c;
+    c.preset = preset;
+    c.scale = "full";
+    c.seed = 1;
+    if (preset == "offline") c.objects = 52, c.per_angle = 1;
+    sim = std::make_unique<Simulation>(c);
+  }
+  homesight::Frame f;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    sim->render(i % sim->size(), f);
+    benchmark::DoNotOptimize(f.cloud.get());
+    i += 11;  // coprime with every preset's size: all samples, in a spread order
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_Full, offline, "offline")->Unit(benchmark::kMillisecond)->MinTime(6.0);
+BENCHMARK_CAPTURE(BM_Full, online, "online")->Unit(benchmark::kMillisecond)->MinTime(4.0);
+BENCHMARK_CAPTURE(BM_Full, segmentation, "segmentation")->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(BM_Offline)->Unit(benchmark::kMillisecond)->UseRealTime()->Threads(1)->Threads(2);
 BENCHMARK(BM_Online)->Unit(benchmark::kMillisecond)->UseRealTime()->Threads(1)->Threads(2);
 BENCHMARK(BM_Segmentation)->Unit(benchmark::kMillisecond)->UseRealTime()->Threads(1)->Threads(2);
