@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -32,10 +33,19 @@ constexpr int kTile = 16;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // Per-frame ray set-up of one primitive: its local ray is o + t·(M·(xn, yn, 1)).
+// lo and hi are a box's slab bounds relative to the origin, the terms of intersect_box's
+// (-h - o) and (h - o), computed once a frame.
 struct PrimRay {
   Mat3 M;
   Vec3 o;
+  Vec3 lo, hi;
 };
+
+// Eight pixels of a row side by side (two SSE registers on the baseline, one AVX register in
+// the AVX2 clone): lane by lane IEEE, in the scalar code's order, so every lane has its bits.
+typedef float Float8 __attribute__((vector_size(32)));
+typedef std::int32_t Int8 __attribute__((vector_size(32)));
+constexpr int kLanes = 8;
 
 // What pass 1 leaves per pixel.
 struct Scratch {
@@ -49,7 +59,9 @@ struct Scratch {
   std::vector<std::uint8_t> shadowed;  // projector shadow mask
   std::vector<PrimRay> rays;
   std::vector<Candidate> cands;
-  double irradiance[3] = {0, 0, 0};  // summed over the surface pixels, for white balance
+  std::vector<std::uint64_t> h1, h2, h3;  // a row's random streams
+  std::vector<float> xn;                  // (u - cx) / fx per column, and a lane group's worth of padding
+  double irradiance[3] = {0, 0, 0};       // summed over the surface pixels, for white balance
 };
 
 // Not inlined: with the thread_local's address in hand GCC rematerialised it in the pixel
@@ -76,6 +88,7 @@ void setup_rays(const Scene& scene, const Mat3& Rc, const Vec3& oc, std::vector<
         r.o[k] /= p.size[k];
       }
     }
+    for (int k = 0; k < 3; ++k) r.lo[k] = -p.size[k] - r.o[k], r.hi[k] = p.size[k] - r.o[k];
   }
 }
 
@@ -109,6 +122,18 @@ float beyond_range_depth(const SensorModel& sensor) {
   const double d_max = 0.99 * static_cast<double>(fb) / sensor.max_depth - reach;
   if (!(sensor.max_depth > 0.0) || !std::isfinite(sensor.max_depth) || !(fb > 0.0f) || !(d_max > 0.0)) return kInf;
   return static_cast<float>(static_cast<double>(fb) / d_max);
+}
+
+// c ? a : b by bits, without a branch.
+inline float pick(bool c, float a, float b) {
+  std::uint32_t ia, ib;
+  std::memcpy(&ia, &a, sizeof ia);
+  std::memcpy(&ib, &b, sizeof ib);
+  const std::uint32_t m = 0u - static_cast<std::uint32_t>(c);
+  const std::uint32_t r = (ia & m) | (ib & ~m);
+  float out;
+  std::memcpy(&out, &r, sizeof out);
+  return out;
 }
 
 // Irradiance, highlights and dropout probability at a visible surface point.
@@ -177,12 +202,11 @@ Shading shade(const Scene& scene, const SensorModel& sensor, const Primitive& pr
   // strongest channel; black (carbon) absorbs it.
   const float rho = m.ir_albedo >= 0.0f ? m.ir_albedo : 0.5f * (albedo.mean() + albedo.maxCoeff());
   const float signal = rho * (0.35f + 0.65f * cos_i) * std::min(1.0f, static_cast<float>(sensor.range_ref) / z);
-  float keep = 1.0f;
+  // Whether a surface is dark follows the texture's noise, and the test waits on two divisions:
+  // the factor is selected, not branched on (1 · x = x, so keep is the same number).
   const float dark = static_cast<float>(sensor.dark_albedo);
-  if (signal < dark) {
-    const float f = 1.0f - signal / dark;
-    keep *= 1.0f - static_cast<float>(sensor.dark_dropout) * f * std::sqrt(f);
-  }
+  const float f = 1.0f - signal / dark;
+  float keep = pick(signal < dark, 1.0f - static_cast<float>(sensor.dark_dropout) * f * std::sqrt(f), 1.0f);
   if (m.specular > 0.0f)
     keep *= 1.0f - static_cast<float>(sensor.specular_dropout) * m.specular * std::min(1.0f, (1.0f - cos_i) / 0.7f);
   const float graze = static_cast<float>(sensor.grazing_cos);
@@ -193,7 +217,34 @@ Shading shade(const Scene& scene, const SensorModel& sensor, const Primitive& pr
   return out;
 }
 
-// Pass 1: nearest hit per pixel, tile by tile (frustum-culled BVH candidates, nearest first).
+// Box slab tests of eight rays at once, intersect_box's operations lane by lane: a lane whose
+// slabs cross at any axis misses (t0 only grows and t1 only shrinks, so that is the scalar
+// code's early return). t is the hit, or -1 in the lanes that miss (by reference: a vector
+// return value would be ABI-dependent on the baseline).
+inline __attribute__((always_inline)) void intersect_box8(const PrimRay& r, const Float8 (&d)[3], float tmin,
+                                                          const Float8& tmax, Float8& t) {
+  Float8 t0 = tmin - Float8{}, t1 = tmax;
+  Int8 miss = {};
+  for (int i = 0; i < 3; ++i) {
+    const Float8 inv = 1.0f / d[i];
+    const Float8 a = r.lo[i] * inv, b = r.hi[i] * inv;
+    const Int8 swap = a > b;
+    const Float8 lo = Float8((Int8(b) & swap) | (Int8(a) & ~swap));
+    const Float8 hi = Float8((Int8(a) & swap) | (Int8(b) & ~swap));
+    const Int8 up = lo > t0, down = hi < t1;
+    t0 = Float8((Int8(lo) & up) | (Int8(t0) & ~up));
+    t1 = Float8((Int8(hi) & down) | (Int8(t1) & ~down));
+    miss |= t0 > t1;
+  }
+  const Int8 hit = ~miss & (t0 > tmin);
+  const Float8 none = -1.0f - Float8{};
+  t = Float8((Int8(t0) & hit) | (Int8(none) & ~hit));
+}
+
+// Pass 1: nearest hit per pixel, tile by tile (frustum-culled BVH candidates, nearest first),
+// eight pixels of a tile row at a time: each lane tests the candidates the scalar loop would
+// (a lane stops at the first candidate beyond its best hit, as the scalar loop breaks), boxes
+// eight lanes at once, other shapes lane by lane; then each pixel is shaded in turn.
 template <bool kShade>
 void trace(const Scene& scene, const Mat3& Rc, const Vec3& oc, const Intrinsics& K, const SensorModel* sensor,
            float z_far, Scratch& s) {
@@ -201,6 +252,31 @@ void trace(const Scene& scene, const Mat3& Rc, const Vec3& oc, const Intrinsics&
   setup_rays(scene, Rc, oc, s.rays);
   const float fx = static_cast<float>(K.fx), fy = static_cast<float>(K.fy);
   const float cx = static_cast<float>(K.cx), cy = static_cast<float>(K.cy);
+  s.xn.resize(static_cast<std::size_t>(W) + kLanes);
+  for (int u = 0; u < W; ++u) s.xn[u] = (u - cx) / fx;
+  // Summed here, not in Scratch, so the sums stay in registers (the same additions in the same order).
+  double e0 = 0.0, e1 = 0.0, e2 = 0.0;
+  // A pixel's shading, from its ray (xn, yn, 1) of length dn and nearest hit (best, bi).
+  auto shade_pixel = [&](int idx, float xn, float yn, float dn, float best, int bi) {
+    float* rad = &s.radiance[3 * idx];
+    if (bi < 0) {
+      rad[0] = scene.background[0], rad[1] = scene.background[1], rad[2] = scene.background[2];
+      s.pdrop[idx] = 1.0f;
+      return;
+    }
+    const Vec3 dc(xn, yn, 1.0f);
+    const Primitive& p = scene.prims[bi];
+    const PrimRay& r = s.rays[bi];
+    Vec3 local = r.o + best * (r.M * dc);
+    if (p.shape == Shape::Ellipsoid) local = local.cwiseProduct(p.size);
+    const Vec3 dw = Rc * dc;
+    const Vec3 world = oc + best * dw;
+    const Vec3 normal = p.R * local_normal(p.shape, p.size, local);
+    const Shading sh = shade(scene, *sensor, p, local, world, normal, -dw / dn, best, z_far);
+    rad[0] = sh.radiance[0], rad[1] = sh.radiance[1], rad[2] = sh.radiance[2];
+    e0 += sh.irradiance[0], e1 += sh.irradiance[1], e2 += sh.irradiance[2];
+    s.pdrop[idx] = sh.pdrop;
+  };
   for (int ty = 0; ty < H; ty += kTile) {
     for (int tx = 0; tx < W; tx += kTile) {
       const int u1 = std::min(W, tx + kTile), v1 = std::min(H, ty + kTile);
@@ -209,47 +285,54 @@ void trace(const Scene& scene, const Mat3& Rc, const Vec3& oc, const Intrinsics&
       scene.bvh().query(f, s.cands);
       for (int v = ty; v < v1; ++v) {
         const float yn = (v - cy) / fy;
-        for (int u = tx; u < u1; ++u) {
-          const float xn = (u - cx) / fx;
-          const Vec3 dc(xn, yn, 1.0f);
-          const float dn = std::sqrt(xn * xn + yn * yn + 1.0f);
-          float best = kInf;
-          int bi = -1;
+        const float yy = yn * yn;
+        for (int u0 = tx; u0 < u1; u0 += kLanes) {
+          const int lanes = std::min(kLanes, u1 - u0);
+          Float8 xn;
+          std::memcpy(&xn, &s.xn[u0], sizeof xn);
+          Float8 dn = xn * xn + yy + 1.0f;
+          for (int l = 0; l < kLanes; ++l) dn[l] = std::sqrt(dn[l]);
+          Float8 best = kInf - Float8{};
+          Int8 bi = -1 - Int8{};
+          Int8 live = {};
+          for (int l = 0; l < lanes; ++l) live[l] = -1;
           for (const Candidate& c : s.cands) {
-            if (c.near > best * dn) break;  // every later candidate is farther still
+            live &= ~(c.near > best * dn);  // every later candidate is farther still
+            std::uint64_t w[4];
+            std::memcpy(w, &live, sizeof w);
+            if (!(w[0] | w[1] | w[2] | w[3])) break;
             const PrimRay& r = s.rays[c.prim];
             const Primitive& p = scene.prims[c.prim];
-            const Vec3 dl = r.M * dc;
-            const float t = intersect_local(p.shape, p.size, r.o, dl, 1e-4f, best);
-            if (t > 0.0f && t < best) best = t, bi = c.prim;
-          }
-          const int idx = v * W + u;
-          s.z[idx] = best;
-          s.prim[idx] = bi;
-          if constexpr (kShade) {
-            float* rad = &s.radiance[3 * idx];
-            if (bi < 0) {
-              rad[0] = scene.background[0], rad[1] = scene.background[1], rad[2] = scene.background[2];
-              s.pdrop[idx] = 1.0f;
-              continue;
+            Float8 t;
+            if (p.shape == Shape::Box) {
+              // (M·(xn, yn, 1))_k as Eigen sums it: M(k,0)·xn + (M(k,1)·yn + M(k,2)).
+              const Float8 d[3] = {r.M(0, 0) * xn + (r.M(0, 1) * yn + r.M(0, 2)),
+                                   r.M(1, 0) * xn + (r.M(1, 1) * yn + r.M(1, 2)),
+                                   r.M(2, 0) * xn + (r.M(2, 1) * yn + r.M(2, 2))};
+              intersect_box8(r, d, 1e-4f, best, t);
+            } else {
+              t = -1.0f - Float8{};
+              for (int l = 0; l < lanes; ++l) {
+                if (!live[l]) continue;
+                const Vec3 dl = r.M * Vec3(xn[l], yn, 1.0f);
+                t[l] = intersect_local(p.shape, p.size, r.o, dl, 1e-4f, best[l]);
+              }
             }
-            const Primitive& p = scene.prims[bi];
-            const PrimRay& r = s.rays[bi];
-            Vec3 local = r.o + best * (r.M * dc);
-            if (p.shape == Shape::Ellipsoid) local = local.cwiseProduct(p.size);
-            const Vec3 dw = Rc * dc;
-            const Vec3 world = oc + best * dw;
-            const Vec3 normal = p.R * local_normal(p.shape, p.size, local);
-            const Shading sh = shade(scene, *sensor, p, local, world, normal, -dw / dn, best, z_far);
-            rad[0] = sh.radiance[0], rad[1] = sh.radiance[1], rad[2] = sh.radiance[2];
-            s.irradiance[0] += sh.irradiance[0], s.irradiance[1] += sh.irradiance[1],
-                s.irradiance[2] += sh.irradiance[2];
-            s.pdrop[idx] = sh.pdrop;
+            const Int8 closer = live & (t > 0.0f) & (t < best);
+            best = Float8((Int8(t) & closer) | (Int8(best) & ~closer));
+            bi = (c.prim & closer) | (bi & ~closer);
+          }
+          for (int l = 0; l < lanes; ++l) {
+            const int idx = v * W + u0 + l;
+            s.z[idx] = best[l];
+            s.prim[idx] = bi[l];
+            if constexpr (kShade) shade_pixel(idx, xn[l], yn, dn[l], best[l], bi[l]);
           }
         }
       }
     }
   }
+  s.irradiance[0] = e0, s.irradiance[1] = e1, s.irradiance[2] = e2;
 }
 
 // Pass 1 with shading, for AVX2 and for the baseline (kernels/simd.h): most of its time is the
@@ -279,13 +362,147 @@ inline std::uint64_t pixel_key(std::uint64_t seed, int idx) {
 }
 inline std::uint64_t stream(std::uint64_t key, std::uint64_t s) { return mix64(key + s * 0xd1b54a32d192ed03ULL); }
 
+// Streams 1 and 2 (depth noise, dropout) and stream 3 (colour noise) of a row's pixels idx0 ..
+// idx0 + n - 1, in loops GCC vectorises with AVX-512's 64-bit multiplies, eight pixels an
+// instruction (integers: the same bits). Without AVX-512DQ the passes hash pixel by pixel: a
+// 64-bit multiply built from 32-bit ones (AVX2) is slower than the scalar one.
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("arch=x86-64-v4"))) HOMESIGHT_KERNEL void depth_streams(std::uint64_t seed, int idx0, int n,
+                                                                              std::uint64_t* __restrict h1,
+                                                                              std::uint64_t* __restrict h2) {
+  for (int i = 0; i < n; ++i) {
+    const std::uint64_t key = pixel_key(seed, idx0 + i);
+    h1[i] = stream(key, 1);
+    h2[i] = stream(key, 2);
+  }
+}
+__attribute__((target("arch=x86-64-v4"))) HOMESIGHT_KERNEL void colour_streams(std::uint64_t seed, int idx0, int n,
+                                                                               std::uint64_t* __restrict h3) {
+  for (int i = 0; i < n; ++i) h3[i] = stream(pixel_key(seed, idx0 + i), 3);
+}
+bool wide_hashes() {
+  static const bool wide = __builtin_cpu_supports("avx512dq");
+  return wide;
+}
+#else
+void depth_streams(std::uint64_t, int, int, std::uint64_t*, std::uint64_t*) {}
+void colour_streams(std::uint64_t, int, int, std::uint64_t*) {}
+bool wide_hashes() { return false; }
+#endif
+
 // CDF of A + B with A ~ U(0, a), B ~ U(0, b), a >= b: maps the blended dropout noise back to ~U(0, 1).
+// x is noise, so a branch per piece mispredicts; the three pieces' quotients are one packed
+// division instead (each lane rounds as the scalar division would) and the piece is selected.
 inline float trapezoid_cdf(float x, float a, float b) {
-  if (x <= 0.0f) return 0.0f;
-  if (x < b) return x * x / (2 * a * b);
-  if (x < a) return (x - 0.5f * b) / a;
-  if (x < a + b) return 1.0f - (a + b - x) * (a + b - x) / (2 * a * b);
-  return 1.0f;
+  const float ab2 = 2 * a * b, c = a + b - x;
+  const kernels::Float4 q = kernels::Float4{x * x, x - 0.5f * b, c * c, 0.0f} / kernels::Float4{ab2, a, ab2, 1.0f};
+  const float rise = q[0], middle = q[1], fall = 1.0f - q[2];
+  float r = 1.0f;
+  r = x < a + b ? fall : r;
+  r = x < a ? middle : r;
+  r = x < b ? rise : r;
+  return x <= 0.0f ? 0.0f : r;
+}
+
+// Pass 2's per-pixel depth model (axial noise, quantisation, edge and dropout holes), for AVX2
+// and the baseline as pass 1 (no FMA: the same bits).
+HOMESIGHT_AVX2_CLONES void depth_pass(const SensorModel& sensor, int W, int H, std::uint64_t seed, float z_far, int gw,
+                                      Scratch& s) {
+  constexpr int kCell = 5;
+  const float fb = static_cast<float>(sensor.disparity_focal * sensor.baseline);
+  const float q = static_cast<float>(sensor.subpixel);
+  const float sigma_d = static_cast<float>(sensor.noise_coefficient) * fb;
+  const float sigma_g = sensor.quantise ? std::sqrt(std::max(0.0f, sigma_d * sigma_d - q * q / 12.0f)) : sigma_d;
+  const float zmin = static_cast<float>(sensor.min_depth), zmax = static_cast<float>(sensor.max_depth);
+  const float edge_thr = static_cast<float>(sensor.edge_threshold);
+  const float edge_p = static_cast<float>(sensor.edge_dropout);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  // Dividing by a power of two is multiplying by its exact reciprocal (the Kinect's 1/8 pixel):
+  // the same number, without a division per pixel.
+  int q_exp = 0;
+  const bool q_pow2 = std::frexp(q, &q_exp) == 0.5f && std::isfinite(1.0f / q) && std::isnormal(1.0f / q);
+  const float inv_q = 1.0f / q;
+  const bool wide = wide_hashes();
+  s.h1.resize(W), s.h2.resize(W);
+  const std::uint8_t* shadowed = s.shadowed.data();
+  for (int v = 0; v < H; ++v) {
+    if (wide) depth_streams(seed, v * W, W, s.h1.data(), s.h2.data());
+    for (int u = 0; u < W; ++u) {
+      const int idx = v * W + u;
+      const float z = s.z[idx];
+      s.znoisy[idx] = nan;
+      if (s.prim[idx] < 0 || shadowed[idx] || z > z_far) continue;
+      std::uint64_t key = 0;
+      if (!wide) key = pixel_key(seed, idx);
+      const std::uint64_t h2 = wide ? s.h2[u] : stream(key, 2);
+      // Discontinuity: a 4-neighbour more than edge_thr·z away (or a miss).
+      bool edge = false;
+      if (u > 0) edge |= std::abs(s.z[idx - 1] - z) > edge_thr * z;
+      if (u + 1 < W) edge |= std::abs(s.z[idx + 1] - z) > edge_thr * z;
+      if (v > 0) edge |= std::abs(s.z[idx - W] - z) > edge_thr * z;
+      if (v + 1 < H) edge |= std::abs(s.z[idx + W] - z) > edge_thr * z;
+      // Which test drops a pixel is noise: the tests are or'ed, not branched on.
+      bool drop = edge && unit_float(h2 << 24) < edge_p;
+      const float p = s.pdrop[idx];
+      if (p > 0.0f) {
+        const float gx = static_cast<float>(u) / kCell, gy = static_cast<float>(v) / kCell;
+        const int ix = static_cast<int>(gx), iy = static_cast<int>(gy);
+        const float ax = gx - ix, ay = gy - iy;
+        const float* f0 = &s.field[iy * gw + ix];
+        const float* f1 = f0 + gw;
+        const float coarse = (f0[0] * (1 - ax) + f0[1] * ax) * (1 - ay) + (f1[0] * (1 - ax) + f1[1] * ax) * ay;
+        const float r = trapezoid_cdf(0.6f * coarse + 0.4f * unit_float(h2), 0.6f, 0.4f);
+        drop |= r < p;
+      }
+      // Axial noise in disparity space, then quantisation to 1/8 pixel.
+      float d = fb / z + sigma_g * gauss_from_hash(wide ? s.h1[u] : stream(key, 1));
+      if (sensor.quantise) d = std::round(q_pow2 ? d * inv_q : d / q) * q;
+      const float zm = fb / d;
+      drop |= d <= 0.0f || zm < zmin || zm > zmax;
+      s.znoisy[idx] = pick(drop, nan, zm);
+    }
+  }
+}
+
+// Pass 3's colour and cloud output, for AVX2 and the baseline as pass 1 (no FMA: the same bits).
+HOMESIGHT_AVX2_CLONES void colour_pass(const Scene& scene, const Intrinsics& K, std::uint64_t seed, float gain,
+                                       const float (&balance)[3], float cn, const ToneTable& tone, Scratch& s,
+                                       Frame::Cloud& cloud, Frame& out) {
+  const int W = K.width, H = K.height;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float icx = static_cast<float>(K.cx), icy = static_cast<float>(K.cy);
+  const float ifx = 1.0f / static_cast<float>(K.fx), ify = 1.0f / static_cast<float>(K.fy);
+  const bool wide = wide_hashes();
+  s.h3.resize(W);
+  for (int v = 0; v < H; ++v) {
+    if (wide) colour_streams(seed, v * W, W, s.h3.data());
+    for (int u = 0; u < W; ++u) {
+      const std::size_t idx = static_cast<std::size_t>(v) * W + u;
+      pcl::PointXYZRGBA& pt = cloud.points.emplace_back();
+      const float z = s.znoisy[idx];
+      const bool hole = std::isnan(z);  // holes are noise: selected, not branched on
+      pt.x = pick(hole, nan, (u - icx) * ifx * z);
+      pt.y = pick(hole, nan, (v - icy) * ify * z);
+      pt.z = pick(hole, nan, z);
+      const std::uint64_t h3 = wide ? s.h3[u] : stream(pixel_key(seed, static_cast<int>(idx)), 3);
+      std::uint8_t rgb[3];
+      for (int c = 0; c < 3; ++c) {
+        const std::uint64_t bits = h3 >> (20 * c);
+        const float tri =
+            (static_cast<float>(bits & 0x3ff) + static_cast<float>((bits >> 10) & 0x3ff)) * (1.0f / 1024.0f) -
+            1.0f;  // triangular on (-1, 1), std 1/sqrt(6)
+        const float val = tone(gain * (balance[c] * s.radiance[3 * idx + c])) + cn * tri;
+        // std::clamp's value, as minss/maxss rather than branches on noisy values
+        rgb[c] = static_cast<std::uint8_t>(std::min(std::max(val, 0.0f), 255.0f) + 0.5f);
+      }
+      pt.r = rgb[0], pt.g = rgb[1], pt.b = rgb[2], pt.a = 255;
+      const int prim = s.prim[idx];
+      if (prim >= 0) {
+        out.instance_labels[idx] = scene.prims[prim].instance;
+        out.class_labels[idx] = hole ? 0 : scene.prims[prim].pixel_class;
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -319,7 +536,6 @@ void render_frame(const Scene& scene, const Eigen::Isometry3d& camera_to_map, co
   const Vec3 oc = camera_to_map.translation().cast<float>();
 
   // ---- Pass 1: geometry and shading.
-  s.irradiance[0] = s.irradiance[1] = s.irradiance[2] = 0.0;
   const float z_far = beyond_range_depth(sensor);
   trace_shaded(scene, Rc, oc, K, sensor, z_far, s);
 
@@ -352,49 +568,9 @@ void render_frame(const Scene& scene, const Eigen::Isometry3d& camera_to_map, co
     }
   }
 
-  const float fb = static_cast<float>(sensor.disparity_focal * sensor.baseline);
-  const float q = static_cast<float>(sensor.subpixel);
-  const float sigma_d = static_cast<float>(sensor.noise_coefficient) * fb;
-  const float sigma_g = sensor.quantise ? std::sqrt(std::max(0.0f, sigma_d * sigma_d - q * q / 12.0f)) : sigma_d;
-  const float zmin = static_cast<float>(sensor.min_depth), zmax = static_cast<float>(sensor.max_depth);
+  depth_pass(sensor, W, H, seed, z_far, gw, s);
   const float edge_thr = static_cast<float>(sensor.edge_threshold);
-  const float edge_p = static_cast<float>(sensor.edge_dropout);
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      const int idx = v * W + u;
-      const float z = s.z[idx];
-      s.znoisy[idx] = nan;
-      if (s.prim[idx] < 0 || shadowed[idx] || z > z_far) continue;
-      const std::uint64_t key = pixel_key(seed, idx);
-      const std::uint64_t h2 = stream(key, 2);
-      // Discontinuity: a 4-neighbour more than edge_thr·z away (or a miss).
-      bool edge = false;
-      if (u > 0) edge |= std::abs(s.z[idx - 1] - z) > edge_thr * z;
-      if (u + 1 < W) edge |= std::abs(s.z[idx + 1] - z) > edge_thr * z;
-      if (v > 0) edge |= std::abs(s.z[idx - W] - z) > edge_thr * z;
-      if (v + 1 < H) edge |= std::abs(s.z[idx + W] - z) > edge_thr * z;
-      if (edge && unit_float(h2 << 24) < edge_p) continue;
-      const float p = s.pdrop[idx];
-      if (p > 0.0f) {
-        const float gx = static_cast<float>(u) / kCell, gy = static_cast<float>(v) / kCell;
-        const int ix = static_cast<int>(gx), iy = static_cast<int>(gy);
-        const float ax = gx - ix, ay = gy - iy;
-        const float* f0 = &s.field[iy * gw + ix];
-        const float* f1 = f0 + gw;
-        const float coarse = (f0[0] * (1 - ax) + f0[1] * ax) * (1 - ay) + (f1[0] * (1 - ax) + f1[1] * ax) * ay;
-        const float r = trapezoid_cdf(0.6f * coarse + 0.4f * unit_float(h2), 0.6f, 0.4f);
-        if (r < p) continue;
-      }
-      // Axial noise in disparity space, then quantisation to 1/8 pixel.
-      float d = fb / z + sigma_g * gauss_from_hash(stream(key, 1));
-      if (sensor.quantise) d = std::round(d / q) * q;
-      if (d <= 0.0f) continue;
-      const float zm = fb / d;
-      if (zm < zmin || zm > zmax) continue;
-      s.znoisy[idx] = zm;
-    }
-  }
 
   // ---- Motion blur (rotation about the vertical axis smears the image horizontally).
   const float blur_px = static_cast<float>(std::abs(request.yaw_rate) * sensor.exposure_time) * fx;
@@ -458,38 +634,7 @@ void render_frame(const Scene& scene, const Eigen::Isometry3d& camera_to_map, co
   cloud->points.reserve(n);
   out.instance_labels.assign(n, 0);
   out.class_labels.assign(n, 0);
-  const float icx = static_cast<float>(K.cx), icy = static_cast<float>(K.cy);
-  const float ifx = 1.0f / static_cast<float>(K.fx), ify = 1.0f / static_cast<float>(K.fy);
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      const std::size_t idx = static_cast<std::size_t>(v) * W + u;
-      pcl::PointXYZRGBA& pt = cloud->points.emplace_back();
-      const float z = s.znoisy[idx];
-      if (std::isnan(z)) {
-        pt.x = pt.y = pt.z = nan;
-      } else {
-        pt.x = (u - icx) * ifx * z;
-        pt.y = (v - icy) * ify * z;
-        pt.z = z;
-      }
-      const std::uint64_t h3 = stream(pixel_key(seed, static_cast<int>(idx)), 3);
-      std::uint8_t rgb[3];
-      for (int c = 0; c < 3; ++c) {
-        const std::uint64_t bits = h3 >> (20 * c);
-        const float tri =
-            (static_cast<float>(bits & 0x3ff) + static_cast<float>((bits >> 10) & 0x3ff)) * (1.0f / 1024.0f) -
-            1.0f;  // triangular on (-1, 1), std 1/sqrt(6)
-        const float val = tone(gain * (balance[c] * s.radiance[3 * idx + c])) + cn * tri;
-        rgb[c] = static_cast<std::uint8_t>(std::clamp(val, 0.0f, 255.0f) + 0.5f);
-      }
-      pt.r = rgb[0], pt.g = rgb[1], pt.b = rgb[2], pt.a = 255;
-      const int prim = s.prim[idx];
-      if (prim >= 0) {
-        out.instance_labels[idx] = scene.prims[prim].instance;
-        if (!std::isnan(z)) out.class_labels[idx] = scene.prims[prim].pixel_class;
-      }
-    }
-  }
+  colour_pass(scene, K, seed, gain, balance, cn, tone, s, *cloud, out);
   out.cloud = cloud;
   out.intrinsics = K;
   out.camera_pose = camera_to_map;
