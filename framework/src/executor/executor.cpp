@@ -22,6 +22,7 @@
 #include "executor/cache_store.h"
 #include "executor/evaluator.h"
 #include "executor/files.h"
+#include "executor/fit_pool.h"
 #include "executor/plan.h"
 #include "executor/progress.h"
 #include "executor/run_outputs.h"
@@ -475,21 +476,25 @@ void Executor::fit_wave(const std::vector<std::size_t>& wave) {
   if (interrupted_ || abort_error_) return;
   for (auto& t : targets)
     if (t.failure) std::rethrow_exception(t.failure);
-  for (auto& t : targets) {
-    Instance& node = *t.node;
-    timed(t, [&] { node.node->fit_finish(); });
-    node.fit_ms = t.time.count();
-    std::ostringstream os;
-    as_node_error(node.name, [&] {
-      node.node->save_state(os);
-      node.fit_report = node.node->fit_report();
-    });
-    const std::string state = os.str();
-    if (use_cache_) cache_.store_state(node.state_key, node.type, state, node.fit_report);
-    node.trained = true;
-    node.state_origin = "fit";
-    write_file_atomic(out_dir_ + "/state/" + node.name + ".bin", state);
-  }
+  // The wave's nodes do not read one another: their fit_finish() calls run side by side, up to
+  // the run's thread count, while states, reports and cache entries are kept in graph order.
+  fit_side_by_side(
+      targets.size(), threads_, [&](std::size_t i) { timed(targets[i], [&] { targets[i].node->node->fit_finish(); }); },
+      [&](std::size_t i) {
+        Target& t = targets[i];
+        Instance& node = *t.node;
+        node.fit_ms = t.time.count();
+        std::ostringstream os;
+        as_node_error(node.name, [&] {
+          node.node->save_state(os);
+          node.fit_report = node.node->fit_report();
+        });
+        const std::string state = os.str();
+        if (use_cache_) cache_.store_state(node.state_key, node.type, state, node.fit_report);
+        node.trained = true;
+        node.state_origin = "fit";
+        write_file_atomic(out_dir_ + "/state/" + node.name + ".bin", state);
+      });
 }
 
 void Executor::run_phase() {

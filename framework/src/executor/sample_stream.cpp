@@ -12,7 +12,9 @@ namespace {
 
 bool stopped(const std::atomic<bool>* stop) { return stop && stop->load(std::memory_order_relaxed); }
 
-// Puts results back in index order and bounds how far workers run ahead.
+// Puts results back in index order and bounds how far workers run ahead. One worker at a time
+// hands results to `complete`, outside the lock: a worker whose result waits for the one being
+// delivered (a fit's fit_sample() calls, a run's reports) queues it and takes its next sample.
 class Reorderer {
  public:
   Reorderer(std::size_t window, const CompleteFn& complete) : window_(window), complete_(complete) {}
@@ -23,19 +25,30 @@ class Reorderer {
   }
 
   void finish(SampleResult& r) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (r.index != done_) {
-        pending_.emplace(r.index, std::move(r));
-        return;
+    std::unique_lock<std::mutex> lock(mutex_);
+    const std::size_t index = r.index;
+    pending_.emplace(index, std::move(r));
+    if (delivering_ || index != done_) return;  // the deliverer, or a later finish, takes it
+    delivering_ = true;
+    while (!pending_.empty() && pending_.begin()->first == done_) {
+      SampleResult next = std::move(pending_.begin()->second);
+      pending_.erase(pending_.begin());
+      const bool skip = bool(error_);
+      lock.unlock();
+      std::exception_ptr e;
+      if (!skip) {
+        try {
+          complete_(next);
+        } catch (...) {
+          e = std::current_exception();
+        }
       }
-      deliver(r);
-      while (!pending_.empty() && pending_.begin()->first == done_) {
-        deliver(pending_.begin()->second);
-        pending_.erase(pending_.begin());
-      }
+      lock.lock();
+      if (e && !error_) error_ = e;
+      ++done_;
+      room_.notify_all();
     }
-    room_.notify_all();
+    delivering_ = false;
   }
 
   std::size_t done() {
@@ -49,20 +62,12 @@ class Reorderer {
   }
 
  private:
-  void deliver(SampleResult& r) {
-    try {
-      if (!error_) complete_(r);
-    } catch (...) {
-      error_ = std::current_exception();
-    }
-    ++done_;
-  }
-
   std::size_t window_;
   const CompleteFn& complete_;
   std::mutex mutex_;
   std::condition_variable room_;
   std::size_t done_ = 0;
+  bool delivering_ = false;
   std::map<std::size_t, SampleResult> pending_;
   std::exception_ptr error_;
 };

@@ -1,0 +1,71 @@
+#include "executor/fit_pool.h"
+
+#include <algorithm>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace homesight::exec {
+
+void fit_side_by_side(std::size_t count, std::size_t threads, const std::function<void(std::size_t)>& fit,
+                      const std::function<void(std::size_t)>& commit) {
+  const std::size_t workers = std::min(count, threads);
+  if (workers <= 1) {
+    for (std::size_t i = 0; i < count; ++i) {
+      fit(i);
+      commit(i);
+    }
+    return;
+  }
+  enum class Fit : char { waiting, done, failed };
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<Fit> state(count, Fit::waiting);
+  std::vector<std::exception_ptr> failure(count);
+  std::size_t next = 0;  // fits below it have started
+  bool stop = false;
+  auto work = [&] {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!stop && next < count) {
+      const std::size_t i = next++;
+      lock.unlock();
+      std::exception_ptr e;
+      try {
+        fit(i);
+      } catch (...) {
+        e = std::current_exception();
+      }
+      lock.lock();
+      state[i] = e ? Fit::failed : Fit::done;
+      if (e) failure[i] = e, stop = true;
+      changed.notify_all();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(work);
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    for (std::size_t i = 0; i < count; ++i) {
+      // Fits start in index order: once stopped, none at or past `next` ever will.
+      changed.wait(lock, [&] { return state[i] != Fit::waiting || (stop && i >= next); });
+      if (state[i] == Fit::waiting) break;
+      if (state[i] == Fit::failed) continue;
+      lock.unlock();
+      std::exception_ptr e;
+      try {
+        commit(i);
+      } catch (...) {
+        e = std::current_exception();
+      }
+      lock.lock();
+      if (e) failure[i] = e, stop = true;
+    }
+  }
+  for (auto& t : pool) t.join();
+  for (const auto& e : failure)
+    if (e) std::rethrow_exception(e);
+}
+
+}  // namespace homesight::exec
