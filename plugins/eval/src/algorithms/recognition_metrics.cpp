@@ -4,6 +4,7 @@
 #include <set>
 
 #include "homesight/error.h"
+#include "homesight/kernels/label_counts.h"
 
 namespace homesight::eval {
 
@@ -222,17 +223,15 @@ Json map_measures(const std::vector<MapObjectTruth>& objects) {
 int majority_object(const Frame& frame, const Segment& segment) {
   if (frame.instance_labels.empty())
     throw data_error("the frame has no instance image (instance_labels): eval.recognition needs ground truth");
-  std::map<int, std::size_t> counts;
-  for (int i : segment.indices) {
-    if (i < 0 || std::size_t(i) >= frame.instance_labels.size())
-      throw data_error("segment index " + std::to_string(i) + " is outside the frame's instance image (" +
-                       std::to_string(frame.instance_labels.size()) + " pixels)");
-    ++counts[int(frame.instance_labels[std::size_t(i)])];
-  }
+  const kernels::LabelCounts counts = kernels::count_labels(frame.instance_labels, segment.indices);
+  if (counts.outside)
+    throw data_error("segment index " + std::to_string(counts.first_outside) +
+                     " is outside the frame's instance image (" + std::to_string(frame.instance_labels.size()) +
+                     " pixels)");
   int best = 0;
   std::size_t most = 0;
-  for (const auto& [inst, n] : counts)
-    if (n > most) most = n, best = inst;  // std::map is sorted: a tie keeps the lower instance
+  for (const kernels::LabelCount& c : counts.labels)
+    if (c.count > most) most = c.count, best = c.label;  // ascending labels: a tie keeps the lower instance
   return best - 1;
 }
 

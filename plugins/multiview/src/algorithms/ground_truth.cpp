@@ -1,5 +1,7 @@
 #include "ground_truth.h"
 
+#include "homesight/kernels/label_counts.h"
+
 namespace homesight::fusion {
 
 std::map<int, std::string> object_names(const Json& meta) {
@@ -19,14 +21,10 @@ std::map<int, std::string> object_names(const Json& meta) {
 
 int truth_object(const Frame& f, const Segment& s, double min_fraction) {
   if (f.instance_labels.empty() || s.indices.empty()) return -1;
-  std::map<int, std::size_t> counts;
-  for (int i : s.indices)
-    if (i >= 0 && std::size_t(i) < f.instance_labels.size() && f.instance_labels[std::size_t(i)] > 0)
-      ++counts[int(f.instance_labels[std::size_t(i)]) - 1];
   int best = -1;
   std::size_t most = 0;
-  for (const auto& [id, n] : counts)
-    if (n > most) most = n, best = id;
+  for (const kernels::LabelCount& c : kernels::count_labels(f.instance_labels, s.indices).labels)
+    if (c.label > 0 && c.count > most) most = c.count, best = int(c.label) - 1;  // a tie keeps the lower id
   if (best < 0 || double(most) < min_fraction * double(s.indices.size())) return -1;
   return best;
 }
