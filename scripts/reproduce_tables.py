@@ -1002,8 +1002,10 @@ def headline_block(by, meta, thesis, out=None):
         if mlp:
             slowest, total = max(mlp.values()) / 1000.0, sum(mlp.values()) / 1000.0
             s.append("| network training, one combination's networks (§5.6: 2 folds × 2 initialisations) | %.1f s "
-                     "(slowest of %d; all: %.1f s) | 1 day a network | — | wall time of the fits on this run's "
-                     "machine and load; the thesis on one core (§5.6.4) |" % (slowest, len(mlp), total))
+                     "(slowest of %d; all: %.1f s) | 1 day a network | — | wall time of each fit on this run's "
+                     "machine and load, the fits of a wave side by side (up to --threads at once, so a fit "
+                     "shares the cores with another); alone, the four networks of the largest input take 2.7–2.9 s "
+                     "on two threads (BENCHMARKS.md, bench_mlp); the thesis on one core (§5.6.4) |" % (slowest, len(mlp), total))
         nets = state_bytes(out, "network", "mlp_")
         # Table 6.3's selection: SPRH 5x5, opponent colour 16x16, transformed RGB 32, squared chord.
         knn = state_bytes(out, "knn", "knn_", {"sprh.angle_bins+sprh.distance_bins": 5, "opp.bins": 16,
