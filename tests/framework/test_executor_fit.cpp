@@ -285,8 +285,8 @@ nodes:
 }
 
 TEST_CASE("a pass that fits on every N-th sample has two of those in flight on two threads") {
-  // Samples 0, 10, 20, 30 are the only ones produced; each waits for another to be inside
-  // `overlap` with it. Were the window counted in samples skipped or not (8 for two threads),
+  // Samples 0, 10, 20, 30 are the only ones produced; each meets another inside `overlap` or
+  // waits for one. Were the window counted in samples skipped or not (8 for two threads),
   // sample 10 could not start before sample 0 ended, and each would wait alone. (The run's two
   // samples meet too.)
   const std::string yaml = R"(
@@ -295,7 +295,7 @@ sources:
   train: {type: test.counter, params: {count: 40}}
   test: {type: test.counter, params: {count: 2}}
 nodes:
-  overlap: {type: test.overlap, params: {meet: 2, wait_ms: 3000}, inputs: {x: source.value}}
+  overlap: {type: test.overlap, params: {wait_ms: 3000}, inputs: {x: source.value}}
   vocab: {type: test.streaming_mean, fit_every: 10, inputs: {x: overlap.y}}
 )";
   TempDir tmp("homesight-exec-fit-every-overlap");
@@ -305,7 +305,7 @@ nodes:
   const Json& vocab = s.results["nodes"]["vocab"];
   CHECK(vocab["samples"] == 4);
   CHECK(vocab["in_order"] == true);
-  // The fitted mean is the mean of "how many were inside together": 2 for every pair that met.
+  // The fitted mean: 2 when every produced sample met another.
   CHECK(vocab["mean"].get<double>() == doctest::Approx(2.0));
 }
 
