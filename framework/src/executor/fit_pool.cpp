@@ -9,6 +9,18 @@
 
 namespace homesight::exec {
 
+namespace {
+// What f() threw, or null.
+std::exception_ptr caught(const std::function<void(std::size_t)>& f, std::size_t i) {
+  try {
+    f(i);
+  } catch (...) {
+    return std::current_exception();
+  }
+  return nullptr;
+}
+}  // namespace
+
 void fit_side_by_side(std::size_t count, std::size_t threads, const std::function<void(std::size_t)>& fit,
                       const std::function<void(std::size_t)>& commit) {
   const std::size_t workers = std::min(count, threads);
@@ -31,12 +43,7 @@ void fit_side_by_side(std::size_t count, std::size_t threads, const std::functio
     while (!stop && next < count) {
       const std::size_t i = next++;
       lock.unlock();
-      std::exception_ptr e;
-      try {
-        fit(i);
-      } catch (...) {
-        e = std::current_exception();
-      }
+      const std::exception_ptr e = caught(fit, i);
       lock.lock();
       state[i] = e ? Fit::failed : Fit::done;
       if (e) failure[i] = e, stop = true;
@@ -53,12 +60,7 @@ void fit_side_by_side(std::size_t count, std::size_t threads, const std::functio
       if (state[i] == Fit::waiting) break;
       if (state[i] == Fit::failed) continue;
       lock.unlock();
-      std::exception_ptr e;
-      try {
-        commit(i);
-      } catch (...) {
-        e = std::current_exception();
-      }
+      const std::exception_ptr e = caught(commit, i);
       lock.lock();
       if (e) failure[i] = e, stop = true;
     }

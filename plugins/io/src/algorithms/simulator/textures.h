@@ -11,12 +11,18 @@ namespace homesight::io::sim {
 
 // The lattice hash of cell (x, y, z): the xor of one product per axis, then a 32-bit finaliser.
 constexpr std::uint32_t kLatticeX = 0x8da6b343u, kLatticeY = 0xd8163841u, kLatticeZ = 0xcb1ab31fu;
-inline std::uint32_t lattice_finalise(std::uint32_t h) {
+// In place, on a 32-bit integer or a vector of them (GCC's vector extension: the same operations
+// lane by lane; by reference, as an AVX value is no argument of the baseline's ABI).
+template <class U>
+inline void lattice_mix(U& h) {
   h ^= h >> 16;
   h *= 0x7feb352du;
   h ^= h >> 15;
   h *= 0x846ca68bu;
   h ^= h >> 16;
+}
+inline std::uint32_t lattice_finalise(std::uint32_t h) {
+  lattice_mix(h);
   return h;
 }
 // The top 24 bits of a finalised hash as a number in [0, 1).
@@ -59,11 +65,7 @@ inline float value_noise(const Vec3& p, std::uint32_t seed) {
                       z1 = static_cast<std::uint32_t>(z + 1) * kLatticeZ;
   U8 h = seed ^ U8 { x0, x1, x0, x1, x0, x1, x0, x1 } ^ U8 { y0, y0, y1, y1, y0, y0, y1, y1 } ^
          U8 { z0, z0, z0, z0, z1, z1, z1, z1 };
-  h ^= h >> 16;
-  h *= 0x7feb352du;
-  h ^= h >> 15;
-  h *= 0x846ca68bu;
-  h ^= h >> 16;
+  lattice_mix(h);
   const F8 c = __builtin_convertvector(I8(h >> 8), F8) * (1.0f / 16777216.0f);  // corner (i & 1, i >> 1 & 1, i >> 2)
   // The four lerps along x side by side: a + (b - a)·t lane by lane.
   const F4 a = {c[0], c[2], c[4], c[6]}, b = {c[1], c[3], c[5], c[7]};
@@ -103,11 +105,7 @@ inline float value_noise_z0(float px, float py, std::uint32_t seed) {
   typedef std::int32_t I4 __attribute__((vector_size(16)));
   typedef float F4 __attribute__((vector_size(16)));
   U4 h = seed ^ U4 { hx[0], hx[1], hx[0], hx[1] } ^ U4 { hy[0], hy[0], hy[1], hy[1] };
-  h ^= h >> 16;
-  h *= 0x7feb352du;
-  h ^= h >> 15;
-  h *= 0x846ca68bu;
-  h ^= h >> 16;
+  lattice_mix(h);
   const F4 c = __builtin_convertvector(I4(h >> 8), F4) * (1.0f / 16777216.0f);
   return lerp(lerp(c[0], c[1], tx), lerp(c[2], c[3], tx), ty);
 }
